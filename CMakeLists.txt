@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(grainproof VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(GRAINPROOF_BUILD_TESTS "Build unit tests and the validation suite" ON)
+option(GRAINPROOF_BUILD_BENCH "Build benchmarks" ON)
+
+# The Python that has SymPy/NumPy/matplotlib (Debian's), never the first python3 on PATH.
+set(GRAINPROOF_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with python3-sympy")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GP_GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+pkg_check_modules(GP_MPFR REQUIRED IMPORTED_TARGET mpfr)
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+
+add_subdirectory(theory)
+add_subdirectory(lib)
+
+if(GRAINPROOF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One GoogleTest executable per test source; every test carries a ctest label (quick or full).
+  function(grainproof_add_gtest name)
+    cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+    if(NOT T_LABEL)
+      set(T_LABEL quick)
+    endif()
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 60)
+  endfunction()
+  add_subdirectory(tests)
+  add_subdirectory(verify)
+endif()
+if(GRAINPROOF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# Benchmarks (Google Benchmark): particle-steps per second, strain definitions per sphere, ...
+find_package(benchmark QUIET)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(benchmark_FOUND)
+  foreach(src ${BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE grainproof_lib grainproof_theory benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,19 @@
+# grainproof -- the DEM and analysis library (packing, dem, analysis, tessellation, io) and the CLI.
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
+  packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp)
+add_library(grainproof_lib ${LIB_SOURCES} math/vec.hpp)
+add_library(grainproof::grainproof ALIAS grainproof_lib)
+set_target_properties(grainproof_lib PROPERTIES OUTPUT_NAME grainproof)
+target_include_directories(grainproof_lib PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/grainproof>)
+target_link_libraries(grainproof_lib PUBLIC grainproof_theory Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt quadmath)
+
+add_subdirectory(cli)
+
+include(GNUInstallDirs)
+install(TARGETS grainproof_lib grainproof_theory EXPORT grainproofTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION include/grainproof/lib FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/theory/ DESTINATION include/grainproof/theory FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT grainproofTargets NAMESPACE grainproof:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainproof)

@@ -1,0 +1,6 @@
+# The SymPy oracle re-derives the theory from the lattice alone and compares it exactly with
+# `grainproof theory --json` (the oracle never reads the C++ output to derive anything).
+add_test(NAME oracle.theory_vs_sympy
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_theory.py --grainproof $<TARGET_FILE:grainproof>)
+set_tests_properties(oracle.theory_vs_sympy PROPERTIES LABELS quick TIMEOUT 600)
