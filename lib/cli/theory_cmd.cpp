@@ -1,0 +1,61 @@
+// grainproof theory: the exact HCP theory as JSON, Markdown or LaTeX.
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "lib/cli/commands.hpp"
+#include "lib/report/theory_report.hpp"
+#include "theory/output/document.hpp"
+
+namespace grainproof::cli {
+
+namespace {
+struct TheoryOptions {
+  bool json = false;
+  std::string md, tex;
+};
+
+int write_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) {
+      std::cerr << "grainproof theory: cannot write '" << path << "'\n";
+      return exit_usage;
+    }
+    out << text;
+    if (!out.flush()) {
+      std::cerr << "grainproof theory: write failed for '" << path << "'\n";
+      return exit_usage;
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::cerr << "grainproof theory: cannot rename '" << tmp << "' to '" << path << "'\n";
+    return exit_usage;
+  }
+  return exit_ok;
+}
+}  // namespace
+
+void register_theory(CLI::App& app) {
+  auto opts = std::make_shared<TheoryOptions>();
+  auto* cmd = app.add_subcommand("theory", "Exact HCP theory of the thesis (chapter 3, sec. 5.3) in Q(sqrt2, sqrt3)");
+  cmd->add_flag("--json", opts->json, "print every quantity as one JSON object on stdout");
+  cmd->add_option("--md", opts->md, "write the theory report as Markdown to this file (e.g. reports/theory.md)");
+  cmd->add_option("--tex", opts->tex, "write the theory report as LaTeX to this file (e.g. reports/theory.tex)");
+  cmd->callback([opts] {
+    if (!opts->json && opts->md.empty() && opts->tex.empty()) {
+      std::cerr << "grainproof theory: nothing to do: give --json, --md FILE or --tex FILE\n";
+      set_exit_code(exit_usage);
+      return;
+    }
+    const auto doc = theory::theory_document();
+    int code = exit_ok;
+    if (opts->json) std::cout << doc.dump(1) << "\n";
+    if (!opts->md.empty()) code = std::max(code, write_file(opts->md, report::theory_markdown(doc)));
+    if (!opts->tex.empty()) code = std::max(code, write_file(opts->tex, report::theory_latex(doc)));
+    set_exit_code(code);
+  });
+}
+
+}  // namespace grainproof::cli

@@ -1,0 +1,41 @@
+// One report, two renderings: a small document model that writes the same content as GitHub Markdown and
+// as LaTeX. Text may contain inline math between $...$ (LaTeX syntax), which both renderings keep.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace grainproof::report {
+
+class ReportBuilder {
+ public:
+  explicit ReportBuilder(std::string title) : title_(std::move(title)) {}
+
+  void heading(int level, const std::string& text);  // level 1 = section
+  void paragraph(const std::string& text);
+  void math_block(const std::string& latex);         // a displayed equation
+  void bullets(const std::vector<std::string>& items);
+  void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+  void figure(const std::string& path, const std::string& caption);
+
+  std::string markdown() const;
+  std::string latex() const;  // a complete document that compiles with pdflatex (amsmath, longtable, graphicx)
+
+ private:
+  enum class Kind { heading, paragraph, math, bullets, table, figure };
+  struct Block {
+    Kind kind;
+    int level = 0;
+    std::vector<std::string> cells;  // text / items / header
+    std::vector<std::vector<std::string>> rows;
+  };
+  std::string title_;
+  std::vector<Block> blocks_;
+};
+
+// "5*sqrt(2)/12" -> "\frac{5\sqrt{2}}{12}", "pi*sqrt(2)/6" -> "\frac{\pi\sqrt{2}}{6}", "1/2 - sqrt(3)/6" -> ...
+std::string radical_latex(const std::string& canonical);
+// Escapes LaTeX special characters in plain text (outside $...$).
+std::string latex_escape(const std::string& text);
+
+}  // namespace grainproof::report

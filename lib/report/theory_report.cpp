@@ -1,0 +1,215 @@
+#include "lib/report/theory_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "lib/report/builder.hpp"
+
+namespace grainproof::report {
+
+using nlohmann::json;
+
+namespace {
+
+const char* const voigt_names[6] = {"11", "22", "33", "23", "13", "12"};
+
+// An exact number object as inline math.
+std::string ex(const json& num) {
+  if (!num.contains("exact") || num["exact"].is_null()) return num.value("decimal", std::string("?"));
+  return "$" + radical_latex(num["exact"].get<std::string>()) + "$";
+}
+std::string dec(const json& num, int digits = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, num["value"].get<double>());
+  return buf;
+}
+std::string vec_ex(const json& v) { return "(" + ex(v[0]) + ", " + ex(v[1]) + ", " + ex(v[2]) + ")"; }
+
+std::string matrix_latex(const json& m, const std::string& prefix = "") {
+  std::string s = prefix + "\\begin{pmatrix}";
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t j = 0; j < m[i].size(); ++j) {
+      s += (j ? " & " : "") + radical_latex(m[i][j]["exact"].get<std::string>());
+    }
+    s += i + 1 < m.size() ? " \\\\ " : "";
+  }
+  return s + "\\end{pmatrix}";
+}
+
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.3f %%", v * 100.0);
+  return buf;
+}
+
+void overview(ReportBuilder& r, const json& t) {
+  r.paragraph(
+      "Every quantity below is computed by `grainproof theory` in exact arithmetic: the field "
+      "$\\mathbb{Q}(\\sqrt2,\\sqrt3)$, whose elements $a + b\\sqrt2 + c\\sqrt3 + d\\sqrt6$ have rational "
+      "$a,b,c,d$ (GMP), with exact equality and sign. Volumes of spheres keep $\\pi$ as a symbolic factor. "
+      "Lengths are in units of the branch length $l = 2a - \\delta$ unless a value is marked SI. "
+      "The same numbers are re-derived independently by the SymPy oracle (`tests/oracle`) and compared exactly "
+      "in the test suite. Decimals are rounded from 30-digit MPFR values.");
+  r.paragraph(std::string("Units: ") + t["units"].get<std::string>() + ".");
+}
+
+void contact_network(ReportBuilder& r, const json& t) {
+  r.heading(1, "Contact network (sec. 3.2.1, eqs. 59-67)");
+  r.paragraph(
+      "The normals are derived from the lattice: sphere 1 at the origin of an A layer, its 12 nearest neighbours "
+      "found at exact distance $l$, numbered as in Fig. 14 (2-7 in the layer counter-clockwise from $+x$, 8-10 "
+      "above, 11-13 below). A B sphere has the y-components of contacts 8-13 flipped (eq. 67).");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t c = 0; c < 12; ++c)
+    rows.push_back({t["contact_labels"][c].get<std::string>(), vec_ex(t["normals_A"][c]), vec_ex(t["normals_B"][c])});
+  r.table({"contact", "$\\hat n^A$ (eq. 66)", "$\\hat n^B$ (eq. 67)"}, rows);
+}
+
+void elastic_moduli(ReportBuilder& r, const json& t) {
+  r.heading(1, "Fabric and elastic modulus tensor (sec. 3.3, eqs. 68-81)");
+  r.paragraph("Voigt order 11, 22, 33, 23, 13, 12; the matrices hold tensor components $C_{ijkl}$. The fabric of "
+              "contact 1-8 (eq. 78, without the prefactor):");
+  r.math_block(matrix_latex(t["fabric_voigt_per_contact_A"][6], "\\sum n_in_jn_kn_l\\Big|_{1-8} = "));
+  r.paragraph("Summed over the 12 contacts of an A sphere (eq. 79); the B sphere gives the same sum exactly (eq. 81):");
+  r.math_block(matrix_latex(t["fabric_voigt"], "\\sum_{c=1}^{12} n_in_jn_kn_l = "));
+  r.paragraph(
+      "Normalisation used everywhere in grainproof: $C = \\frac{1}{V}\\sum_c k\\,l^2\\,n\\otimes n\\otimes n\\otimes n$, "
+      "each contact counted once. A periodic cell of volume $\\sqrt2\\,l^3$ holds 12 contacts, so in units of $k/l$:");
+  r.math_block(matrix_latex(t["emt_affine_voigt"], "C^{\\mathrm{affine}} = \\frac{k}{l}"));
+  const auto& conv = t["emt_conventions"];
+  r.bullets({"eq. 74: $\\frac1V\\sum_p k\\sum_c \\frac{l^2}{2}nnnn$ counts every contact from both spheres with "
+             "$l^2/2$: identical to the normalisation above.",
+             "eq. 147 (the TAV tool): $C^* = \\frac NV\\frac{l^2}{4}\\sum_c nnnn$ without $k$; $kC^* = C/2$. For the "
+             "perfect periodic packing at the thesis' $l$, $C^*_{1111} = " +
+                 radical_latex(conv["eq147_tav"]["perfect_periodic_per_metre"][0][0]["exact"].get<std::string>()) +
+                 "\\,\\mathrm{m}^{-1} \\approx " + dec(conv["eq147_tav"]["perfect_periodic_per_metre"][0][0], 6) +
+                 "$ (the thesis prints 411.15 for its run, eq. 156, with its own box volume).",
+             "eq. 149/157: $nnnn = C^*\\,4V/(Nl^2)$ inverts eq. 147; eq. 153: $nnnn = C\\,2V/(Nl^2)$ inverts the "
+             "normalisation above. Both recover the fabric of eq. 79."});
+}
+
+void internal_relaxation(ReportBuilder& r, const json& t) {
+  r.heading(1, "Internal relaxation of the two-sphere basis (not in the thesis)");
+  r.paragraph(
+      "HCP is a lattice with a basis of two spheres (A and B). Under a homogeneous strain the B sublattice can "
+      "shift by $s$ relative to A. With nearest-neighbour linear springs the energy per cell is "
+      "$\\frac{k}{2}\\sum_{\\text{bonds}}(l\\,n\\cdot\\varepsilon n + [\\text{A-B}]\\,n\\cdot s)^2$; minimising over $s$ "
+      "gives $M s = -l\\,B(\\varepsilon)$ with $M = \\sum_{A\\to B} nn^T$ and $B(\\varepsilon) = \\sum_{A\\to B}(n\\cdot\\varepsilon n)n$, "
+      "summed over the six A-B bonds of an A sphere:");
+  r.math_block(matrix_latex(t["internal_shift_stiffness"], "M = "));
+  r.paragraph("The internal shift per unit Voigt strain (engineering shear; columns 11, 22, 33, 23, 13, 12), in units of $l$:");
+  r.math_block(matrix_latex(t["internal_shift"], "s = ") + "\\,\\varepsilon_{\\mathrm{Voigt}}");
+  r.paragraph("Relaxed elastic constants, $C^{\\mathrm{relaxed}} = C^{\\mathrm{affine}} - \\frac{1}{V}B^TM^{-1}B$ (units $k/l$):");
+  r.math_block(matrix_latex(t["emt_relaxed_voigt"], "C^{\\mathrm{relaxed}} = \\frac{k}{l}"));
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> changed;
+  for (std::size_t I = 0; I < 6; ++I)
+    for (std::size_t J = I; J < 6; ++J) {
+      const auto& a = t["emt_affine_voigt"][I][J];
+      const auto& b = t["emt_relaxed_voigt"][I][J];
+      const auto& d = t["emt_relaxed_minus_affine"][I][J];
+      if (a["exact"] == "0" && b["exact"] == "0") continue;
+      const double rel = a["value"].get<double>() != 0 ? d["value"].get<double>() / a["value"].get<double>() : 0.0;
+      const std::string name = std::string("C") + voigt_names[I] + voigt_names[J];
+      rows.push_back({name, ex(a), ex(b), ex(d), d["exact"] == "0" ? "unchanged" : percent(rel)});
+      if (d["exact"] != "0") changed.push_back(name + " " + percent(rel));
+    }
+  r.table({"entry", "affine", "relaxed", "relaxed - affine", "relative change"}, rows);
+  std::string list;
+  for (std::size_t i = 0; i < changed.size(); ++i) list += (i ? ", " : "") + changed[i];
+  r.paragraph("Entries changed by the relaxation: " + list +
+              ". All other entries, including $C_{33}$, $C_{13}$, $C_{44}$ and $C_{55}$, are unchanged: the shift couples only to "
+              "$\\varepsilon_{11}-\\varepsilon_{22}$ and $\\gamma_{12}$, and the relaxed tensor still satisfies the hexagonal "
+              "relation $C_{66} = (C_{11}-C_{12})/2$.");
+  r.paragraph(
+      "What it explains in the thesis: sec. 5.2.4 finds the periodic EMT from stress-strain slopes about 3.4% below eq. 79 "
+      "in the first two diagonal entries and $C_{1122}$ too high; the relaxed tensor is 3.33% lower in $C_{1111}$ and "
+      "$C_{2222}$ and 10% higher in $C_{1122}$, while $C_{33}$-related entries agree -- as the thesis observed. The thesis' "
+      "Table 19 relative displacements of the x-compression (P_1000_x) contain a y-component of about $-2.90\\cdot10^{-7}$ m on every "
+      "A-B edge: that is the internal shift.");
+  const auto& p19 = t["table19_prediction"];
+  std::vector<std::vector<std::string>> r19;
+  for (const auto& [edge, du] : p19["delta_u"].items()) r19.push_back({edge, dec(du[0], 4), dec(du[1], 4), dec(du[2], 4)});
+  r.paragraph("Predicted $\\Delta u^{mn} = u^m - u^n$ (m) for the thesis' P_1000_x run ($\\varepsilon_{xx} = " +
+              radical_latex(p19["strain_xx"]["exact"].get<std::string>()) +
+              "$, harmonic springs); compare the thesis' Table 19:");
+  r.table({"edge", "$\\Delta u_1$", "$\\Delta u_2$", "$\\Delta u_3$"}, r19);
+  const auto& pre = t["emt_prestressed"];
+  r.paragraph("Pre-stressed springs (rest length $2a$, force $k\\delta$ at the reference), at the thesis' $\\delta/l = " +
+              radical_latex(pre["delta_over_l"]["exact"].get<std::string>()) + "$: " + pre["definition"].get<std::string>() +
+              ". $C^{\\mathrm{affine}}_{1111} = " + dec(pre["affine_voigt"][0][0], 10) + "$, $C^{\\mathrm{relaxed}}_{1111} = " +
+              dec(pre["relaxed_voigt"][0][0], 10) + "$ (units $k/l$); the exact slope $\\partial C^{\\mathrm{affine}}/\\partial(\\delta/l)$ is:");
+  r.math_block(matrix_latex(pre["affine_voigt_d_dx"], "\\frac{\\partial C^{\\mathrm{affine}}}{\\partial(\\delta/l)} = \\frac{k}{l}"));
+}
+
+void unit_cell(ReportBuilder& r, const json& t) {
+  r.heading(1, "Unit cell and volume fraction (secs. 3.4-3.5, eqs. 82-90)");
+  const auto& u = t["unit_cell"];
+  r.bullets({"eq. 84: $b = \\tfrac12 l\\tan 30^\\circ = " + radical_latex(u["triangle_height"]["exact"]) + "\\,l$",
+             "eq. 85: $A_{\\triangle} = \\tfrac12\\cdot\\tfrac l2\\cdot b = " + radical_latex(u["triangle_area"]["exact"]) + "\\,l^2$",
+             "eq. 86: $A_{hex} = 12A_{\\triangle} = " + radical_latex(u["hexagon_area"]["exact"]) + "\\,l^2$",
+             "eq. 87: $h_{hex} = 2\\sqrt{2/3}\\,l = " + radical_latex(u["prism_height"]["exact"]) + "\\,l$",
+             "eq. 88: $V_{cell} = " + radical_latex(t["unit_cell_volume"]["exact"]) +
+                 "\\,l^3$; independently $|\\det(a_1,a_2,c)| = " + radical_latex(u["lattice_volume"]["exact"]) + "\\,l^3$",
+             "eq. 89: $V_{s\\in cell} = " + radical_latex(t["sphere_volume_per_cell"]["exact"]) + "\\,l^3$",
+             "eq. 90: $\\eta = " + radical_latex(t["volume_fraction"]["exact"]) + " = " +
+                 t["volume_fraction"]["decimal"].get<std::string>().substr(0, 14) + "\\ldots$"});
+  const auto& ov = t["volume_fraction_overlap"];
+  r.paragraph("With overlap (thesis parameters $a = " + radical_latex(ov["radius"]["exact"]) + "$ m, $\\delta = " +
+              radical_latex(ov["overlap"]["exact"]) +
+              "$ m): the spheres sit on a lattice of spacing $l = 2a-\\delta < 2a$, so sphere volume over box volume is $\\eta = " +
+              dec(ov["sphere_volume_over_box"], 8) + "$ (what the DEM ene files report); subtracting the 6 lenses per sphere "
+              "(two caps of height $\\delta/2$ each, " + dec(ov["lens_volume"], 4) + " m$^3$) gives the solid fraction $" +
+              dec(ov["solid_fraction_lens_corrected"], 8) +
+              "$. The thesis' periodic 0.7451 (sec. 5.2.1) is therefore not explained by the overlap: the overlap raises "
+              "0.74048 only to 0.74152, which is the 0.7415 the thesis itself finds for large wall packings.");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& w : t["wall_counts"])
+    rows.push_back({std::to_string(w["n"].get<int>()), std::to_string(w["p"].get<int>()), std::to_string(w["q"].get<int>()),
+                    std::to_string(w["N"].get<long long>()), dec(w["volume"], 6), dec(w["volume_fraction"], 6)});
+  r.paragraph("Wall packings of Table 6: $N = (4np-2p-n)q$ (eq. 141), walls at eqs. 138-140, $\\eta = N\\frac43\\pi a^3/V$:");
+  r.table({"n", "p", "q", "N", "V (m$^3$)", "volume fraction"}, rows);
+  const auto& fit = t["wall_fit_eq142"];
+  r.paragraph("The least-squares line through these 11 exact points, $\\eta N = " + dec(fit["slope"], 5) + "\\,N " +
+              dec(fit["intercept"], 6) + "$, reproduces the thesis' trend line (eq. 142); but its slope is not the limit: "
+              "the exact large-packing limit of eqs. 138-141 is $\\eta_\\infty = " + dec(t["wall_volume_fraction_limit"], 8) +
+              "$, the periodic value, because the wall gap is a surface effect ($\\propto N^{2/3}$) that a straight line in "
+              "$N$ cannot represent.");
+}
+
+void energy(ReportBuilder& r, const json& t) {
+  r.heading(1, "Potential energy density (sec. 3.6, eqs. 91-115)");
+  const auto& e = t["energy"];
+  r.paragraph("Per contact $u^c = \\tfrac12\\sigma^c:\\varepsilon^c = \\tfrac12 k'\\delta'^2(nn:nn)/V$ (eqs. 92-94), in units "
+              "$k\\delta^2/V_{cell}$:");
+  r.table({"type", "example", "one contact", "six contacts"},
+          {{"1 (half length in the cell, eq. 101-102)", "1-3", ex(e["per_contact"]["type1"]), ex(e["per_type"]["type1"])},
+           {"2 (whole contact, eq. 104-105)", "1-8", ex(e["per_contact"]["type2"]), ex(e["per_type"]["type2"])},
+           {"3 (half volume, eq. 109-110)", "8-9", ex(e["per_contact"]["type3"]), ex(e["per_type"]["type3"])}});
+  r.paragraph("Total (eq. 112) " + ex(e["cell_total"]) + ", the same as 12 full contacts of $\\tfrac12 k\\delta^2$ (eq. 115, " +
+              ex(e["from_contact_count"]) + "); $u = " + radical_latex(t["energy_density_coefficient"]["exact"]) +
+              "\\,k\\delta^2/l^3$ (eq. 114). At the thesis parameters ($k = 10^5$ N/m, $\\delta = 10^{-6}$ m, $a = 1.07\\cdot10^{-3}$ m): $u = " +
+              dec(t["thesis_parameters"]["energy_density"], 8) + "$ J/m$^3$ (eq. 146).");
+}
+
+}  // namespace
+
+namespace {
+ReportBuilder build(const json& t) {
+  ReportBuilder r("grainproof: exact theory of the HCP (Drummen 2006, chapter 3 and sec. 5.3)");
+  overview(r, t);
+  contact_network(r, t);
+  elastic_moduli(r, t);
+  internal_relaxation(r, t);
+  unit_cell(r, t);
+  energy(r, t);
+  return r;
+}
+}  // namespace
+
+std::string theory_markdown(const json& theory) { return build(theory).markdown(); }
+std::string theory_latex(const json& theory) { return build(theory).latex(); }
+
+}  // namespace grainproof::report

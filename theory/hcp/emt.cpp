@@ -1,0 +1,66 @@
+#include "theory/hcp/emt.hpp"
+
+#include "theory/hcp/contacts.hpp"
+
+namespace grainproof::theory {
+
+namespace {
+using M3 = math::Mat3<Q23>;
+
+// Bond Hessian in units of k: n n^T - x (I - n n^T).
+M3 bond_hessian(const V3& n, const Q23& x) {
+  const M3 nn = math::outer(n, n);
+  return nn - x * (M3::identity() - nn);
+}
+
+// 1/sqrt(2): l^3 / V of the two-sphere periodic cell (eq. 88: V = sqrt2 l^3).
+Q23 inverse_cell_volume() { return Q23(1) / Q23::sqrt2(); }
+}  // namespace
+
+Voigt fabric_of_contact(const V3& n) { return math::nnnn_voigt(n); }  // eq. (78)
+
+Voigt fabric_sum(Layer layer) {  // eqs. (79)-(81)
+  Voigt F;
+  for (const auto& n : contact_normals(layer)) F += fabric_of_contact(n);
+  return F;
+}
+
+HcpElasticity hcp_elasticity(const Q23& x) {
+  HcpElasticity out;
+  out.delta_over_l = x;
+  std::array<M3, 6> E;
+  for (std::size_t I = 0; I < 6; ++I) E[I] = math::unit_voigt_strain<Q23>(I);
+
+  // The 12 contacts of one A sphere are the 12 contacts of a periodic cell, each once (the in-plane set
+  // of A and B is the same and the form below is even in n).
+  const auto normals = contact_normals(Layer::A);
+  for (std::size_t c = 0; c < 12; ++c) {
+    const V3& n = normals[c];
+    const M3 H = bond_hessian(n, x);
+    std::array<V3, 6> En;
+    for (std::size_t I = 0; I < 6; ++I) En[I] = E[I] * n;
+    for (std::size_t I = 0; I < 6; ++I) {
+      const V3 HEn = H * En[I];
+      for (std::size_t J = 0; J < 6; ++J) out.affine(I, J) += math::dot(En[J], HEn);
+      if (is_interlayer_contact(c)) {
+        for (std::size_t p = 0; p < 3; ++p) out.coupling(p, I) += HEn[p];  // bond A -> B
+      }
+    }
+    if (is_interlayer_contact(c)) out.shift_stiffness += H;
+  }
+  out.affine *= inverse_cell_volume();
+
+  // Minimise (1/2) sum_AB (E n + s)^T H (E n + s) over s: M s = -B eps (the linear term in s vanishes
+  // because sum_AB n = 0, so the pre-stressed reference is an equilibrium of the sublattices).
+  out.internal_shift = math::solve_exact(out.shift_stiffness, out.coupling) * Q23(-1);
+  out.relaxed = out.affine;
+  for (std::size_t I = 0; I < 6; ++I)
+    for (std::size_t J = 0; J < 6; ++J) {
+      Q23 corr(0);  // B_I . M^{-1} B_J = -B_I . s_J
+      for (std::size_t p = 0; p < 3; ++p) corr -= out.coupling(p, I) * out.internal_shift(p, J);
+      out.relaxed(I, J) -= corr * inverse_cell_volume();
+    }
+  return out;
+}
+
+}  // namespace grainproof::theory
