@@ -194,6 +194,46 @@ void energy(ReportBuilder& r, const json& t) {
               dec(t["thesis_parameters"]["energy_density"], 8) + "$ J/m$^3$ (eq. 146).");
 }
 
+std::string flat(const json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number()) return v.dump();
+  if (v.is_array()) {
+    std::string s = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + flat(v[i]);
+    return s + ")";
+  }
+  return v.dump();
+}
+
+void thesis_checks(ReportBuilder& r, const json& t) {
+  r.heading(1, "Every printed value of the theory, checked");
+  const auto& checks = t["thesis_checks"];
+  int confirmed = 0, errata = 0, unresolved = 0;
+  for (const auto& c : checks) {
+    const auto st = c["status"].get<std::string>();
+    (st == "confirmed" ? confirmed : st == "erratum" ? errata : unresolved)++;
+  }
+  r.paragraph("The printed values are transcribed, as printed, in `verify/thesis-printed.json` (the only place a "
+              "thesis number is typed in). Each is compared with the exact value: an exact expression must be equal "
+              "exactly; a printed decimal must lie within one unit of its last printed digit. " +
+              std::to_string(confirmed) + " confirmed, " + std::to_string(errata) + " errata" +
+              (unresolved ? ", " + std::to_string(unresolved) + " not yet comparable" : std::string()) + ".");
+  std::vector<std::vector<std::string>> err_rows, rows;
+  for (const auto& c : checks) {
+    const std::string printed = "`" + flat(c["printed"]) + "`";
+    const std::string exact = c.contains("exact") ? "`" + flat(c["exact"]) + "`" : "";
+    std::vector<std::string> row{c["where"].get<std::string>(), c["what"].get<std::string>(), printed, exact,
+                                 c["status"].get<std::string>(), c.value("reason", "")};
+    if (c["status"] != "confirmed") err_rows.push_back(row);
+    rows.push_back(row);
+  }
+  r.heading(2, "Errata");
+  r.table({"where", "what", "printed", "exact", "status", "reason"}, err_rows);
+  r.heading(2, "All checked values");
+  r.table({"where", "what", "printed", "exact", "status", "reason"}, rows);
+}
+
 }  // namespace
 
 namespace {
@@ -205,6 +245,7 @@ ReportBuilder build(const json& t) {
   internal_relaxation(r, t);
   unit_cell(r, t);
   energy(r, t);
+  thesis_checks(r, t);
   return r;
 }
 }  // namespace

@@ -66,72 +66,157 @@ std::optional<Q2> sqrt_q2(const Q2& x) {
   return std::nullopt;
 }
 
-std::string rational_str(const mpq_class& q) { return q.get_str(); }
+// RAII holder of one MPFR number.
+struct Mpfr {
+  mpfr_t v;
+  explicit Mpfr(mpfr_prec_t prec) { mpfr_init2(v, prec); }
+  Mpfr(const Mpfr&) = delete;
+  Mpfr& operator=(const Mpfr&) = delete;
+  ~Mpfr() { mpfr_clear(v); }
+};
 
-// Evaluates x at `prec` bits; `scale` gets the largest term magnitude (to judge cancellation).
-void eval_mpfr(const Q23& x, mpfr_t out, mpfr_prec_t prec, double& rel_cancel) {
-  static const int radicand[4] = {1, 2, 3, 6};
-  mpfr_t term, root, maxabs;
-  mpfr_inits2(prec, term, root, maxabs, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_prec(out, prec);
-  mpfr_set_zero(out, 1);
-  mpfr_set_zero(maxabs, 1);
+// Encloses x (times pi when `times_pi`) in [lo, hi] by directed rounding at `prec` bits: every
+// operation rounds towards the side of the bound it feeds, so lo <= x <= hi holds rigorously.
+// Dyadic rationals whose numerator fits in `prec` bits come out exact (lo = hi = x).
+void enclose(const Q23& x, bool times_pi, mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
+  static const unsigned long radicand[4] = {1, 2, 3, 6};
+  Mpfr c_lo(prec), c_hi(prec), r_lo(prec), r_hi(prec), t(prec);
+  mpfr_set_prec(lo, prec);
+  mpfr_set_prec(hi, prec);
+  mpfr_set_zero(lo, 1);
+  mpfr_set_zero(hi, 1);
   for (int k = 0; k < 4; ++k) {
     const mpq_class& c = x.coeff(k);
     if (sgn(c) == 0) continue;
-    mpfr_set_q(term, c.get_mpq_t(), MPFR_RNDN);
-    if (k > 0) {
-      mpfr_set_ui(root, static_cast<unsigned long>(radicand[k]), MPFR_RNDN);
-      mpfr_sqrt(root, root, MPFR_RNDN);
-      mpfr_mul(term, term, root, MPFR_RNDN);
-    }
-    mpfr_add(out, out, term, MPFR_RNDN);
-    mpfr_abs(term, term, MPFR_RNDN);
-    if (mpfr_cmp(term, maxabs) > 0) mpfr_set(maxabs, term, MPFR_RNDN);
+    mpfr_set_q(c_lo.v, c.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(c_hi.v, c.get_mpq_t(), MPFR_RNDU);
+    mpfr_set_ui(r_lo.v, radicand[k], MPFR_RNDN);  // exact (small integers)
+    mpfr_set_ui(r_hi.v, radicand[k], MPFR_RNDN);
+    mpfr_sqrt(r_lo.v, r_lo.v, MPFR_RNDD);
+    mpfr_sqrt(r_hi.v, r_hi.v, MPFR_RNDU);
+    // c >= 0: [c_lo r_lo, c_hi r_hi]; c < 0: [c_lo r_hi, c_hi r_lo] (r > 0 throughout).
+    const bool neg = sgn(c) < 0;
+    mpfr_mul(t.v, c_lo.v, neg ? r_hi.v : r_lo.v, MPFR_RNDD);
+    mpfr_add(lo, lo, t.v, MPFR_RNDD);
+    mpfr_mul(t.v, c_hi.v, neg ? r_lo.v : r_hi.v, MPFR_RNDU);
+    mpfr_add(hi, hi, t.v, MPFR_RNDU);
   }
-  if (mpfr_zero_p(out) || mpfr_zero_p(maxabs)) {
-    rel_cancel = mpfr_zero_p(maxabs) ? 1.0 : 0.0;
-  } else {
-    mpfr_div(term, out, maxabs, MPFR_RNDN);
-    rel_cancel = std::fabs(mpfr_get_d(term, MPFR_RNDN));
-    if (rel_cancel == 0.0) rel_cancel = std::numeric_limits<double>::min();
-  }
-  mpfr_clears(term, root, maxabs, static_cast<mpfr_ptr>(nullptr));
+  if (!times_pi) return;
+  Mpfr pi_lo(prec), pi_hi(prec);
+  mpfr_const_pi(pi_lo.v, MPFR_RNDD);
+  mpfr_const_pi(pi_hi.v, MPFR_RNDU);
+  // [lo, hi] * [pi_lo, pi_hi] with pi_lo > 0: the extreme products depend on the signs of lo and hi.
+  mpfr_mul(lo, lo, mpfr_sgn(lo) >= 0 ? pi_lo.v : pi_hi.v, MPFR_RNDD);
+  mpfr_mul(hi, hi, mpfr_sgn(hi) >= 0 ? pi_hi.v : pi_lo.v, MPFR_RNDU);
 }
 
-// Evaluates x with at least `bits` correct bits relative to its own magnitude.
-void eval_accurate(const Q23& x, mpfr_t out, int bits) {
-  mpfr_prec_t prec = bits + 64;
-  for (;;) {
-    double rel = 1.0;
-    eval_mpfr(x, out, prec, rel);
-    if (mpfr_zero_p(out) && x.is_zero()) return;
-    // Each term carries relative error <= 4 * 2^-prec; after cancellation by a factor rel, the
-    // relative error of the sum is <= 16 * 2^-prec / rel.
-    const double lost = rel > 0 ? -std::log2(rel) : 1e9;
-    if (lost + bits + 8 < static_cast<double>(prec)) return;
-    prec = static_cast<mpfr_prec_t>(lost + bits + 64) * 2;
+// Ziv's strategy: tighten the enclosure until `accept(lo, hi)` can decide; it returns nullopt while the
+// interval still straddles a rounding boundary. Terminates whenever the result is not exactly on a
+// boundary, which the callers guarantee (irrational values; rationals take exact paths).
+template <class Accept>
+auto refine(const Q23& x, bool times_pi, Accept accept) {
+  Mpfr lo(64), hi(64);
+  for (mpfr_prec_t prec = 128;; prec *= 2) {
+    enclose(x, times_pi, prec, lo.v, hi.v);
+    if (auto r = accept(lo.v, hi.v)) return *r;
   }
 }
 
-std::string mpfr_to_decimal(mpfr_t v, int digits) {
-  if (mpfr_zero_p(v)) return "0";
+// A decimal rounded to `digits` significant digits: sign, the digit string and the exponent e such
+// that |value| ~ 0.d1d2d3... * 10^e (mpfr_get_str convention).
+struct Decimal {
+  bool neg = false;
+  std::string digits;
+  long exponent = 0;
+  bool operator==(const Decimal&) const = default;
+};
+
+Decimal mpfr_decimal(mpfr_t v, int digits) {
   mpfr_exp_t e = 0;
   char* s = mpfr_get_str(nullptr, &e, 10, static_cast<size_t>(digits), v, MPFR_RNDN);
-  std::string m(s);
+  Decimal d;
+  d.digits = s;
   mpfr_free_str(s);
-  bool neg = !m.empty() && m[0] == '-';
-  if (neg) m.erase(0, 1);
+  d.neg = !d.digits.empty() && d.digits[0] == '-';
+  if (d.neg) d.digits.erase(0, 1);
+  d.exponent = static_cast<long>(e);
+  return d;
+}
+
+// Exact decimal rounding of a nonzero rational (round half to even, like MPFR's RNDN).
+Decimal rational_decimal(const mpq_class& q, int digits) {
+  Decimal d;
+  d.neg = sgn(q) < 0;
+  const mpq_class a = abs(q);
+  // exponent E with 10^(E-1) <= a < 10^E, from the sizes of numerator and denominator, then corrected
+  long e = static_cast<long>(mpz_sizeinbase(a.get_num().get_mpz_t(), 10)) -
+           static_cast<long>(mpz_sizeinbase(a.get_den().get_mpz_t(), 10));
+  auto pow10 = [](long n) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(n));
+    return mpq_class(p);
+  };
+  auto scaled = [&](long n) { return n >= 0 ? mpq_class(a * pow10(n)) : mpq_class(a / pow10(-n)); };
+  while (scaled(-e) >= 1) ++e;       // a / 10^e < 1
+  while (scaled(1 - e) < 1) --e;     // a / 10^(e-1) >= 1
+  const mpq_class m = scaled(digits - e);  // in [10^(digits-1), 10^digits)
+  mpz_class n = m.get_num() / m.get_den();
+  const mpq_class frac = m - mpq_class(n);
+  const int half = cmp(frac, mpq_class(1, 2));
+  if (half > 0 || (half == 0 && mpz_odd_p(n.get_mpz_t()))) ++n;
+  d.digits = n.get_str();
+  if (static_cast<long>(d.digits.size()) > digits) {  // rounded up to 10^digits
+    d.digits.pop_back();
+    ++e;
+  }
+  d.exponent = e;
+  return d;
+}
+
+std::string format_decimal(const Decimal& d) {
+  const std::string& m = d.digits;
+  const long e = d.exponent;
+  const long n = static_cast<long>(m.size());
   std::string out;
-  if (e > 0 && e <= digits) {
+  if (e > 0 && e <= n) {
     out = m.substr(0, static_cast<size_t>(e)) + "." + m.substr(static_cast<size_t>(e));
     if (out.back() == '.') out.pop_back();
   } else if (e <= 0 && e > -20) {
     out = "0." + std::string(static_cast<size_t>(-e), '0') + m;
   } else {
-    out = m.substr(0, 1) + "." + m.substr(1) + "e" + std::to_string(e - 1);
+    out = m.substr(0, 1) + (n > 1 ? "." + m.substr(1) : std::string()) + "e" + std::to_string(e - 1);
   }
-  return neg ? "-" + out : out;
+  return d.neg ? "-" + out : out;
+}
+
+void check_digits(const char* where, int digits) {
+  if (digits < 1)
+    throw std::invalid_argument(std::string(where) + ": digits = " + std::to_string(digits) +
+                                ", must be at least 1");
+}
+
+// Correctly rounded decimal of x (times pi when `times_pi`).
+std::string decimal_of(const Q23& x, bool times_pi, int digits) {
+  if (x.is_zero()) return "0";
+  if (!times_pi && x.is_rational()) return format_decimal(rational_decimal(x.coeff(Q23::one), digits));
+  // Irrational: never exactly on a decimal rounding boundary, so the refinement terminates.
+  return format_decimal(refine(x, times_pi, [&](mpfr_t lo, mpfr_t hi) -> std::optional<Decimal> {
+    if (mpfr_sgn(lo) != mpfr_sgn(hi)) return std::nullopt;
+    Decimal a = mpfr_decimal(lo, digits), b = mpfr_decimal(hi, digits);
+    if (a == b) return a;
+    return std::nullopt;
+  }));
+}
+
+// Correctly rounded double of x (times pi when `times_pi`). A double rounding boundary (midpoint of
+// two doubles) is a dyadic rational, which the enclosure represents exactly once prec is large enough.
+double double_of(const Q23& x, bool times_pi) {
+  if (x.is_zero()) return 0.0;
+  return refine(x, times_pi, [](mpfr_t lo, mpfr_t hi) -> std::optional<double> {
+    const double a = mpfr_get_d(lo, MPFR_RNDN), b = mpfr_get_d(hi, MPFR_RNDN);
+    if (a == b) return a;
+    return std::nullopt;
+  });
 }
 
 }  // namespace
@@ -273,8 +358,12 @@ std::string Q23::str() const {
 Q23 Q23::parse(std::string_view text) {
   const std::string src(text);
   std::size_t i = 0;
+  // Names the whole text, the 0-based position and the offending rest of the text.
   auto fail = [&](const std::string& why) -> void {
-    throw std::invalid_argument("Q23::parse: " + why + " at position " + std::to_string(i) + " in \"" + src + "\"");
+    const std::string rest = i < src.size() ? "\"" + src.substr(i, 20) + (src.size() - i > 20 ? "...\"" : "\"")
+                                            : std::string("end of text");
+    throw std::invalid_argument("Q23::parse(\"" + src + "\"): " + why + " at position " + std::to_string(i) +
+                                ", found " + rest);
   };
   auto skip = [&] {
     while (i < src.size() && std::isspace(static_cast<unsigned char>(src[i]))) ++i;
@@ -283,7 +372,7 @@ Q23 Q23::parse(std::string_view text) {
     std::size_t start = i;
     while (i < src.size() && std::isdigit(static_cast<unsigned char>(src[i]))) ++i;
     if (start == i) fail("expected an integer");
-    return mpz_class(src.substr(start, i - start));
+    return mpz_class(src.substr(start, i - start), 10);  // base 10: base 0 would read "010" as octal
   };
   Q23 result;
   bool first = true;
@@ -319,6 +408,7 @@ Q23 Q23::parse(std::string_view text) {
         if (have_num) fail("expected sqrt( after '*'");
         fail("expected a number or sqrt(");
       }
+      const std::size_t radical_at = i;
       i += 5;
       const mpz_class rad = integer();
       if (i >= src.size() || src[i] != ')') fail("expected ')'");
@@ -326,7 +416,10 @@ Q23 Q23::parse(std::string_view text) {
       if (rad == 2) basis = 1;
       else if (rad == 3) basis = 2;
       else if (rad == 6) basis = 3;
-      else fail("only sqrt(2), sqrt(3), sqrt(6) are in the field");
+      else {
+        i = radical_at;
+        fail("only sqrt(2), sqrt(3), sqrt(6) are in the field");
+      }
     } else {
       basis = 0;
     }
@@ -334,8 +427,12 @@ Q23 Q23::parse(std::string_view text) {
     if (i < src.size() && src[i] == '/') {
       ++i;
       skip();
+      const std::size_t den_at = i;
       den = integer();
-      if (den == 0) fail("zero denominator");
+      if (den == 0) {
+        i = den_at;
+        fail("zero denominator");
+      }
     }
     mpq_class c(sign * num, den);
     c.canonicalize();
@@ -346,30 +443,21 @@ Q23 Q23::parse(std::string_view text) {
 }
 
 std::string Q23::decimal(int digits) const {
-  if (is_zero()) return "0";
-  mpfr_t v;
-  mpfr_init2(v, 64);
-  eval_accurate(*this, v, static_cast<int>(digits * 3.33) + 8);
-  std::string s = mpfr_to_decimal(v, digits);
-  mpfr_clear(v);
-  return s;
+  check_digits("Q23::decimal", digits);
+  return decimal_of(*this, false, digits);
 }
 
-double Q23::to_double() const {
-  if (is_zero()) return 0.0;
-  mpfr_t v;
-  mpfr_init2(v, 64);
-  eval_accurate(*this, v, 120);
-  const double d = mpfr_get_d(v, MPFR_RNDN);
-  mpfr_clear(v);
-  return d;
-}
+double Q23::to_double() const { return double_of(*this, false); }
 
 std::pair<double, double> Q23::to_interval() const {
   if (is_zero()) return {0.0, 0.0};
-  const double d = to_double();  // within half an ulp, with 120 bits of margin
-  return {std::nextafter(d, -std::numeric_limits<double>::infinity()),
-          std::nextafter(d, std::numeric_limits<double>::infinity())};
+  // Tighten until lo and hi lie between the same two adjacent doubles (or coincide with one); then
+  // [round_down(lo), round_up(hi)] is at most one ulp wide.
+  return refine(*this, false, [](mpfr_t lo, mpfr_t hi) -> std::optional<std::pair<double, double>> {
+    const double a = mpfr_get_d(lo, MPFR_RNDD), b = mpfr_get_d(hi, MPFR_RNDD);
+    if (a != b) return std::nullopt;
+    return std::pair<double, double>{a, mpfr_get_d(hi, MPFR_RNDU)};
+  });
 }
 
 bool Q23::CoeffLess::operator()(const Q23& a, const Q23& b) const {
@@ -397,35 +485,11 @@ std::string PiTimes::str() const {
          (den == 1 ? "" : "/" + den.get_str());
 }
 
-namespace {
-void eval_pi_times(const Q23& c, mpfr_t out, int bits) {
-  eval_accurate(c, out, bits);
-  mpfr_t pi;
-  mpfr_init2(pi, mpfr_get_prec(out));
-  mpfr_const_pi(pi, MPFR_RNDN);
-  mpfr_mul(out, out, pi, MPFR_RNDN);
-  mpfr_clear(pi);
-}
-}  // namespace
-
 std::string PiTimes::decimal(int digits) const {
-  if (coefficient.is_zero()) return "0";
-  mpfr_t v;
-  mpfr_init2(v, 64);
-  eval_pi_times(coefficient, v, static_cast<int>(digits * 3.33) + 8);
-  std::string s = mpfr_to_decimal(v, digits);
-  mpfr_clear(v);
-  return s;
+  check_digits("PiTimes::decimal", digits);
+  return decimal_of(coefficient, true, digits);
 }
 
-double PiTimes::to_double() const {
-  if (coefficient.is_zero()) return 0.0;
-  mpfr_t v;
-  mpfr_init2(v, 64);
-  eval_pi_times(coefficient, v, 120);
-  const double d = mpfr_get_d(v, MPFR_RNDN);
-  mpfr_clear(v);
-  return d;
-}
+double PiTimes::to_double() const { return double_of(coefficient, true); }
 
 }  // namespace grainproof::exact

@@ -26,7 +26,7 @@ class Q23 {
   Q23() = default;
   Q23(int v) : c_{mpq_class(v), 0, 0, 0} {}                   // NOLINT(google-explicit-constructor)
   Q23(long v) : c_{mpq_class(v), 0, 0, 0} {}                  // NOLINT(google-explicit-constructor)
-  Q23(const mpq_class& v) : c_{v, 0, 0, 0} {}                 // NOLINT(google-explicit-constructor)
+  Q23(const mpq_class& v) : c_{v, 0, 0, 0} { c_[0].canonicalize(); }  // NOLINT(google-explicit-constructor)
   Q23(mpq_class a, mpq_class b, mpq_class c, mpq_class d);  // a + b sqrt2 + c sqrt3 + d sqrt6
 
   static Q23 rational(long num, long den = 1);
@@ -65,11 +65,13 @@ class Q23 {
   std::string str() const;
   static Q23 parse(std::string_view text);  // throws std::invalid_argument naming the offending text
 
-  // Decimal with `digits` correct significant digits (MPFR, precision raised until cancellation is
-  // resolved), e.g. "0.353553390593273762200422181052".
+  // Decimal correctly rounded to `digits` significant digits (round half to even; MPFR enclosures by
+  // directed rounding, precision raised until the rounding is decided, so cancellation costs time, never
+  // digits), e.g. "0.353553390593273762200422181052". Throws std::invalid_argument for digits < 1.
   std::string decimal(int digits = 30) const;
-  double to_double() const;                       // correctly rounded
-  std::pair<double, double> to_interval() const;  // an interval of doubles that contains the value
+  double to_double() const;  // correctly rounded (to nearest, ties to even)
+  // Doubles lo <= x <= hi, adjacent (or equal when x is a double).
+  std::pair<double, double> to_interval() const;
 
   // Lexicographic order of the coefficients: a total order for use as a map key (not the numeric order).
   struct CoeffLess {

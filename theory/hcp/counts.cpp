@@ -6,12 +6,6 @@
 namespace grainproof::theory {
 
 namespace {
-std::vector<PackingSize> cubic_series(std::initializer_list<int> ms) {
-  std::vector<PackingSize> out;
-  for (int m : ms) out.push_back({2 * m, m, m});
-  return out;
-}
-
 void check_size(PackingSize s, int min_n, int min_p, int min_q, const char* rule) {
   if (s.n < min_n || s.p < min_p || s.q < min_q)
     throw std::invalid_argument("packing n=" + std::to_string(s.n) + ", p=" + std::to_string(s.p) +
@@ -22,9 +16,6 @@ PiTimes fraction(long long N, const mpq_class& a, const Q23& volume) {
   return {Q23(mpq_class(mpq_class(static_cast<long>(N)) * mpq_class(4, 3) * a * a * a)) / volume};
 }
 }  // namespace
-
-std::vector<PackingSize> table6_sizes() { return cubic_series({2, 3, 4, 5, 6, 7, 8, 10, 13, 15, 17}); }
-std::vector<PackingSize> table8_sizes() { return cubic_series({2, 3, 4, 5, 6, 7, 8}); }
 
 PackingVolume wall_packing(PackingSize s, const mpq_class& a, const mpq_class& delta) {
   check_size(s, 2, 1, 1, "a wall packing needs n >= 2, p >= 1, q >= 1");
@@ -82,6 +73,16 @@ LineFit fit_eta_times_n(const std::vector<PackingVolume>& packings) {
   LineFit f;
   f.slope = {(Q23(m) * sny - Q23(sn) * sy) / denom};
   f.intercept = {(sy - f.slope.coefficient * Q23(sn)) / Q23(m)};
+  Q23 ss_res(0), ss_tot(0);
+  const Q23 mean = sy / Q23(m);
+  for (const auto& p : packings) {
+    const mpq_class N(static_cast<long>(p.spheres));
+    const Q23 y = p.volume_fraction.coefficient * Q23(N);
+    const Q23 r = y - f.slope.coefficient * Q23(N) - f.intercept.coefficient;
+    ss_res += r * r;
+    ss_tot += (y - mean) * (y - mean);
+  }
+  f.r_squared = (Q23(1) - ss_res / ss_tot).to_double();  // pi^2 cancels in the ratio
   return f;
 }
 

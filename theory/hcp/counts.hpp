@@ -11,10 +11,6 @@ struct PackingSize {
   int n, p, q;  // spheres per row, row pairs per layer, A/B layer pairs
 };
 
-// The packings of Table 6 (walls) and Table 8 (periodic): n = 2m, p = q = m.
-std::vector<PackingSize> table6_sizes();
-std::vector<PackingSize> table8_sizes();
-
 struct PackingVolume {
   PackingSize size;
   long long spheres;  // N
@@ -35,6 +31,7 @@ PiTimes wall_volume_fraction_limit(const mpq_class& a, const mpq_class& delta);
 // eq. (142): the least-squares line eta N = slope N + intercept through the given packings.
 struct LineFit {
   PiTimes slope, intercept;
+  double r_squared;  // coefficient of determination (not exact: evaluated from the exact residuals)
 };
 LineFit fit_eta_times_n(const std::vector<PackingVolume>& packings);
 

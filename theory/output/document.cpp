@@ -8,6 +8,7 @@
 #include "theory/hcp/emt.hpp"
 #include "theory/hcp/energy.hpp"
 #include "theory/output/json_number.hpp"
+#include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::theory {
 
@@ -58,6 +59,20 @@ json emt_conventions(const ThesisParameters& p) {
                  {"note", "nnnn = C 2V/(N l^2): inverts the canonical C (slopes of sec. 5.2.4)"}}}};
 }
 
+// The packing sizes of a thesis table (inputs of the data file): rows <table>/<i>/{n,p,q}.
+std::vector<PackingSize> table_sizes(const std::string& table) {
+  std::vector<PackingSize> out;
+  for (int i = 0;; ++i) {
+    const std::string row = table + "/" + std::to_string(i) + "/";
+    try {
+      out.push_back({static_cast<int>(thesis_input(row + "n").get_d()), static_cast<int>(thesis_input(row + "p").get_d()),
+                     static_cast<int>(thesis_input(row + "q").get_d())});
+    } catch (const std::out_of_range&) {
+      return out;
+    }
+  }
+}
+
 json counts_section(const ThesisParameters& p) {
   json walls = json::array(), periodic = json::array();
   std::vector<PackingVolume> wall_list;
@@ -66,16 +81,20 @@ json counts_section(const ThesisParameters& p) {
                 {"box", to_json_number(v.box)}, {"volume", to_json_number(v.volume)},
                 {"volume_fraction", to_json_number(v.volume_fraction)}};
   };
-  for (const auto s : table6_sizes()) {
+  for (const auto s : table_sizes("wall_counts")) {
     wall_list.push_back(wall_packing(s, p.radius, p.overlap));
     walls.push_back(row(wall_list.back()));
   }
-  for (const auto s : table8_sizes()) periodic.push_back(row(periodic_packing(s, p.radius, p.overlap)));
+  for (const auto s : table_sizes("periodic_counts")) periodic.push_back(row(periodic_packing(s, p.radius, p.overlap)));
   const auto fit = fit_eta_times_n(wall_list);
   return {{"wall_counts", walls},
           {"periodic_counts", periodic},
           {"wall_volume_fraction_limit", to_json_number(wall_volume_fraction_limit(p.radius, p.overlap))},
-          {"wall_fit_eq142", {{"slope", to_json_number(fit.slope)}, {"intercept", to_json_number(fit.intercept)}}}};
+          {"wall_fit_eq142",
+           {{"slope", to_json_number(fit.slope)},
+            {"limit", to_json_number(fit.slope)},  // what the thesis reads off as the N -> infinity limit
+            {"intercept", to_json_number(fit.intercept)},
+            {"r_squared", json{{"exact", nullptr}, {"value", fit.r_squared}, {"decimal", std::to_string(fit.r_squared)}}}}}};
 }
 
 // Table 19: relative displacements Delta u^{mn} = u_m - u_n predicted for the P_1000_x run (periodic
@@ -121,26 +140,48 @@ json thesis_parameter_values(const ThesisParameters& p, const EnergyDensity& ene
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return json{{"exact", nullptr}, {"value", v}, {"decimal", buf}, {"formula", formula}};
   };
-  const double tc = contact_time(p.radius), tc_1mm = contact_time(mpq_class(1, 1000));
+  const double tc = contact_time(p.radius), tc_1mm = contact_time(thesis_input("sim/sec411/radius"));
+  // eq. (46) for the tetrahedron 1-2-3-8 of Table 20: c^i = (r_i^2 - i.i)/2, positions in metres.
+  json satake_c;
+  const auto spheres = thesis_spheres(Layer::A);
+  for (int i : {1, 2, 3, 8}) {
+    const Q23 ii = math::norm2(spheres[static_cast<std::size_t>(i)]) * Q23(mpq_class(l * l));
+    satake_c[std::to_string(i)] = to_json_number((Q23(mpq_class(p.radius * p.radius)) - ii) / Q23(2));
+  }
   return {
       {"radius", to_json_number(Q23(p.radius))},
       {"overlap", to_json_number(Q23(p.overlap))},
       {"branch", to_json_number(Q23(l))},
+      {"branch_length", to_json_number(Q23(l))},
       {"stiffness", to_json_number(Q23(p.stiffness))},
+      {"k", to_json_number(Q23(p.stiffness))},
+      {"satake_c", satake_c},
       {"energy_density", to_json_number(energy.coefficient * Q23(mpq_class(p.stiffness * p.overlap * p.overlap)) / l3)},
       {"space_cell_volume", to_json_number(Q23::sqrt2() / Q23(12) * l3)},
       {"representative_volume", to_json_number(Q23::sqrt2() * l3)},
       {"t_c", inexact(tc, "eq. 117 at the radius above")},
-      {"t_c_radius_1mm", inexact(tc_1mm, "eq. 117 at a = 1e-3 m, as sec. 4.1.1 states")},
+      {"t_c_radius_1mm", inexact(tc_1mm, "eq. 117 at the radius sec. 4.1.1 states")},
       {"dt", inexact(tc / 50, "t_c/50 (sec. 4.1.1: 40 to 50 steps a collision)")}};
 }
 
 }  // namespace
 
+ThesisParameters thesis_parameters() {
+  return {thesis_input("sim/table15/sphere_radius"),   thesis_input("sim/table15/overlap"),
+          thesis_input("sim/table15/normal_stiffness"), thesis_input("sim/table15/sphere_density"),
+          thesis_input("sim/table15/linear_dashpot_constant"), thesis_input("sim/table15/amplitude_moving_wall")};
+}
+
 json theory_document(const ThesisParameters& params) {
   json doc;
   doc["units"] = "lengths in units of the branch length l, areas l^2, volumes l^3, EMT k/l; thesis_parameters in SI";
   doc["contact_labels"] = contact_labels();
+  {
+    const auto spheres = thesis_spheres(Layer::A);
+    json pos;
+    for (std::size_t i = 1; i < spheres.size(); ++i) pos[std::to_string(i)] = to_json_number(spheres[i]);
+    doc["sphere_positions_A"] = pos;  // the thesis' numbered spheres of Figs. 14, 33, 36 (units l)
+  }
   doc["normals_A"] = to_json_list(contact_normals(Layer::A));
   doc["normals_B"] = to_json_list(contact_normals(Layer::B));
 
@@ -179,10 +220,32 @@ json theory_document(const ThesisParameters& params) {
                    {"from_contact_count", to_json_number(energy.from_contact_count)},
                    {"units", "per_contact, per_type, cell_total: k delta^2 / V_cell"}};
   doc["energy_density_coefficient"] = to_json_number(energy.coefficient);
+  {
+    const auto s = thesis_spheres(Layer::A);
+    const V3 n89 = (s[9] - s[8]) / sqrt_exact(math::norm2(s[9] - s[8]));
+    doc["energy"]["normal"] = {{"8-9", to_json_number(n89)}};
+  }
+  // Relative differences (percent) the thesis quotes in sec. 5.2.1.
+  const Q23 eta = cell.volume_fraction.coefficient;
+  doc["periodic_volume_fraction_error"] =
+      to_json_number(Q23(100) * (ov.sphere_volume_over_box.coefficient / eta - Q23(1)));
   doc["thesis_parameters"] = thesis_parameter_values(params, energy);
 
   doc.update(counts_section(params));
+  doc["wall_volume_fraction_limit_error"] = to_json_number(
+      Q23(100) * (wall_volume_fraction_limit(params.radius, params.overlap).coefficient / eta - Q23(1)));
+  {
+    // Counts the text states, derived: spheres per cell from the lattice basis, contacts from the shell.
+    const auto patch = hcp_patch(0, 0, 0);
+    const std::size_t contacts = contact_normals(Layer::A).size();
+    doc["counts"] = {{"spheres_per_unit_cell", patch.size()},
+                     {"contacts_per_sphere", contacts},
+                     {"full_contacts_per_sphere", contacts / 2},
+                     {"full_contacts_per_unit_cell", patch.size() * contacts / 2}};
+  }
   doc["table19_prediction"] = table19_prediction(params);
+  // Last: the printed thesis values checked against everything above.
+  doc["thesis_checks"] = check_thesis_values(doc, thesis_printed_values(), thesis_errata_notes());
   return doc;
 }
 

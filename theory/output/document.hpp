@@ -7,17 +7,20 @@
 
 namespace grainproof::theory {
 
-// The physical parameters of the thesis' simulations (Tables 13 and 15), exact.
+// The physical parameters of the thesis' simulations (Table 15), exact, in SI units.
 struct ThesisParameters {
-  mpq_class radius{107, 100000};   // a, m
-  mpq_class overlap{1, 1000000};   // delta, m
-  mpq_class stiffness{100000};     // k, N/m
-  mpq_class density{2000};         // kg/m^3
-  mpq_class dashpot{4, 100};       // gamma_0 of eq. 117, kg/s
-  mpq_class amplitude{1, 100000};  // moving wall / box amplitude, m (eq. 119)
+  mpq_class radius;     // a, m
+  mpq_class overlap;    // delta, m
+  mpq_class stiffness;  // k, N/m
+  mpq_class density;    // kg/m^3
+  mpq_class dashpot;    // gamma_0 of eq. 117, kg/s
+  mpq_class amplitude;  // moving wall / box amplitude, m (eq. 119)
 };
 
+// Table 15 as transcribed in verify/thesis-printed.json (the one place the thesis' numbers are typed in).
+ThesisParameters thesis_parameters();
+
 // Builds the document. Every number is {"exact", "value", "decimal"}; see theory/CONVENTIONS.md.
-nlohmann::json theory_document(const ThesisParameters& params = {});
+nlohmann::json theory_document(const ThesisParameters& params = thesis_parameters());
 
 }  // namespace grainproof::theory
