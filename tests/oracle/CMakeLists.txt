@@ -4,3 +4,10 @@ add_test(NAME oracle.theory_vs_sympy
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_theory.py --grainproof $<TARGET_FILE:grainproof>)
 set_tests_properties(oracle.theory_vs_sympy PROPERTIES LABELS quick TIMEOUT 600)
+
+# The comparator on itself: it must accept the oracle's own JSON (and equivalent exact forms) and
+# report every planted defect (wrong exact, value, decimal, missing key, wrong shape, ...).
+add_test(NAME oracle.comparator_self_test
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_theory.py --self-test)
+set_tests_properties(oracle.comparator_self_test PROPERTIES LABELS quick TIMEOUT 600)
