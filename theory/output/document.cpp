@@ -8,6 +8,7 @@
 #include "theory/hcp/emt.hpp"
 #include "theory/hcp/energy.hpp"
 #include "theory/output/json_number.hpp"
+#include "theory/output/tessellation_sections.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::theory {
@@ -92,7 +93,8 @@ json counts_section(const ThesisParameters& p) {
           {"wall_volume_fraction_limit", to_json_number(wall_volume_fraction_limit(p.radius, p.overlap))},
           {"wall_fit_eq142",
            {{"slope", to_json_number(fit.slope)},
-            {"limit", to_json_number(fit.slope)},  // what the thesis reads off as the N -> infinity limit
+            // what eta approaches for N -> infinity (the thesis reads the slope off as this limit)
+            {"limit", to_json_number(wall_volume_fraction_limit(p.radius, p.overlap))},
             {"intercept", to_json_number(fit.intercept)},
             {"r_squared", json{{"exact", nullptr}, {"value", fit.r_squared}, {"decimal", std::to_string(fit.r_squared)}}}}}};
 }
@@ -244,6 +246,8 @@ json theory_document(const ThesisParameters& params) {
                      {"full_contacts_per_unit_cell", patch.size() * contacts / 2}};
   }
   doc["table19_prediction"] = table19_prediction(params);
+  add_dirichlet_section(doc, params);
+  add_space_cell_section(doc, params);
   // Last: the printed thesis values checked against everything above.
   doc["thesis_checks"] = check_thesis_values(doc, thesis_printed_values(), thesis_errata_notes());
   return doc;

@@ -1,5 +1,6 @@
 #include "theory/output/thesis_checks.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -94,7 +95,9 @@ Verdict compare_scalar(const json& printed, const json& computed, const json* to
     const mpq_class ref = decimal_to_rational(pv.decimal(40));
     return {abs(x - ref) <= rel * abs(x), "tolerance"};
   }
-  if (exact::is_decimal_literal(p)) {
+  // A bare integer ("1", "12") is an exact value; only a literal with a decimal point or an exponent is
+  // judged by its printed digits.
+  if (exact::is_decimal_literal(p) && p.find_first_of(".eE") != std::string::npos) {
     // A printed decimal agrees when it is within one unit of its last printed digit of the exact value
     // (rounded or truncated printing both pass; a wrong digit does not).
     const int e = exact::printed_last_digit_exponent(p);
@@ -166,7 +169,17 @@ json check_thesis_values(const json& theory, const json& printed, const json& er
       Verdict verdict;
       std::vector<std::string> differing;
       json exact_out;
-      if (entry.value("match", "") == "member") {
+      if (entry.value("kind", "") == "label" && entry.at("printed").is_array() && target->is_array()) {
+        // a list of names (e.g. the cells of Table 16): the same set, in any order
+        auto a = entry.at("printed").get<std::vector<std::string>>();
+        auto b = target->get<std::vector<std::string>>();
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        verdict.agrees = a == b;
+        verdict.comparison = "set";
+        exact_out = *target;
+        if (!verdict.agrees) differing.push_back("the set of names");
+      } else if (entry.value("match", "") == "member") {
         verdict.agrees = false;
         for (const auto& candidate : *target) {
           Verdict v;
@@ -187,8 +200,8 @@ json check_thesis_values(const json& theory, const json& printed, const json& er
       r["exact"] = exact_out;
       r["comparison"] = verdict.comparison;
       r["status"] = verdict.agrees ? "confirmed" : "erratum";
-      std::string reason;
-      if (note && note->contains("reason")) reason = note->at("reason").get<std::string>();
+      std::string reason;  // our explanation, shown where the printed value is wrong or only agrees within a tolerance
+      if (note && note->contains("reason") && (!verdict.agrees || tolerance)) reason = note->at("reason").get<std::string>();
       if (!verdict.agrees && reason.empty()) {
         std::string list;
         for (const auto& d : differing) list += (list.empty() ? "" : ", ") + d;
