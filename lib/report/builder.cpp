@@ -47,7 +47,17 @@ std::string latex_text(const std::string& s) {
 
 std::string latex_escape(const std::string& text) {
   std::string out;
-  for (char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '-' && i + 1 < text.size() && text[i + 1] == '>') {  // "->" would print as an inverted question mark
+      out += "$\\to$";
+      ++i;
+      continue;
+    }
+    if (c == '<' || c == '>') {  // not in the OT1 text font
+      out += c == '<' ? "$<$" : "$>$";
+      continue;
+    }
     switch (c) {
       case '_': out += "\\_"; break;
       case '%': out += "\\%"; break;

@@ -131,7 +131,10 @@ void internal_relaxation(ReportBuilder& r, const json& t) {
       "A-B edge: that is the internal shift.");
   const auto& p19 = t["table19_prediction"];
   std::vector<std::vector<std::string>> r19;
-  for (const auto& [edge, du] : p19["delta_u"].items()) r19.push_back({edge, dec(du[0], 4), dec(du[1], 4), dec(du[2], 4)});
+  for (const auto& row : p19["delta_u"]) {
+    const auto& du = row["delta_u"];
+    r19.push_back({row["edge"].get<std::string>(), dec(du[0], 4), dec(du[1], 4), dec(du[2], 4)});
+  }
   r.paragraph("Predicted $\\Delta u^{mn} = u^m - u^n$ (m) for the thesis' P_1000_x run ($\\varepsilon_{xx} = " +
               radical_latex(p19["strain_xx"]["exact"].get<std::string>()) +
               "$, harmonic springs); compare the thesis' Table 19:");
@@ -194,6 +197,109 @@ void energy(ReportBuilder& r, const json& t) {
               dec(t["thesis_parameters"]["energy_density"], 8) + "$ J/m$^3$ (eq. 146).");
 }
 
+void satake(ReportBuilder& r, const json& t) {
+  r.heading(1, "Dirichlet cells and Satake's dual branch vectors (secs. 2.4, 5.3.3, eqs. 44-56, 191-199)");
+  r.paragraph("The Dirichlet (Voronoi) cell of sphere 1 is the intersection of the 12 bisector half-spaces "
+              "$x\\cdot n_{1j} \\le l/2$ (the second shell only touches it at the 6 octahedral corners, proved in "
+              "`tests/theory/dirichlet_test.cpp`). It is the trapezo-rhombic dodecahedron: volume " +
+              ex(t["voronoi_cell_volume"]) + " $l^3$ (half the periodic cell), 14 corners:");
+  std::vector<std::vector<std::string>> vrows;
+  for (const auto& v : t["voronoi_vertices_A"]) vrows.push_back({vec_ex(v)});
+  r.table({"corner of the A cell (units $l$; Table 21)"}, vrows);
+  std::vector<std::vector<std::string>> frows;
+  for (std::size_t c = 0; c < 12; ++c) {
+    const auto& f = t["voronoi_faces_A"][c];
+    frows.push_back({f["contact"].get<std::string>(), f["shape"].get<std::string>(), ex(f["area"]),
+                     vec_ex(t["dual_branch_A"][c]), ex(t["contact_volumes_A"][c])});
+  }
+  r.paragraph("Faces, dual branch vectors $h = S\\,n_{1\\to j}$ (eq. 49, $n$ the outward normal of the face of cell 1) and "
+              "contact-region volumes $V_c = l_c\\cdot h_c/3$ (eq. 51):");
+  r.table({"contact", "face", "area $S$ ($l^2$)", "$h$ ($l^2$)", "$V_c$ ($l^3$)"}, frows);
+  const auto& w = t["voronoi_worked"];
+  r.paragraph("Face 1-2 (Fig. 39) is a trapezoid with parallel sides " + ex(w["face_1-2"]["short_side"]) + " and " +
+              ex(w["face_1-2"]["long_side"]) + " at distance " + ex(w["face_1-2"]["height"]) + ": rectangle " +
+              ex(w["face_1-2"]["rectangle_area"]) + " plus two right triangles " + ex(w["face_1-2"]["triangles_area"]) +
+              " gives $S^{1-2} = " + radical_latex(t["voronoi_face_areas_A"][0]["exact"]) + " = 1/\\sqrt8$ (eq. 194). "
+              "Face 1-8 is not a square: its sides are " + ex(w["face_1-8"]["side_length"]) + " $= \\sqrt{3/8}$ as the thesis "
+              "says, but its diagonals are " + ex(w["face_1-8"]["short_diagonal"]) + " and " + ex(w["face_1-8"]["long_diagonal"]) +
+              ", so it is a rhombus of area " + ex(w["face_1-8"]["area"]) + " -- congruent with the 'diamond' 1-10, as the "
+              "three-fold symmetry of the HCP about $z$ requires. All 12 faces have the same area and all 12 contact regions "
+              "the same volume $\\sqrt2/12\\,l^3$; their sum over a periodic cell is " + ex(t["satake_representative_volume"]) +
+              " $l^3$, the cell volume of eq. 172 (the thesis' eq. 198 gets 1.4428 $l^3$ from the wrong square).");
+  std::vector<std::vector<std::string>> crows;
+  for (const auto& [key, c] : t["dirichlet_centres"].items()) crows.push_back({key, vec_ex(c)});
+  r.paragraph("Dirichlet centres (eqs. 44-48) of the Delaunay cells around sphere 1 (sphere numbers of Figs. 14/33; 16-19 "
+              "complete the second shell). For equal radii eq. 47 is the circumcentre: the $r^2$ term multiplies "
+              "$\\sum b^i = 0$. Every tetrahedron of every split of an octahedron has the octahedron's centre as its "
+              "Dirichlet centre, which is a corner of the Dirichlet cell -- contrary to the remark in sec. 5.3.3.");
+  r.table({"Delaunay cell", "Dirichlet centre (units $l$)"}, crows);
+  const auto& id = t["identities"];
+  r.paragraph("Identities over one periodic cell (one A and one B sphere, each contact once), exact: "
+              "$\\sum_c l_c\\otimes h_c = " + matrix_latex(id["satake_sum_l_outer_h"]) + "$, $\\sum_c V_c = " +
+              radical_latex(id["satake_sum_contact_volumes"]["exact"]) +
+              "$. So Satake's strain returns any affine field exactly. For the pure internal shift of the B sublattice it gives "
+              "$" + matrix_latex(t["satake_strain_of_internal_shift_unit_y"]) + "$ (shift along $y$): the six A-B dual branch "
+              "vectors sum to zero, so Satake's strain does not see the internal relaxation.");
+}
+
+void bagi(ReportBuilder& r, const json& t) {
+  r.heading(1, "Bagi's space cells and complementary area vectors (secs. 2.2.1, 5.3.1, eqs. 12-21, 162-172)");
+  const auto& cg = t["space_cell_subdivision_cgal"];
+  r.paragraph(
+      "The space cells are the Delaunay tetrahedra, computed by CGAL 5.5 on the exact field (`Simple_cartesian<Q23>`, "
+      "exact predicates, no rounding). The perfect HCP is degenerate: every octahedral hole has six co-spherical "
+      "vertices and must be split into four tetrahedra along one of its three diagonals, each joining an A and a B "
+      "sphere. CGAL's symbolic perturbation -- deterministic and independent of the insertion order (tested) -- splits "
+      "the upper octahedra (A triangle below) along " + cg["upper_diagonal"].get<std::string>() +
+      " and the lower ones along " + cg["lower_diagonal"].get<std::string>() +
+      ". The thesis (Fig. 36, Table 18) split them along 1-14 and 1-15. grainproof names every translation-consistent "
+      "choice \"upper:<u>,lower:<l>\"; the values below use the thesis' choice (\"thesis\" = \"upper:1-14,lower:1-15\") so that "
+      "they can be compared with Table 18. Every tetrahedron has volume " + ex(t["space_cell_volume"]) +
+      " $l^3$ (eq. 171); 12 of them and 14 edges make a periodic unit of volume " + ex(t["representative_volume"]) +
+      " $l^3$ (eq. 172).");
+  const auto& bw = t["bagi_worked"];
+  r.heading(2, "The worked edge 1-8 (Tables 16-17, eqs. 162-170)");
+  r.paragraph("The six cells that contain edge 1-8: " + [&] {
+    std::string s;
+    for (const auto& k : bw["cells_of_edge"]) s += (s.empty() ? "" : ", ") + k.get<std::string>();
+    return s;
+  }() + ". In every cell, $b^k$ is the outward area vector of the face opposite node $k$ (eq. 15) and $a^k = -b^k/3$ (eq. 16).");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [key, cell] : bw["cells"].items())
+    for (const auto& [node, b] : cell["b"].items())
+      rows.push_back({key, node, vec_ex(b), vec_ex(cell["a"][node])});
+  r.table({"cell", "node $k$", "$b^k$ ($l^2$)", "$a^k$ ($l^2$)"}, rows);
+  r.paragraph("Eq. 20 sums $a^{1(t)} - a^{8(t)}$ over the six cells and divides by $D+1 = 4$: $d^{1-8} = " +
+              vec_ex(t["complementary_area"]["1-8"]) + "\\,l^2$ (eq. 170). The same cells surround edge 6-10, whose $d$ is " +
+              vec_ex(t["complementary_area"]["6-10"]) + ".");
+  r.heading(2, "All complementary area vectors (Table 18)");
+  std::vector<std::vector<std::string>> drows;
+  for (const auto& [edge, d] : t["complementary_area"].items())
+    drows.push_back({edge, vec_ex(d), dec(d[0], 5) + ", " + dec(d[1], 5) + ", " + dec(d[2], 5)});
+  r.table({"edge $m$-$n$", "$d^{mn}$ ($l^2$)", "numerical"}, drows);
+  r.heading(2, "What depends on the subdivision");
+  std::vector<std::vector<std::string>> srows;
+  const auto& subs = t["complementary_area_subdivisions"];
+  for (const auto& [name, sub] : subs.items()) {
+    bool identity = true;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        identity = identity && sub["bagi_sum_l_outer_d"][i][j]["exact"] == (i == j ? "sqrt(2)" : "0");
+    bool zero_shift = true;
+    for (const auto& row : sub["bagi_gradient_internal_shift_unit_y"])
+      for (const auto& x : row) zero_shift = zero_shift && x["exact"] == "0";
+    srows.push_back({name, sub["upper_diagonal"].get<std::string>() + ", " + sub["lower_diagonal"].get<std::string>(),
+                     identity ? "$\\sqrt2\\,I$ (exact)" : "FAILS", zero_shift ? "0" : "non-zero",
+                     vec_ex(sub["edges"].contains("1-2") ? sub["edges"]["1-2"] : json::array({json{{"exact", "0"}}, json{{"exact", "0"}}, json{{"exact", "0"}}}))});
+  }
+  r.paragraph("Individual complementary area vectors depend on the split (the edges around an octahedron change; the "
+              "diagonal itself changes). What does not depend on it, exactly, for all nine translation-consistent "
+              "subdivisions and CGAL's: the identity $\\sum_{\\text{edges}} (x_m - x_n)\\otimes d^{mn} = V I$ (hence Bagi's strain of "
+              "any affine field), and Bagi's strain of the pure internal shift, which is zero: Bagi's strain is the volume average "
+              "of the gradient of a periodic piecewise-linear field.");
+  r.table({"subdivision", "diagonals (upper, lower)", "$\\sum (x_m-x_n)\\otimes d$", "strain of internal shift", "$d^{1-2}$"}, srows);
+}
+
 std::string flat(const json& v) {
   if (v.is_null()) return "";
   if (v.is_string()) return v.get<std::string>();
@@ -245,6 +351,8 @@ ReportBuilder build(const json& t) {
   internal_relaxation(r, t);
   unit_cell(r, t);
   energy(r, t);
+  satake(r, t);
+  bagi(r, t);
   thesis_checks(r, t);
   return r;
 }

@@ -109,7 +109,7 @@ json table19_prediction(const ThesisParameters& p) {
   for (std::size_t i = 0; i < 3; ++i) shift[i] = el.internal_shift(i, 0) * Q23(eps11) * Q23(l);
   const auto s = thesis_spheres(Layer::A);
   auto is_b = [](int sphere) { return sphere >= 8 && sphere <= 15; };  // 8..15 are B spheres around an A sphere 1
-  json edges;
+  json edges = json::array();  // in the order of Table 19
   const std::vector<std::pair<int, int>> list{{1, 2}, {1, 3},  {1, 4},  {1, 8},  {1, 9},  {1, 10}, {1, 14},
                                               {10, 14}, {8, 10}, {9, 10}, {1, 11}, {1, 12}, {1, 13}, {1, 15}};
   for (const auto& [m, n] : list) {
@@ -118,7 +118,7 @@ json table19_prediction(const ThesisParameters& p) {
     du[1] = Q23(0);
     du[2] = Q23(0);
     if (is_b(m) != is_b(n)) du += is_b(m) ? shift : -shift;
-    edges[std::to_string(m) + "-" + std::to_string(n)] = to_json_number(du);
+    edges.push_back({{"edge", std::to_string(m) + "-" + std::to_string(n)}, {"delta_u", to_json_number(du)}});
   }
   return {{"strain_xx", to_json_number(Q23(eps11))},
           {"internal_shift_m", to_json_number(shift)},
