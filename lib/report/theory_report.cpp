@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lib/report/builder.hpp"
+#include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::report {
 
@@ -300,6 +301,37 @@ void bagi(ReportBuilder& r, const json& t) {
   r.table({"subdivision", "diagonals (upper, lower)", "$\\sum (x_m-x_n)\\otimes d$", "strain of internal shift", "$d^{1-2}$"}, srows);
 }
 
+void hand_worked(ReportBuilder& r, const json& t, const json& printed_173, const json& printed_199) {
+  r.heading(1, "The hand-worked strains of sec. 5.3 redone (eqs. 173 and 199)");
+  const auto& h = t["hand_worked"];
+  r.paragraph("Inputs: the relative displacements of Table 19 as printed (periodic 1000-sphere packing compressed by "
+              "$10^{-5}$ m in $x$; the imposed strain is $\\varepsilon_{xx} = " + radical_latex(h["imposed_strain_xx"]["exact"]) +
+              " = " + dec(h["imposed_strain_xx"], 6) + "$). Once with the thesis' printed vectors and volumes (Table 18 and "
+              "$V = 1.384\\cdot10^{-8}$ for Bagi; Table 22 and $V = 1.412\\cdot10^{-8}$ for Satake), which reproduces its "
+              "arithmetic, and once with the exact vectors and $V = \\sqrt2\\,l^3$, in exact arithmetic.");
+  auto row_of = [](const json& m, std::size_t i, std::size_t j) { return dec(m[i][j], 4); };
+  std::vector<std::vector<std::string>> rows;
+  const char* names[3] = {"1", "2", "3"};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::string idx = std::string(names[i]) + names[j];
+      rows.push_back({"Bagi $\\bar e_{" + idx + "}$", printed_173.is_array() ? printed_173[i][j].get<std::string>() : "",
+                      row_of(h["bagi_eq173"]["with_printed_vectors"], i, j), row_of(h["bagi_eq173"]["with_exact_vectors"], i, j)});
+    }
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::string idx = std::string(names[i]) + names[j];
+      rows.push_back({"Satake $\\varepsilon_{" + idx + "}$", printed_199.is_array() ? printed_199[i][j].get<std::string>() : "",
+                      row_of(h["satake_eq199"]["with_printed_vectors"], i, j), row_of(h["satake_eq199"]["with_exact_vectors"], i, j)});
+    }
+  r.table({"component", "thesis (printed)", "recomputed, printed vectors", "exact vectors"}, rows);
+  r.paragraph("With the exact vectors both definitions return the imposed strain $\\varepsilon_{xx}$ to the digits of "
+              "the printed displacements, and no shear: the thesis' 1.04 % (Bagi) and 0.50 % (Satake) deviations of "
+              "Table 23 (P_1000_x) and its off-diagonal $\\bar e_{12}, \\bar e_{13}$ come from the errata in Table 18 "
+              "($d^{9-10}$) and Table 22 (the square faces), not from the simulation. The $y$-components of Table 19 -- the "
+              "internal shift -- do not enter either result, since the A-B vectors sum to zero in both definitions.");
+}
+
 std::string flat(const json& v) {
   if (v.is_null()) return "";
   if (v.is_string()) return v.get<std::string>();
@@ -344,6 +376,8 @@ void thesis_checks(ReportBuilder& r, const json& t) {
 
 namespace {
 ReportBuilder build(const json& t) {
+  const auto p173 = theory::thesis_printed("sim/eq173"), p199 = theory::thesis_printed("sim/eq199");
+  const json printed_173 = p173.empty() ? json() : p173.front(), printed_199 = p199.empty() ? json() : p199.front();
   ReportBuilder r("grainproof: exact theory of the HCP (Drummen 2006, chapter 3 and sec. 5.3)");
   overview(r, t);
   contact_network(r, t);
@@ -353,6 +387,7 @@ ReportBuilder build(const json& t) {
   energy(r, t);
   satake(r, t);
   bagi(r, t);
+  hand_worked(r, t, printed_173, printed_199);
   thesis_checks(r, t);
   return r;
 }

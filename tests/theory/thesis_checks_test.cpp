@@ -103,3 +103,15 @@ TEST(TheoryDocument, EveryPrintedValueIsResolvedAndEveryErratumExplained) {
   for (const auto& [key, note] : notes.items())
     EXPECT_TRUE(used_notes.count(key)) << "stale note (no erratum left): " << key;
 }
+
+TEST(TheoryDocument, HandWorkedStrainsWithExactVectorsReturnTheImposedStrain) {
+  // Table 19's x-displacements are exactly affine (1e-6 = -eps_xx l for the 1-2 edge), so with the exact d and h
+  // vectors eq. 21 and eq. 56 must return eps_xx exactly; with the printed Table 18 (d 9-10) they must not.
+  const auto& h = document()["hand_worked"];
+  const auto imposed = h["imposed_strain_xx"]["exact"];
+  EXPECT_EQ(h["bagi_eq173"]["with_exact_vectors"][0][0]["exact"], imposed);
+  EXPECT_EQ(h["satake_eq199"]["with_exact_vectors"][0][0]["exact"], imposed);
+  EXPECT_EQ(h["bagi_eq173"]["with_exact_vectors"][0][1]["exact"], "0");
+  EXPECT_NE(h["bagi_eq173"]["with_printed_vectors"][0][0]["exact"], imposed);
+  EXPECT_NE(h["satake_eq199"]["with_printed_vectors"][0][0]["exact"], imposed);
+}

@@ -8,6 +8,7 @@
 #include "theory/hcp/emt.hpp"
 #include "theory/hcp/energy.hpp"
 #include "theory/output/json_number.hpp"
+#include "theory/output/hand_worked.hpp"
 #include "theory/output/tessellation_sections.hpp"
 #include "theory/output/thesis_checks.hpp"
 
@@ -248,6 +249,7 @@ json theory_document(const ThesisParameters& params) {
   doc["table19_prediction"] = table19_prediction(params);
   add_dirichlet_section(doc, params);
   add_space_cell_section(doc, params);
+  add_hand_worked_section(doc, params);
   // Last: the printed thesis values checked against everything above.
   doc["thesis_checks"] = check_thesis_values(doc, thesis_printed_values(), thesis_errata_notes());
   return doc;

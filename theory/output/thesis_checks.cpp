@@ -35,6 +35,13 @@ mpq_class thesis_input(const std::string& quantity) {
   throw std::out_of_range("verify/thesis-printed.json has no input entry for '" + quantity + "'");
 }
 
+std::vector<json> thesis_printed(const std::string& quantity) {
+  std::vector<json> out;
+  for (const auto& e : thesis_printed_values().at("entries"))
+    if (e.at("quantity") == quantity) out.push_back(e.at("printed"));
+  return out;
+}
+
 const json* resolve_path(const json& doc, const std::string& path) {
   const json* node = &doc;
   std::stringstream ss(path);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace grainproof::theory {
 
@@ -26,6 +27,9 @@ nlohmann::json check_thesis_values(const nlohmann::json& theory, const nlohmann:
 // A parameter the thesis specifies (an entry with "role": "input", e.g. "sim/table15/sphere_radius"),
 // exactly. Throws std::out_of_range naming the quantity if the data file has no such input.
 mpq_class thesis_input(const std::string& quantity);
+
+// The printed values of every entry with this quantity, in file order (e.g. an exact and a numerical column).
+std::vector<nlohmann::json> thesis_printed(const std::string& quantity);
 
 // Resolves a '/'-separated path (object keys and 0-based array indices) in `doc`; nullptr if absent.
 const nlohmann::json* resolve_path(const nlohmann::json& doc, const std::string& path);
