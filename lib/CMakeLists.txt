@@ -3,7 +3,8 @@ file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
   packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp)
 add_library(grainproof_lib ${LIB_SOURCES} math/vec.hpp)
 add_library(grainproof::grainproof ALIAS grainproof_lib)
-set_target_properties(grainproof_lib PROPERTIES OUTPUT_NAME grainproof)
+set_target_properties(grainproof_lib PROPERTIES OUTPUT_NAME grainproof EXPORT_NAME grainproof)
+set_target_properties(grainproof_theory PROPERTIES EXPORT_NAME theory)
 target_include_directories(grainproof_lib PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/grainproof>)
 target_link_libraries(grainproof_lib PUBLIC grainproof_theory Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json
@@ -17,3 +18,9 @@ install(TARGETS grainproof_lib grainproof_theory EXPORT grainproofTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION include/grainproof/lib FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/theory/ DESTINATION include/grainproof/theory FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT grainproofTargets NAMESPACE grainproof:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainproof)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(grainproofConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/grainproofConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainproof)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/grainproofConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/grainproofConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/grainproofConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainproof)

@@ -14,5 +14,6 @@ void set_exit_code(int code);
 int last_exit_code();
 
 void register_theory(CLI::App& app);
+void register_run(CLI::App&);
 
 }  // namespace grainproof::cli

@@ -1,0 +1,313 @@
+#include "lib/io/run_scene.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "lib/dem/engine.hpp"
+#include "lib/io/atomic_file.hpp"
+#include "lib/io/mercury.hpp"
+
+namespace grainproof::io {
+
+namespace {
+
+using nlohmann::json;
+using dem::to_double;
+
+constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '1'};
+
+std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
+
+template <class T>
+class Runner {
+ public:
+  Runner(const Scene& sc, const RunOptions& opt) : sc_(sc), opt_(opt) {
+    dem::SystemSpec spec = sc.system;
+    loads_ = spec.loads;
+    if (sc.relax.enabled) spec.loads.clear();  // loads start after the relaxation
+    engine_ = std::make_unique<dem::Engine<T>>(std::move(spec));
+    dt_ = to_double(engine_->dt());
+    every_ = sc.output.every > 0 ? std::max<std::int64_t>(1, steps_for(sc.output.every, dt_)) : 0;
+    ckpt_ = opt.checkpoint_every > 0 ? std::max<std::int64_t>(1, steps_for(opt.checkpoint_every, dt_)) : 0;
+    relax_check_ = sc.relax.check_every > 0 ? std::max<std::int64_t>(1, steps_for(sc.relax.check_every, dt_)) : 100;
+    relax_limit_ = steps_for(sc.relax.time_limit, dt_);
+    run_steps_ = steps_for(sc.duration, dt_);
+    phase_run_ = !sc.relax.enabled;
+    const std::string stem = (std::filesystem::path(opt.out_dir) / sc.output.name).string();
+    for (const char* f : {"ene", "fstat", "data"})
+      if (sc.output.writes(f)) files_.emplace(f, GrowingFile(stem + "." + f));
+  }
+
+  RunResult run() {
+    std::filesystem::create_directories(opt_.out_dir);
+    const auto t0 = std::chrono::steady_clock::now();
+    if (opt_.resume) {
+      resume();
+    } else {
+      std::filesystem::remove(checkpoint_path());
+      std::filesystem::remove(summary_path());
+      for (auto& [k, f] : files_) f.open_new();
+      if (files_.count("ene")) write_ene_header(files_.at("ene").stream());
+      output();
+    }
+    RunResult res;
+    if (opt_.resume) res.resumed_from_step = engine_->steps();
+    for (;;) {
+      const std::int64_t s = engine_->steps();
+      if (!phase_run_) {
+        const bool limit = s >= relax_limit_;
+        const bool calm = s > 0 && s % relax_check_ == 0 && to_double(engine_->kinetic_energy()) < sc_.relax.kinetic_energy_below;
+        if (limit || calm) start_run_phase(s);
+      }
+      if (phase_run_ && s >= relax_end_ + run_steps_) break;
+      engine_->step();
+      const std::int64_t n = engine_->steps();
+      if (every_ && n % every_ == 0) output();
+      if (ckpt_ && n % ckpt_ == 0) checkpoint();
+      if (opt_.stop_after_steps >= 0 && n >= opt_.stop_after_steps) {
+        for (auto& [k, f] : files_) f.flush_and_size();
+        res.steps = n;
+        return res;  // as if the process died here: nothing is committed
+      }
+    }
+    if (!every_ || engine_->steps() % every_ != 0) output();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.summary = summary(wall);
+    for (auto& [k, f] : files_) f.commit();
+    write_file_atomically(summary_path(), res.summary.dump(1) + "\n");
+    std::filesystem::remove(checkpoint_path());
+    res.completed = true;
+    res.steps = engine_->steps();
+    return res;
+  }
+
+ private:
+  std::string checkpoint_path() const { return (std::filesystem::path(opt_.out_dir) / "checkpoint.bin").string(); }
+  std::string summary_path() const { return (std::filesystem::path(opt_.out_dir) / "summary.json").string(); }
+
+  void start_run_phase(std::int64_t s) {
+    phase_run_ = true;
+    relax_end_ = s;
+    relaxed_at_ = to_double(engine_->time());
+    apply_loads();
+  }
+  void apply_loads() {
+    auto loads = loads_;
+    for (auto& ld : loads) ld.start += relaxed_at_;
+    if (sc_.relax.enabled) engine_->set_loads(std::move(loads));
+  }
+
+  static json vec(const math::Vec3<T>& v) { return json::array({to_double(v[0]), to_double(v[1]), to_double(v[2])}); }
+  static json mat(const math::Mat3<T>& m) {
+    json a = json::array();
+    for (std::size_t i = 0; i < 3; ++i) a.push_back(json::array({to_double(m(i, 0)), to_double(m(i, 1)), to_double(m(i, 2))}));
+    return a;
+  }
+  json box_json() const {
+    const auto lo = engine_->box_low(), hi = engine_->box_high();
+    return {{"low", {to_double(lo[0]), to_double(lo[1]), to_double(lo[2])}}, {"high", {to_double(hi[0]), to_double(hi[1]), to_double(hi[2])}}};
+  }
+  std::array<double, 6> box6() const {
+    const auto lo = engine_->box_low(), hi = engine_->box_high();
+    return {to_double(lo[0]), to_double(lo[1]), to_double(lo[2]), to_double(hi[0]), to_double(hi[1]), to_double(hi[2])};
+  }
+
+  // One output time: the series the scene asked for and the files it asked for; nothing else.
+  void output() {
+    const auto& o = sc_.output;
+    const double t = to_double(engine_->time());
+    const int dg = o.digits;
+    const bool any_series = !o.observables.empty() && !(o.observables.size() == 1 && o.wants("positions"));
+    if (any_series) series_["time"].push_back(t);
+    std::optional<T> pot;
+    auto potential = [&] {
+      if (!pot) pot = engine_->potential_energy();
+      return *pot;
+    };
+    if (o.wants("energy")) {
+      series_["kinetic_energy"].push_back(to_double(engine_->kinetic_energy()));
+      series_["potential_energy"].push_back(to_double(potential()));
+    }
+    if (o.wants("stress")) series_["stress"].push_back(mat(engine_->stress()));
+    if (o.wants("contacts")) series_["contact_count"].push_back(engine_->contact_count());
+    if (o.wants("wall_forces")) {
+      json w = json::array();
+      for (const auto& f : engine_->wall_forces()) w.push_back(vec(f));
+      series_["wall_forces"].push_back(w);
+    }
+    if (o.wants("box")) series_["box"].push_back(box_json());
+    if (files_.count("ene")) {
+      EneRecord r;
+      r.time = t;
+      r.kinetic = to_double(engine_->kinetic_energy());
+      r.elastic = to_double(potential());
+      const auto com = engine_->centre_of_mass();
+      T grav(0);
+      for (std::size_t k = 0; k < 3; ++k) grav -= engine_->mass() * T(engine_->size()) * T(sc_.system.gravity[k]) * com[k];
+      r.gravitational = to_double(grav);
+      r.centre_of_mass = {to_double(com[0]), to_double(com[1]), to_double(com[2])};
+      write_ene(files_.at("ene").stream(), r, dg);
+    }
+    if (files_.count("data")) {
+      DataSnapshot s;
+      s.time = t;
+      s.box = box6();
+      s.particles.resize(engine_->size());
+      for (std::size_t i = 0; i < engine_->size(); ++i) {
+        const auto x = engine_->wrapped_position(i), v = engine_->velocity(i);
+        s.particles[i] = {to_double(x[0]), to_double(x[1]), to_double(x[2]), to_double(v[0]), to_double(v[1]), to_double(v[2]),
+                          to_double(engine_->radius()), 0, 0, 0, 0, 0, 0, 0};
+      }
+      write_data(files_.at("data").stream(), s, dg);
+    }
+    if (files_.count("fstat")) {
+      FstatSnapshot s;
+      s.time = t;
+      s.box = box6();
+      s.rmin = s.rmax = to_double(engine_->radius());
+      for (const auto& c : engine_->contacts()) {
+        // one line per side; the normal points from j to i (MercuryDPM)
+        FstatContact fc;
+        fc.time = t;
+        fc.i = static_cast<long>(c.i);
+        fc.j = c.j;
+        fc.point = {to_double(c.point[0]), to_double(c.point[1]), to_double(c.point[2])};
+        fc.delta = to_double(c.overlap);
+        fc.fn = to_double(c.force);
+        fc.normal = {-to_double(c.normal[0]), -to_double(c.normal[1]), -to_double(c.normal[2])};
+        s.contacts.push_back(fc);
+        if (c.j >= 0) {
+          fc.i = c.j;
+          fc.j = static_cast<long>(c.i);
+          fc.normal = {to_double(c.normal[0]), to_double(c.normal[1]), to_double(c.normal[2])};
+          s.contacts.push_back(fc);
+        }
+      }
+      write_fstat(files_.at("fstat").stream(), s, dg);
+    }
+  }
+
+  json summary(double wall_seconds) const {
+    json j;
+    const auto& pk = sc_.system.packing;
+    j["N"] = engine_->size();
+    if (pk.boundary == packing::BoundaryKind::walls) {
+      json w;
+      const auto pos = engine_->wall_positions();
+      const auto f = engine_->wall_forces();
+      const char* names[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+      for (std::size_t k = 0; k < 6; ++k) w[names[k]] = {{"position", to_double(pos[k])}, {"force", vec(f[k])}};
+      j["walls"] = w;
+    } else {
+      j["box"] = box_json();
+    }
+    const T V = engine_->volume();
+    j["volume"] = to_double(V);
+    // sphere volume over box volume, as the thesis' ene files (overlaps not subtracted)
+    const T a = engine_->radius();
+    j["volume_fraction"] = to_double(T(engine_->size()) * T(4) / T(3) * dem::pi<T>() * a * a * a / V);
+    j["kinetic_energy"] = to_double(engine_->kinetic_energy());
+    j["potential_energy"] = to_double(engine_->potential_energy());
+    j["stress"] = mat(engine_->stress());
+    j["stress_convention"] = "eq. 11, sigma_ij = (1/V) sum_c l_i F_j with l = x_2 - x_1 and F the force on sphere 1: tension positive";
+    j["time"] = to_double(engine_->time());
+    j["steps"] = engine_->steps();
+    j["dt"] = dt_;
+    j["wall_seconds"] = wall_seconds;
+    j["precision"] = dem::precision_name(sc_.precision);
+    if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at_;
+    if (!series_.empty()) j["series"] = series_;
+    if (sc_.output.wants("contacts")) j["contact_count"] = engine_->contact_count();
+    if (sc_.output.wants("positions")) {
+      json p = json::array();
+      for (std::size_t i = 0; i < engine_->size(); ++i) p.push_back(vec(engine_->wrapped_position(i)));
+      j["positions"] = p;
+    }
+    return j;
+  }
+
+  void checkpoint() {
+    std::ostringstream os(std::ios::binary);
+    os.write(kMagic, 8);
+    auto pod = [&](const auto& x) { os.write(reinterpret_cast<const char*>(&x), sizeof x); };
+    pod(static_cast<std::uint8_t>(phase_run_));
+    pod(relax_end_);
+    pod(relaxed_at_);
+    for (const char* f : {"ene", "fstat", "data"}) {
+      const std::uint64_t off = files_.count(f) ? files_.at(f).flush_and_size() : 0;
+      pod(off);
+    }
+    const std::string s = series_.dump();
+    pod(static_cast<std::uint64_t>(s.size()));
+    os.write(s.data(), static_cast<std::streamsize>(s.size()));
+    engine_->save(os);
+    write_file_atomically(checkpoint_path(), os.str());
+  }
+
+  void resume() {
+    std::ifstream in(checkpoint_path(), std::ios::binary);
+    if (!in) throw std::invalid_argument(checkpoint_path() + ": no checkpoint to resume from");
+    char magic[8];
+    in.read(magic, 8);
+    if (!in || std::string(magic, 8) != std::string(kMagic, 8)) throw std::runtime_error(checkpoint_path() + ": not a grainproof run checkpoint");
+    auto pod = [&](auto& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); };
+    std::uint8_t ph = 0;
+    pod(ph);
+    phase_run_ = ph != 0;
+    pod(relax_end_);
+    pod(relaxed_at_);
+    for (const char* f : {"ene", "fstat", "data"}) {
+      std::uint64_t off = 0;
+      pod(off);
+      if (files_.count(f)) files_.at(f).resume_at(off);
+    }
+    std::uint64_t len = 0;
+    pod(len);
+    std::string s(len, '\0');
+    in.read(s.data(), static_cast<std::streamsize>(len));
+    series_ = len ? json::parse(s) : json();
+    engine_->load(in);
+    if (phase_run_) apply_loads();
+  }
+
+  const Scene& sc_;
+  const RunOptions& opt_;
+  std::unique_ptr<dem::Engine<T>> engine_;
+  std::vector<dem::Load> loads_;
+  double dt_ = 0;
+  std::int64_t every_ = 0, ckpt_ = 0, relax_check_ = 100, relax_limit_ = 0, run_steps_ = 0, relax_end_ = 0;
+  double relaxed_at_ = 0.0;
+  bool phase_run_ = true;
+  json series_;
+  std::map<std::string, GrowingFile> files_;
+};
+
+}  // namespace
+
+RunResult run_scene(const Scene& scene, const RunOptions& options) {
+  if (options.out_dir.empty()) throw std::invalid_argument("--out: an output directory is required");
+  auto wrap = [&](auto&& runner_factory) -> RunResult {
+    try {
+      auto r = runner_factory();
+      return r.run();
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      if (msg.rfind(scene.path, 0) == 0) throw;
+      throw std::invalid_argument(scene.path + ": " + msg);
+    }
+  };
+  switch (scene.precision) {
+    case dem::Precision::double_: return wrap([&] { return Runner<double>(scene, options); });
+    case dem::Precision::quad: return wrap([&] { return Runner<dem::quad>(scene, options); });
+    case dem::Precision::mpfr50: return wrap([&] { return Runner<dem::mpfr50>(scene, options); });
+  }
+  throw std::logic_error("run_scene: unknown precision");
+}
+
+}  // namespace grainproof::io

@@ -1,0 +1,364 @@
+#include "lib/io/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "lib/packing/cubic.hpp"
+#include "lib/packing/hcp.hpp"
+
+namespace grainproof::io {
+
+namespace {
+
+// Valid keys per table; "" is the top level. Order = documentation order.
+const std::map<std::string, std::vector<std::string>>& schema() {
+  static const std::map<std::string, std::vector<std::string>> s = {
+      {"", {"description", "packing", "material", "run", "initial", "relax", "load", "output"}},
+      {"packing", {"lattice", "boundary", "n", "p", "q", "radius", "overlap"}},
+      {"material", {"density", "stiffness", "dashpot", "background_damping"}},
+      {"run", {"duration", "dt", "precision", "skin", "gravity", "remap"}},
+      {"initial", {"random_velocity", "seed", "velocity"}},
+      {"relax", {"kinetic_energy_below", "time_limit", "check_every"}},
+      {"load", {"boundary", "amplitude", "period", "start"}},
+      {"output", {"every", "observables", "files", "digits", "name"}},
+  };
+  return s;
+}
+
+const std::vector<std::string> kObservables = {"energy", "stress", "contacts", "positions", "wall_forces", "box"};
+const std::vector<std::string> kFiles = {"ene", "fstat", "data"};
+
+std::string show(const toml::node& n) {
+  std::ostringstream os;
+  os.precision(17);
+  if (auto s = n.as_string()) os << '"' << s->get() << '"';
+  else if (auto d = n.as_floating_point()) os << d->get();
+  else if (auto i = n.as_integer()) os << i->get();
+  else if (auto b = n.as_boolean()) os << (b->get() ? "true" : "false");
+  else if (auto a = n.as_array()) os << toml::toml_formatter{*a};
+  else if (auto t = n.as_table()) os << toml::toml_formatter{*t};
+  else os << "<value>";
+  return os.str();
+}
+
+struct Ctx {
+  std::string file;
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) const {
+    throw std::invalid_argument(file + ": " + key + (value.empty() ? "" : " = " + value) + ": " + rule);
+  }
+  [[noreturn]] void fail(const std::string& key, const toml::node& n, const std::string& rule) const {
+    fail(key, show(n), rule);
+  }
+};
+
+std::string nearest(const std::string& key, const std::vector<std::string>& options) {
+  std::string best;
+  std::size_t bd = std::string::npos;
+  for (const auto& o : options) {
+    const std::size_t d = edit_distance(key, o);
+    if (d < bd) bd = d, best = o;
+  }
+  return best;
+}
+
+void check_keys(const Ctx& cx, const toml::table& t, const std::string& table) {
+  const auto& valid = schema().at(table);
+  for (auto&& [k, v] : t) {
+    const std::string key(k.str());
+    if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+    const std::string full = table.empty() ? key : table + "." + key;
+    const std::string sug = nearest(key, valid);
+    cx.fail(full, v, "unknown key; did you mean " + (table.empty() ? sug : table + "." + sug) + "?");
+  }
+}
+
+double get_number(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
+                  double fallback) {
+  const toml::node* n = t.get(key);
+  const std::string full = table + "." + key;
+  if (!n) {
+    if (required) cx.fail(full, "", "missing (required)");
+    return fallback;
+  }
+  if (auto d = n->as_floating_point()) return d->get();
+  if (auto i = n->as_integer()) return static_cast<double>(i->get());
+  cx.fail(full, *n, "must be a number");
+}
+
+double positive(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
+                double fallback, bool allow_zero) {
+  const double x = get_number(cx, t, table, key, required, fallback);
+  if (t.get(key) && !(allow_zero ? x >= 0 : x > 0) )
+    cx.fail(table + "." + key, *t.get(key), allow_zero ? "must be >= 0" : "must be > 0");
+  if (t.get(key) && !std::isfinite(x)) cx.fail(table + "." + key, *t.get(key), "must be finite");
+  return x;
+}
+
+long get_int(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
+             long fallback) {
+  const toml::node* n = t.get(key);
+  const std::string full = table + "." + key;
+  if (!n) {
+    if (required) cx.fail(full, "", "missing (required)");
+    return fallback;
+  }
+  if (auto i = n->as_integer()) return static_cast<long>(i->get());
+  cx.fail(full, *n, "must be an integer");
+}
+
+std::string get_string(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key,
+                       const std::vector<std::string>& allowed, const std::string& fallback) {
+  const toml::node* n = t.get(key);
+  const std::string full = table + "." + key;
+  if (!n) return fallback;
+  auto s = n->as_string();
+  if (!s) cx.fail(full, *n, "must be a string");
+  const std::string v = s->get();
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    cx.fail(full, *n, "must be one of " + list + "; did you mean \"" + nearest(v, allowed) + "\"?");
+  }
+  return v;
+}
+
+std::vector<std::string> get_list(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key,
+                                  const std::vector<std::string>& allowed) {
+  std::vector<std::string> out;
+  const toml::node* n = t.get(key);
+  const std::string full = table + "." + key;
+  if (!n) return out;
+  auto arr = n->as_array();
+  if (!arr) cx.fail(full, *n, "must be an array of strings");
+  for (const auto& e : *arr) {
+    auto s = e.as_string();
+    if (!s) cx.fail(full, e, "must be an array of strings");
+    const std::string v = s->get();
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+      cx.fail(full, e, "each entry must be one of " + list + "; did you mean \"" + nearest(v, allowed) + "\"?");
+    }
+    if (std::find(out.begin(), out.end(), v) != out.end()) cx.fail(full, e, "listed twice");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::array<double, 3> get_vec3(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key) {
+  std::array<double, 3> v{0, 0, 0};
+  const toml::node* n = t.get(key);
+  if (!n) return v;
+  auto arr = n->as_array();
+  if (!arr || arr->size() != 3) cx.fail(table + "." + key, *n, "must be an array of three numbers [x, y, z]");
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& e = *arr->get(k);
+    if (auto d = e.as_floating_point()) v[k] = d->get();
+    else if (auto i = e.as_integer()) v[k] = static_cast<double>(i->get());
+    else cx.fail(table + "." + key, *n, "must be an array of three numbers [x, y, z]");
+  }
+  return v;
+}
+
+const toml::table* sub(const Ctx& cx, const toml::table& root, const std::string& name, bool required) {
+  const toml::node* n = root.get(name);
+  if (!n) {
+    if (required) cx.fail("[" + name + "]", "", "missing table (required)");
+    return nullptr;
+  }
+  auto t = n->as_table();
+  if (!t) cx.fail(name, *n, "must be a table [" + name + "]");
+  check_keys(cx, *t, name);
+  return t;
+}
+
+// Deterministic uniform numbers in [-1, 1) (splitmix64): the same initial state on every platform.
+double uniform_pm1(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+}
+
+}  // namespace
+
+bool OutputSpec::wants(std::string_view o) const { return std::find(observables.begin(), observables.end(), o) != observables.end(); }
+bool OutputSpec::writes(std::string_view f) const { return std::find(files.begin(), files.end(), f) != files.end(); }
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+const std::vector<std::string>& scene_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& [table, names] : schema())
+      if (!table.empty())
+        for (const auto& n : names) k.push_back(table + "." + n);
+    return k;
+  }();
+  return keys;
+}
+
+Scene parse_scene(std::string_view text, const std::string& name) {
+  Ctx cx{name};
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
+    throw std::invalid_argument(os.str());
+  }
+  check_keys(cx, root, "");
+  Scene sc;
+  sc.path = name;
+  if (const toml::node* d = root.get("description")) {
+    if (!d->as_string()) cx.fail("description", *d, "must be a string");
+    sc.description = d->as_string()->get();
+  }
+
+  // [packing]
+  const toml::table& pk = *sub(cx, root, "packing", true);
+  sc.lattice = get_string(cx, pk, "packing", "lattice", {"hcp", "fcc", "sc"}, "hcp");
+  sc.boundary = get_string(cx, pk, "packing", "boundary", {"periodic", "walls"}, "periodic");
+  const long n = get_int(cx, pk, "packing", "n", true, 0), p = get_int(cx, pk, "packing", "p", true, 0),
+             q = get_int(cx, pk, "packing", "q", true, 0);
+  for (auto [key, val] : {std::pair{"n", n}, std::pair{"p", p}, std::pair{"q", q}})
+    if (val < 1 || val > 100000) cx.fail(std::string("packing.") + key, *pk.get(key), "must be an integer in 1..100000");
+  sc.system.radius = positive(cx, pk, "packing", "radius", true, 0, false);
+  sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
+  if (!(sc.system.overlap < sc.system.radius))
+    cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
+  try {
+    if (sc.lattice == "hcp" && sc.boundary == "periodic") sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
+    else if (sc.lattice == "hcp") sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
+    else if (sc.boundary == "walls") cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
+    else if (sc.lattice == "fcc") sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
+    else sc.system.packing = packing::sc_periodic(int(n), int(p), int(q));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
+  }
+
+  // [material]
+  if (const toml::table* m = sub(cx, root, "material", true)) {
+    sc.system.material.density = positive(cx, *m, "material", "density", true, 0, false);
+    sc.system.material.stiffness = positive(cx, *m, "material", "stiffness", true, 0, false);
+    sc.system.material.dashpot = positive(cx, *m, "material", "dashpot", false, 0.0, true);
+    sc.system.material.background_damping = positive(cx, *m, "material", "background_damping", false, 0.0, true);
+  }
+
+  // [run]
+  const toml::table& run = *sub(cx, root, "run", true);
+  sc.duration = positive(cx, run, "run", "duration", true, 0, true);
+  if (const toml::node* dt = run.get("dt")) {
+    if (auto s = dt->as_string()) {
+      if (s->get() != "auto") cx.fail("run.dt", *dt, "must be \"auto\" (t_c/50, eq. 117) or a number of seconds");
+    } else {
+      sc.system.dt = positive(cx, run, "run", "dt", false, 0, false);
+      sc.dt_auto = false;
+    }
+  }
+  const std::string prec = get_string(cx, run, "run", "precision", {"double", "quad", "mpfr50"}, "double");
+  sc.precision = prec == "double" ? dem::Precision::double_ : prec == "quad" ? dem::Precision::quad : dem::Precision::mpfr50;
+  sc.system.skin = run.get("skin") ? positive(cx, run, "run", "skin", false, 0, false) : -1.0;
+  sc.system.gravity = get_vec3(cx, run, "run", "gravity");
+  if (const toml::node* r = run.get("remap")) {
+    if (!r->as_boolean()) cx.fail("run.remap", *r, "must be true or false");
+    sc.system.remap = r->as_boolean()->get();
+  }
+
+  // [initial]
+  if (const toml::table* in = sub(cx, root, "initial", false)) {
+    const double vr = positive(cx, *in, "initial", "random_velocity", false, 0.0, true);
+    const long seed = get_int(cx, *in, "initial", "seed", false, 1);
+    const auto v = get_vec3(cx, *in, "initial", "velocity");
+    const std::size_t N = sc.system.packing.size();
+    if (vr > 0 || v != std::array<double, 3>{0, 0, 0}) {
+      std::uint64_t state = static_cast<std::uint64_t>(seed);
+      std::vector<std::array<double, 3>> vel(N);
+      std::array<double, 3> mean{};
+      for (auto& x : vel)
+        for (std::size_t k = 0; k < 3; ++k) {
+          x[k] = vr > 0 ? vr * uniform_pm1(state) : 0.0;
+          mean[k] += x[k] / static_cast<double>(N);
+        }
+      for (auto& x : vel)
+        for (std::size_t k = 0; k < 3; ++k) x[k] += v[k] - mean[k];  // random part without net momentum
+      sc.system.initial_velocity = std::move(vel);
+    }
+  }
+
+  // [relax]
+  if (const toml::table* rx = sub(cx, root, "relax", false)) {
+    sc.relax.enabled = true;
+    sc.relax.kinetic_energy_below = positive(cx, *rx, "relax", "kinetic_energy_below", true, 0, false);
+    sc.relax.time_limit = positive(cx, *rx, "relax", "time_limit", true, 0, false);
+    sc.relax.check_every = positive(cx, *rx, "relax", "check_every", false, 0.0, false);
+  }
+
+  // [[load]]
+  if (const toml::node* ln = root.get("load")) {
+    auto arr = ln->as_array();
+    if (!arr) cx.fail("load", *ln, "must be an array of tables [[load]]");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      auto t = arr->get(i)->as_table();
+      if (!t) cx.fail("load", *arr->get(i), "must be an array of tables [[load]]");
+      check_keys(cx, *t, "load");
+      const std::vector<std::string> names = sc.boundary == "periodic" ? std::vector<std::string>{"x+", "y+", "z+"}
+                                                                       : std::vector<std::string>{"x-", "x+", "y-", "y+", "z-", "z+"};
+      if (!t->get("boundary")) cx.fail("load.boundary", "", "missing (required)");
+      const std::string b = get_string(cx, *t, "load", "boundary", names, "");
+      if (!seen.insert(b).second) cx.fail("load.boundary", *t->get("boundary"), "two loads move the same boundary");
+      dem::Load ld;
+      ld.axis = b[0] - 'x';
+      ld.side = b[1] == '+' ? +1 : -1;
+      ld.amplitude = get_number(cx, *t, "load", "amplitude", true, 0);
+      ld.period = positive(cx, *t, "load", "period", true, 0, false);
+      ld.start = positive(cx, *t, "load", "start", false, 0.0, true);
+      sc.system.loads.push_back(ld);
+    }
+  }
+
+  // [output]
+  if (const toml::table* o = sub(cx, root, "output", false)) {
+    sc.output.every = positive(cx, *o, "output", "every", false, 0.0, true);
+    sc.output.observables = get_list(cx, *o, "output", "observables", kObservables);
+    sc.output.files = get_list(cx, *o, "output", "files", kFiles);
+    sc.output.digits = static_cast<int>(get_int(cx, *o, "output", "digits", false, 17));
+    if (sc.output.digits < 6 || sc.output.digits > 40) cx.fail("output.digits", *o->get("digits"), "must be in 6..40");
+    sc.output.name = get_string(cx, *o, "output", "name", {}, "grainproof");
+    if (sc.output.name.empty() || sc.output.name.find_first_of("/\\ ") != std::string::npos)
+      cx.fail("output.name", *o->get("name"), "must be a plain file stem (no slash or space)");
+    if (sc.output.wants("wall_forces") && sc.boundary != "walls")
+      cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
+  }
+  return sc;
+}
+
+Scene parse_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the scene file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+}  // namespace grainproof::io

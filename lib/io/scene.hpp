@@ -1,0 +1,55 @@
+// Scene files (TOML, scenes/README.md): what to simulate and what to output. The parser checks every
+// key: an unknown key is an error that suggests the nearest valid one (edit distance), and every error
+// names the file, the key, the value and the rule.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lib/dem/scalar.hpp"
+#include "lib/dem/system.hpp"
+
+namespace grainproof::io {
+
+struct RelaxSpec {
+  bool enabled = false;
+  double kinetic_energy_below = 0.0;  // J: the relaxation ends when E_kin falls below this...
+  double time_limit = 0.0;            // s: ...or after this time
+  double check_every = 0.0;           // s between checks; 0 = every 100 steps
+};
+
+struct OutputSpec {
+  double every = 0.0;                     // s between snapshots; 0 = the final state only
+  std::vector<std::string> observables;   // energy, stress, contacts, positions, wall_forces, box
+  std::vector<std::string> files;         // ene, fstat, data (MercuryDPM formats)
+  int digits = 17;                        // significant digits in the MercuryDPM files
+  std::string name = "grainproof";        // file stem: DIR/<name>.ene, ...
+  bool wants(std::string_view observable) const;
+  bool writes(std::string_view file) const;
+};
+
+struct Scene {
+  std::string path;  // the file it came from (for messages)
+  std::string description;
+  std::string lattice = "hcp";
+  std::string boundary = "periodic";
+  dem::Precision precision = dem::Precision::double_;
+  dem::SystemSpec system;
+  double duration = 0.0;  // s of the run phase (after the relaxation, if any)
+  bool dt_auto = true;
+  RelaxSpec relax;
+  OutputSpec output;
+};
+
+// Throws std::invalid_argument "<file>: <key> = <value>: <rule>" on any bad key or value.
+Scene parse_scene_file(const std::string& path);
+Scene parse_scene(std::string_view toml_text, const std::string& name);
+
+// The keys a scene may contain, "table.key" (for documentation and for the suggestion).
+const std::vector<std::string>& scene_keys();
+
+// Levenshtein distance (for "did you mean").
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+}  // namespace grainproof::io
