@@ -1,6 +1,6 @@
 # grainproof -- the DEM and analysis library (packing, dem, analysis, tessellation, io) and the CLI.
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
-  packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp)
+  packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp validation/*.cpp)
 add_library(grainproof_lib ${LIB_SOURCES} math/vec.hpp)
 add_library(grainproof::grainproof ALIAS grainproof_lib)
 set_target_properties(grainproof_lib PROPERTIES OUTPUT_NAME grainproof EXPORT_NAME grainproof)

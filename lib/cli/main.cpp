@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("grainproof ") + GRAINPROOF_VERSION);
   grainproof::cli::register_theory(app);
   grainproof::cli::register_run(app);
+  grainproof::cli::register_verify(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

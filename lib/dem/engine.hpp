@@ -111,10 +111,15 @@ class Engine {
     std::int8_t image[3];  // M
     std::uint8_t pad;
   };
+  // A pair kind: one lattice vector X_j - X_i + M box together with its image M. The base values are
+  // those of the box at rest; kinds_ holds them for the current box (refresh_kinds), so the hot loop
+  // reads s, c0, |s|^2 of the deformed box from a table of a few dozen entries instead of adding
+  // M (L - L0) to every pair every step.
   struct Kind {
-    Vec s;   // l w (X_j - X_i + M box)
-    T c0;    // (2a)^2 - q l^2
-    T l2q;   // q l^2 = |s|^2 exactly
+    Vec s;   // l w (X_j - X_i + M box) + M (L - L0)
+    T c0;    // (2a)^2 - |s|^2
+    T l2q;   // |s|^2 (= q l^2 exactly at rest)
+    std::int32_t image[3];  // M
   };
   struct WallCandidate {
     std::uint32_t i;
@@ -129,12 +134,13 @@ class Engine {
 
   // The overlap formula of the header comment, the only place it is written.
   bool pair_geometry(const Pair& p, PairGeometry& g) const;
-  void relative_displacement(const Pair& p, T& dx, T& dy, T& dz) const;
-  template <bool Damped, bool Deform>
-  void pair_forces();
+  template <bool Damped, bool Kick>
+  void pair_forces(double* v2);
   void wall_forces_into();
+  void external_forces();
   void compute_forces();
-  void update_boundaries();
+  void refresh_kinds();
+  void index_rows();
   void rebuild();
   T load_displacement(const Load& ld, const T& t) const;
   T load_velocity(const Load& ld, const T& t) const;
@@ -161,8 +167,10 @@ class Engine {
   std::array<T, 6> wall_u_, wall_v_;  // wall displacement and velocity (eq. 119)
   std::array<double, 6> wall_u_build_{};
   std::array<Vec, 6> wall_force_;
-  std::vector<Pair> pairs_;
-  std::vector<Kind> kinds_;
+  std::vector<Pair> pairs_;          // sorted by (i, j), i < j
+  std::vector<std::uint32_t> row_;   // N + 1: pairs of sphere i are pairs_[row_[i] .. row_[i+1])
+  std::vector<Kind> kinds_base_;     // kinds of the box at rest (checkpointed)
+  std::vector<Kind> kinds_;          // kinds of the current box (derived: refresh_kinds)
   std::vector<WallCandidate> wall_candidates_;
   std::int64_t step_ = 0;
   double max_disp_ = 0.0;  // since the last build (double: the skin is far above round-off)

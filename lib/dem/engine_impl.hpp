@@ -231,24 +231,45 @@ void Engine<T>::set_loads(std::vector<Load> loads) {
 }
 
 template <class T>
-void Engine<T>::relative_displacement(const Pair& p, T& dx, T& dy, T& dz) const {
-  const std::size_t i3 = 3 * std::size_t(p.i), j3 = 3 * std::size_t(p.j);
-  dx = d_[j3] - d_[i3];
-  dy = d_[j3 + 1] - d_[i3 + 1];
-  dz = d_[j3 + 2] - d_[i3 + 2];
-  if (deforming_) {  // the periodic image moves with the box: M (L - L0)
-    dx += T(p.image[0]) * dL_[0];
-    dy += T(p.image[1]) * dL_[1];
-    dz += T(p.image[2]) * dL_[2];
+void Engine<T>::refresh_kinds() {
+  // The image of j moves with the box: s = s0 + M dL. With u = M dL, |s|^2 = |s0|^2 + (2 s0.u + u.u)
+  // and c0 = c0(rest) - (2 s0.u + u.u): the small change is formed on its own, never as a difference
+  // of two nearly equal numbers (absolute error ~ eps l |dL|, as the displacements carry).
+  kinds_.resize(kinds_base_.size());
+  for (std::size_t c = 0; c < kinds_base_.size(); ++c) {
+    const Kind& k0 = kinds_base_[c];
+    Kind& k = kinds_[c];
+    k = k0;
+    if (!deforming_) continue;
+    T u[3], e{0};
+    bool moved = false;
+    for (std::size_t m = 0; m < 3; ++m) {
+      u[m] = T(k0.image[m]) * dL_[m];
+      moved = moved || u[m] != T(0);
+    }
+    if (!moved) continue;
+    for (std::size_t m = 0; m < 3; ++m) {
+      e += T(2) * k0.s[m] * u[m] + u[m] * u[m];
+      k.s[m] = k0.s[m] + u[m];
+    }
+    k.c0 = k0.c0 - e;
+    k.l2q = k0.l2q + e;
   }
+}
+
+template <class T>
+void Engine<T>::index_rows() {
+  row_.assign(n_ + 1, 0);
+  for (const auto& p : pairs_) ++row_[std::size_t(p.i) + 1];
+  for (std::size_t i = 0; i < n_; ++i) row_[i + 1] += row_[i];
 }
 
 template <class T>
 bool Engine<T>::pair_geometry(const Pair& p, PairGeometry& g) const {
   using std::sqrt;
   const Kind& k = kinds_[p.kind];
-  T dx, dy, dz;
-  relative_displacement(p, dx, dy, dz);
+  const std::size_t i3 = 3 * std::size_t(p.i), j3 = 3 * std::size_t(p.j);
+  const T dx = d_[j3] - d_[i3], dy = d_[j3 + 1] - d_[i3 + 1], dz = d_[j3 + 2] - d_[i3 + 2];
   // |b|^2 - |s|^2 = 2 s.dd + dd.dd; overlap = (c0 - that) / (2a + |b|)  (header comment)
   const T e = T(2) * (k.s[0] * dx + k.s[1] * dy + k.s[2] * dz) + (dx * dx + dy * dy + dz * dz);
   const T num = k.c0 - e;
@@ -260,49 +281,67 @@ bool Engine<T>::pair_geometry(const Pair& p, PairGeometry& g) const {
   return true;
 }
 
+// The pair loop, row by row (pairs_ sorted by i, j > i): the force on i is summed in registers and
+// written once; after row i no later pair touches sphere i, so with Kick its closing half-kick
+// v += dt/2 f/m is done right there (one pass over the spheres less per step), and v2 collects |v|^2
+// for the blow-up check. External forces (walls, gravity, background damping) are in f_ before.
 template <class T>
-template <bool Damped, bool Deform>
-void Engine<T>::pair_forces() {
+template <bool Damped, bool Kick>
+void Engine<T>::pair_forces(double* v2out) {
   using std::sqrt;
   const Pair* P = pairs_.data();
   const Kind* K = kinds_.data();
+  const std::uint32_t* row = row_.data();
   const T* d = d_.data();
   const T* vp = vp_.data();
   T* f = f_.data();
-  const std::size_t np = pairs_.size();
-  for (std::size_t c = 0; c < np; ++c) {
-    const Pair& p = P[c];
-    const Kind& k = K[p.kind];
-    const std::size_t i3 = 3 * std::size_t(p.i), j3 = 3 * std::size_t(p.j);
-    T dx = d[j3] - d[i3], dy = d[j3 + 1] - d[i3 + 1], dz = d[j3 + 2] - d[i3 + 2];
-    if constexpr (Deform) {
-      dx += T(p.image[0]) * dL_[0];
-      dy += T(p.image[1]) * dL_[1];
-      dz += T(p.image[2]) * dL_[2];
+  T* v = v_.data();
+  const T half_inv_mass = dt_ / T(2) * inv_mass_;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const std::size_t i3 = 3 * i;
+    const T dix = d[i3], diy = d[i3 + 1], diz = d[i3 + 2];
+    T vix{0}, viy{0}, viz{0};
+    if constexpr (Damped) vix = vp[i3], viy = vp[i3 + 1], viz = vp[i3 + 2];
+    T fix{0}, fiy{0}, fiz{0};
+    for (std::uint32_t c = row[i], ce = row[i + 1]; c < ce; ++c) {
+      const std::size_t j3 = 3 * std::size_t(P[c].j);
+      const Kind& k = K[P[c].kind];
+      const T dx = d[j3] - dix, dy = d[j3 + 1] - diy, dz = d[j3 + 2] - diz;
+      // Same formula as pair_geometry(), inlined for speed.
+      const T e = T(2) * (k.s[0] * dx + k.s[1] * dy + k.s[2] * dz) + (dx * dx + dy * dy + dz * dz);
+      const T num = k.c0 - e;
+      if (num < T(0)) continue;
+      const T len = sqrt(k.l2q + e);
+      const T overlap = num / (two_a_ + len);
+      const T inv = T(1) / len;
+      const T nx = (k.s[0] + dx) * inv, ny = (k.s[1] + dy) * inv, nz = (k.s[2] + dz) * inv;
+      T fn;
+      if constexpr (Damped) {
+        const T rate = -((vp[j3] - vix) * nx + (vp[j3 + 1] - viy) * ny + (vp[j3 + 2] - viz) * nz);
+        fn = law_.force(overlap, rate);
+      } else {
+        fn = law_.elastic_force(overlap);
+      }
+      const T fx = fn * nx, fy = fn * ny, fz = fn * nz;
+      fix -= fx;
+      fiy -= fy;
+      fiz -= fz;
+      f[j3] += fx;
+      f[j3 + 1] += fy;
+      f[j3 + 2] += fz;
     }
-    // Same formula as pair_geometry(), inlined for speed.
-    const T e = T(2) * (k.s[0] * dx + k.s[1] * dy + k.s[2] * dz) + (dx * dx + dy * dy + dz * dz);
-    const T num = k.c0 - e;
-    if (num < T(0)) continue;
-    const T len = sqrt(k.l2q + e);
-    const T overlap = num / (two_a_ + len);
-    const T inv = T(1) / len;
-    const T nx = (k.s[0] + dx) * inv, ny = (k.s[1] + dy) * inv, nz = (k.s[2] + dz) * inv;
-    T fn;
-    if constexpr (Damped) {
-      const T rate = -((vp[j3] - vp[i3]) * nx + (vp[j3 + 1] - vp[i3 + 1]) * ny + (vp[j3 + 2] - vp[i3 + 2]) * nz);
-      fn = law_.force(overlap, rate);
-    } else {
-      fn = law_.elastic_force(overlap);
+    f[i3] += fix;
+    f[i3 + 1] += fiy;
+    f[i3 + 2] += fiz;
+    if constexpr (Kick) {
+      for (std::size_t m = i3; m < i3 + 3; ++m) {
+        v[m] += half_inv_mass * f[m];
+        if constexpr (std::is_same_v<T, double>) v2 += v[m] * v[m];
+      }
     }
-    const T fx = fn * nx, fy = fn * ny, fz = fn * nz;
-    f[i3] -= fx;
-    f[i3 + 1] -= fy;
-    f[i3 + 2] -= fz;
-    f[j3] += fx;
-    f[j3 + 1] += fy;
-    f[j3 + 2] += fz;
   }
+  if (v2out) *v2out = v2;
 }
 
 template <class T>
@@ -321,13 +360,7 @@ void Engine<T>::wall_forces_into() {
 }
 
 template <class T>
-void Engine<T>::compute_forces() {
-  std::fill(f_.begin(), f_.end(), T(0));
-  const bool dv = law_.velocity_dependent();
-  if (dv && deforming_) pair_forces<true, true>();
-  else if (dv) pair_forces<true, false>();
-  else if (deforming_) pair_forces<false, true>();
-  else pair_forces<false, false>();
+void Engine<T>::external_forces() {
   if (walls_) wall_forces_into();
   const bool gravity = gravity_[0] != T(0) || gravity_[1] != T(0) || gravity_[2] != T(0);
   if (gamma_b_ != T(0) || gravity) {
@@ -337,6 +370,14 @@ void Engine<T>::compute_forces() {
         if (gamma_b_ != T(0)) f_[3 * i + k] -= gamma_b_ * vp_[3 * i + k];
       }
   }
+}
+
+template <class T>
+void Engine<T>::compute_forces() {
+  std::fill(f_.begin(), f_.end(), T(0));
+  external_forces();
+  if (law_.velocity_dependent()) pair_forces<true, false>(nullptr);
+  else pair_forces<false, false>(nullptr);
 }
 
 template <class T>
@@ -362,81 +403,76 @@ T Engine<T>::load_velocity(const Load& ld, const T& t) const {
   return T(ld.amplitude) / T(2) * omega * sin(theta);  // d/dt of eq. 119
 }
 
-template <class T>
-void Engine<T>::update_boundaries() {
-  if (spec_.loads.empty()) return;
-  const T t = time();
-  if (periodic_) {
-    std::array<T, 3> dL{T(0), T(0), T(0)};
-    for (const auto& ld : spec_.loads) dL[static_cast<std::size_t>(ld.axis)] -= load_displacement(ld, t);
-    if (spec_.remap) {  // affine remap about the low box corner (LAMMPS fix deform ... remap x)
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (dL[k] == dL_[k]) continue;
-        const T scale = (dL[k] - dL_[k]) / (L0_[k] + dL_[k]);
-        for (std::size_t i = 0; i < n_; ++i) {
-          const std::size_t idx = 3 * i + k;
-          d_[idx] += (origin_[k] + T(site_[idx]) * wl_[k] + d_[idx]) * scale;
-        }
-      }
-    }
-    dL_ = dL;
-  }
-  if (walls_) {
-    for (std::size_t w = 0; w < 6; ++w) wall_u_[w] = wall_v_[w] = T(0);
-    for (const auto& ld : spec_.loads) {
-      const std::size_t w = static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0));
-      const T inward = ld.side > 0 ? T(-1) : T(1);
-      wall_u_[w] += inward * load_displacement(ld, t);
-      wall_v_[w] += inward * load_velocity(ld, t);
-    }
-  }
-}
-
+// One step: kick-drift (with the box remap and the skin bookkeeping in the same pass), boundary
+// motion, neighbour list if needed, forces with the closing half-kick fused into the pair loop.
 template <class T>
 void Engine<T>::step() {
   const T half = dt_ / T(2);
+  const T half_inv_mass = half * inv_mass_;
   T* d = d_.data();
   T* v = v_.data();
-  const T* f = f_.data();
-  const std::size_t n3 = 3 * n_;
-  if (damped_) {
-    T* vp = vp_.data();
-    for (std::size_t k = 0; k < n3; ++k) {
-      const T hk = half * f[k] * inv_mass_;
-      v[k] += hk;
-      d[k] += dt_ * v[k];
-      vp[k] = v[k] + hk;  // v* = v(t) + dt a(t): the predicted v(t + dt) for the dashpot
+  T* f = f_.data();
+  T* vp = damped_ ? vp_.data() : nullptr;
+  ++step_;
+  // Boundaries at the new time (eq. 119). Periodic with remap: every position is scaled about the low
+  // box corner by (L_new / L_old) after the drift (LAMMPS fix deform ... remap x).
+  const T t = time();
+  std::array<T, 3> dL = dL_, scale{T(0), T(0), T(0)};
+  bool remap = false;
+  if (!spec_.loads.empty()) {
+    if (periodic_) {
+      dL = {T(0), T(0), T(0)};
+      for (const auto& ld : spec_.loads) dL[static_cast<std::size_t>(ld.axis)] -= load_displacement(ld, t);
+      if (spec_.remap)
+        for (std::size_t k = 0; k < 3; ++k)
+          if (dL[k] != dL_[k]) {
+            scale[k] = (dL[k] - dL_[k]) / (L0_[k] + dL_[k]);
+            remap = true;
+          }
     }
-  } else {
-    for (std::size_t k = 0; k < n3; ++k) {
-      v[k] += half * f[k] * inv_mass_;
-      d[k] += dt_ * v[k];
+    if (walls_) {
+      for (std::size_t w = 0; w < 6; ++w) wall_u_[w] = wall_v_[w] = T(0);
+      for (const auto& ld : spec_.loads) {
+        const std::size_t w = static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0));
+        const T inward = ld.side > 0 ? T(-1) : T(1);
+        wall_u_[w] += inward * load_displacement(ld, t);
+        wall_v_[w] += inward * load_velocity(ld, t);
+      }
     }
   }
-  ++step_;
-  update_boundaries();
   double md2 = 0.0;
   for (std::size_t i = 0; i < n_; ++i) {
-    const double x = to_double(d[3 * i]) - d_build_[3 * i], y = to_double(d[3 * i + 1]) - d_build_[3 * i + 1],
-                 z = to_double(d[3 * i + 2]) - d_build_[3 * i + 2];
-    md2 = std::max(md2, x * x + y * y + z * z);
+    double r2 = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::size_t m = 3 * i + k;
+      const T hk = half_inv_mass * f[m];
+      v[m] += hk;
+      d[m] += dt_ * v[m];
+      if (remap && scale[k] != T(0)) d[m] += (origin_[k] + T(site_[m]) * wl_[k] + d[m]) * scale[k];
+      if (vp) vp[m] = v[m] + hk;  // v* = v(t) + dt a(t): the predicted v(t + dt) for the dashpot
+      f[m] = T(0);
+      const double x = to_double(d[m]) - d_build_[m];
+      r2 += x * x;
+    }
+    md2 = std::max(md2, r2);
   }
   max_disp_ = std::sqrt(md2);
+  if (periodic_ && dL != dL_) {
+    dL_ = dL;
+    refresh_kinds();
+  }
   double boundary_change = 0.0;
   for (std::size_t k = 0; k < 3; ++k) boundary_change = std::max(boundary_change, std::abs(to_double(dL_[k]) - dL_build_[k]));
   for (std::size_t w = 0; w < 6; ++w)
     boundary_change = std::max(boundary_change, std::abs(to_double(wall_u_[w]) - wall_u_build_[w]));
   if (2.0 * max_disp_ + 2.0 * boundary_change > to_double(skin_)) rebuild();
-  compute_forces();
+  external_forces();
+  double v2 = 0.0;
+  if (law_.velocity_dependent()) pair_forces<true, true>(&v2);
+  else pair_forces<false, true>(&v2);
   if constexpr (std::is_same_v<T, double>) {
-    double v2 = 0.0;  // the blow-up check every step costs one fused sum in double
-    for (std::size_t k = 0; k < n3; ++k) {
-      v[k] += half * f_[k] * inv_mass_;
-      v2 += v[k] * v[k];
-    }
-    if (!(0.5 * mass_ * v2 <= energy_bound_)) check_energy();
+    if (!(0.5 * to_double(mass_) * v2 <= energy_bound_)) check_energy();  // every step: one fused sum in double
   } else {
-    for (std::size_t k = 0; k < n3; ++k) v[k] += half * f_[k] * inv_mass_;
     if (step_ % 64 == 0) check_energy();
   }
 }
@@ -507,7 +543,7 @@ void Engine<T>::rebuild() {
   }
   std::vector<Pair> pairs;
   pairs.reserve(pairs_.size() + 8 * n_);
-  std::map<packing::Int3, std::uint32_t> kind_index;
+  std::map<std::pair<packing::Int3, std::array<int, 3>>, std::uint32_t> kind_index;
   std::vector<Kind> kinds;
   std::vector<std::array<std::int64_t, 3>> pair_vec;  // lattice vector of each pair, until kinds are assigned
   std::vector<int> nbcells;
@@ -554,9 +590,11 @@ void Engine<T>::rebuild() {
     for (std::size_t k = 0; k < 3; ++k)
       dv[k] = std::int64_t(site_[3 * std::size_t(p.j) + k]) - site_[3 * std::size_t(p.i) + k] +
               std::int64_t(p.image[k]) * pk.box_units[k];
-    auto [it, inserted] = kind_index.try_emplace(dv, static_cast<std::uint32_t>(kinds.size()));
+    const std::array<int, 3> image{p.image[0], p.image[1], p.image[2]};
+    auto [it, inserted] = kind_index.try_emplace({dv, image}, static_cast<std::uint32_t>(kinds.size()));
     if (inserted) {
       Kind kd;
+      for (std::size_t k = 0; k < 3; ++k) kd.image[k] = image[k];
       for (std::size_t k = 0; k < 3; ++k) kd.s[k] = T(dv[k]) * wl_[k];
       const packing::Fraction q = pk.frame.norm2(dv);
       if (q.num == q.den) {
@@ -571,7 +609,9 @@ void Engine<T>::rebuild() {
     p.kind = it->second;
   }
   pairs_ = std::move(pairs);
-  kinds_ = std::move(kinds);
+  kinds_base_ = std::move(kinds);
+  index_rows();
+  refresh_kinds();
 
   wall_candidates_.clear();
   if (walls_) {
@@ -593,7 +633,7 @@ void Engine<T>::rebuild() {
   ++stats_.rebuilds;
   stats_.pairs = pairs_.size();
   stats_.wall_candidates = wall_candidates_.size();
-  stats_.lattice_vectors = kinds_.size();
+  stats_.lattice_vectors = kinds_base_.size();
 }
 
 template <class T>
@@ -768,7 +808,7 @@ std::array<typename Engine<T>::Vec, 6> Engine<T>::wall_forces() const {
 
 template <class T>
 void Engine<T>::save(std::ostream& os) const {
-  const char magic[8] = {'G', 'P', 'C', 'K', 'P', 'T', '0', '1'};
+  const char magic[8] = {'G', 'P', 'C', 'K', 'P', 'T', '0', '2'};
   os.write(magic, 8);
   detail::write_pod(os, static_cast<std::int32_t>(ScalarTraits<T>::precision));
   detail::write_pod(os, static_cast<std::uint64_t>(n_));
@@ -791,12 +831,14 @@ void Engine<T>::save(std::ostream& os) const {
   }
   detail::write_pod(os, static_cast<std::uint64_t>(pairs_.size()));
   for (const auto& p : pairs_) detail::write_pod(os, p);
-  detail::write_pod(os, static_cast<std::uint64_t>(kinds_.size()));
-  for (const auto& k : kinds_) {
+  detail::write_pod(os, static_cast<std::uint64_t>(kinds_base_.size()));
+  for (const auto& k : kinds_base_) {
     for (std::size_t c = 0; c < 3; ++c) detail::write_scalar(os, k.s[c]);
     detail::write_scalar(os, k.c0);
     detail::write_scalar(os, k.l2q);
+    for (std::size_t c = 0; c < 3; ++c) detail::write_pod(os, k.image[c]);
   }
+  detail::write_pod(os, static_cast<std::uint8_t>(deforming_));
   detail::write_pod(os, static_cast<std::uint64_t>(wall_candidates_.size()));
   for (const auto& w : wall_candidates_) {
     detail::write_pod(os, w.i);
@@ -812,7 +854,7 @@ template <class T>
 void Engine<T>::load(std::istream& is) {
   char magic[8];
   is.read(magic, 8);
-  if (!is || std::string(magic, 8) != "GPCKPT01") throw std::runtime_error("checkpoint: not a grainproof checkpoint");
+  if (!is || std::string(magic, 8) != "GPCKPT02") throw std::runtime_error("checkpoint: not a grainproof checkpoint");
   std::int32_t prec = 0;
   std::uint64_t n = 0;
   detail::read_pod(is, prec);
@@ -845,12 +887,16 @@ void Engine<T>::load(std::istream& is) {
   pairs_.resize(sz);
   for (auto& p : pairs_) detail::read_pod(is, p);
   detail::read_pod(is, sz);
-  kinds_.resize(sz);
-  for (auto& k : kinds_) {
+  kinds_base_.resize(sz);
+  for (auto& k : kinds_base_) {
     for (std::size_t c = 0; c < 3; ++c) detail::read_scalar(is, k.s[c]);
     detail::read_scalar(is, k.c0);
     detail::read_scalar(is, k.l2q);
+    for (std::size_t c = 0; c < 3; ++c) detail::read_pod(is, k.image[c]);
   }
+  std::uint8_t deforming = 0;
+  detail::read_pod(is, deforming);
+  deforming_ = deforming != 0;
   detail::read_pod(is, sz);
   wall_candidates_.resize(sz);
   for (auto& w : wall_candidates_) {
@@ -862,6 +908,8 @@ void Engine<T>::load(std::istream& is) {
   detail::read_pod(is, energy_bound_);
   detail::read_pod(is, stats_);
   if (!is) throw std::runtime_error("checkpoint: truncated file");
+  index_rows();
+  refresh_kinds();
 }
 
 }  // namespace grainproof::dem

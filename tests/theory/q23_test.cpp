@@ -80,6 +80,41 @@ std::unique_ptr<Oracle> accurate_oracle(const Q23& x, int bits, mpfr_prec_t star
   }
 }
 
+// An MPFR number as the exact (dyadic) rational it is.
+mpq_class to_mpq(mpfr_srcptr r) {
+  mpz_class m;
+  const mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), r);  // r = m 2^e exactly
+  mpq_class q = e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e)))
+                       : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
+  q.canonicalize();
+  return q;
+}
+
+// q rounded in direction `dir` to `bits` significant bits, as an exact (dyadic) rational.
+mpq_class to_mpq_rounded(const mpq_class& q, mpfr_prec_t bits, mpfr_rnd_t dir) {
+  mpfr_t r;
+  mpfr_init2(r, bits);
+  mpfr_set_q(r, q.get_mpq_t(), dir);
+  const mpq_class out = to_mpq(r);
+  mpfr_clear(r);
+  return out;
+}
+
+// sqrt(radicand), or pi for radicand 0, rounded in direction `dir` to p bits, as an exact rational.
+mpq_class rounded(mpfr_prec_t p, int radicand, mpfr_rnd_t dir) {
+  mpfr_t r;
+  mpfr_init2(r, p);
+  if (radicand == 0) {
+    mpfr_const_pi(r, dir);
+  } else {
+    mpfr_set_ui(r, static_cast<unsigned long>(radicand), MPFR_RNDN);
+    mpfr_sqrt(r, r, dir);
+  }
+  const mpq_class q = to_mpq(r);
+  mpfr_clear(r);
+  return q;
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Test data
 
@@ -112,7 +147,7 @@ Q23 pow(Q23 base, int n) {
 }
 
 // x or pi * x, to run one check through both Q23 and PiTimes.
-struct ExactPi {
+struct TestValue {
   Q23 x;
   bool times_pi = true;
   double to_double() const { return times_pi ? PiTimes{x}.to_double() : x.to_double(); }
@@ -153,7 +188,8 @@ std::vector<NearCancel> near_cancelling() {
     const Q23 pell = pow(Q23(1) + s2, n);
     out.push_back({"(1-sqrt2)^" + std::to_string(n), Q23(pell.coeff(Q23::one)) - Q23(pell.coeff(Q23::r2)) * s2});
   }
-  // (sqrt2 + sqrt3)^8 = a + b sqrt6 minus its truncated decimals, and their upper neighbours
+  // (sqrt2 + sqrt3)^8 = a + b sqrt6 minus its decimals truncated to k places (in (0, 10^-k)), and that
+  // minus 10^-k (in (-10^-k, 0))
   const Q23 p8 = pow(s2 + s3, 8);
   for (int k : {1, 5, 10, 20, 30, 45, 60}) {
     const Q23 r = truncated_decimal(p8, k);
@@ -362,7 +398,7 @@ TEST(Q23Sign, KnownSigns) {
   const Q23 s2 = Q23::sqrt2(), s3 = Q23::sqrt3(), s6 = Q23::sqrt6();
   // 99^2 = 9801 > 9800 = 2 * 70^2
   EXPECT_EQ((Q23(99) - Q23(70) * s2).sign(), 1);
-  // sqrt2 + sqrt3 vs sqrt6 + ... : (sqrt2 + sqrt3)^2 = 5 + 2 sqrt6 < 10 = (sqrt10)^2; so 5 + 2 sqrt6 - 10 < 0
+  // 2 sqrt6 < 5 since 24 < 25, so 5 + 2 sqrt6 - 10 < 0
   EXPECT_EQ((Q23(5) + Q23(2) * s6 - Q23(10)).sign(), -1);
   // sqrt3 - sqrt2 > 0, its inverse is sqrt3 + sqrt2
   EXPECT_EQ((s3 - s2).sign(), 1);
@@ -668,16 +704,7 @@ TEST(Q23Decimal, ThirtyCorrectDigitsAfterCancellation) {
 std::vector<Q23> exact_rounding_cancellations() {
   std::vector<Q23> out;
   for (mpfr_prec_t p = 53; p <= 700; ++p) {
-    mpfr_t r;
-    mpfr_init2(r, p);
-    mpfr_set_ui(r, 2, MPFR_RNDN);
-    mpfr_sqrt(r, r, MPFR_RNDN);
-    mpz_class m;
-    const mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), r);  // r = m 2^e exactly
-    mpfr_clear(r);
-    mpq_class fl = e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e)))
-                          : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
-    fl.canonicalize();
+    const mpq_class fl = rounded(p, 2, MPFR_RNDN);
     out.push_back(Q23(1) - Q23(mpq_class(1 / fl)) * Q23::sqrt2());
   }
   return out;
@@ -802,28 +829,6 @@ TEST(Q23Double, ExactMidpointsRoundToEven) {
   EXPECT_EQ(Q23::rational(-1, 2).to_interval(), std::make_pair(-0.5, -0.5));
 }
 
-// A radical r (sqrt2, sqrt3, sqrt6 or pi) rounded down / up to p bits, as an exact rational.
-mpq_class rounded(mpfr_prec_t p, int radicand, mpfr_rnd_t dir) {
-  mpfr_t r;
-  mpfr_init2(r, p);
-  if (radicand == 0) {
-    mpfr_const_pi(r, dir);
-  } else {
-    mpfr_set_ui(r, static_cast<unsigned long>(radicand), MPFR_RNDN);
-    mpfr_sqrt(r, r, dir);
-  }
-  mpz_class m;
-  const mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), r);  // r = m 2^e exactly
-  mpfr_clear(r);
-  mpq_class q = e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e)))
-                       : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
-  q.canonicalize();
-  return q;
-}
-
-// q rounded in direction `dir` to `bits` significant bits, as an exact (dyadic) rational.
-mpq_class to_mpq_rounded(const mpq_class& q, mpfr_prec_t bits, mpfr_rnd_t dir);
-
 // Values within 2^-p (relative) of a rounding boundary M, on a side known by construction:
 // x = (M / r_down) r > M because r > r_down, and x = (M / r_up) r < M. Only an evaluator whose
 // enclosures are rigorous (every rounding towards the side of the bound) gets all of these right:
@@ -839,14 +844,14 @@ TEST(Q23Double, NearRoundingBoundariesRoundToTheCorrectSide) {
       const int b = k == 0 ? 0 : k == 2 ? 1 : k == 3 ? 2 : 3;
       auto value = [&](const mpq_class& m, mpfr_rnd_t dir, int sign) {
         const Q23 c(mpq_class(sign * m / rounded(p, k, dir)));
-        return k == 0 ? ExactPi{c} : ExactPi{c * radical[b], false};
+        return k == 0 ? TestValue{c} : TestValue{c * radical[b], false};
       };
       for (int sign : {1, -1}) {
-        const ExactPi up = value(double_midpoint, MPFR_RNDD, sign), down = value(double_midpoint, MPFR_RNDU, sign);
+        const TestValue up = value(double_midpoint, MPFR_RNDD, sign), down = value(double_midpoint, MPFR_RNDU, sign);
         EXPECT_EQ(up.to_double(), sign * above);
         EXPECT_EQ(down.to_double(), sign * below);
-        const ExactPi dec_up = value(decimal_midpoint, MPFR_RNDD, sign);
-        const ExactPi dec_down = value(decimal_midpoint, MPFR_RNDU, sign);
+        const TestValue dec_up = value(decimal_midpoint, MPFR_RNDD, sign);
+        const TestValue dec_down = value(decimal_midpoint, MPFR_RNDU, sign);
         EXPECT_EQ(dec_up.decimal(1), sign > 0 ? "0.2" : "-0.2");
         EXPECT_EQ(dec_down.decimal(1), sign > 0 ? "0.1" : "-0.1");
         if (k != 0) {
@@ -859,24 +864,15 @@ TEST(Q23Double, NearRoundingBoundariesRoundToTheCorrectSide) {
   }
 }
 
-mpq_class to_mpq(mpfr_srcptr r) {
-  mpz_class m;
-  const mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), r);  // r = m 2^e exactly
-  mpq_class q = e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e)))
-                       : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
-  q.canonicalize();
-  return q;
-}
-
 // Side of pi * c relative to m (c, m rational), decided with pi enclosed at 8000 bits by directed
 // rounding; the values used are at least ~2^-450 away from m relative, far above 2^-7990.
 int side_of_pi_times(const mpq_class& c, const mpq_class& m) {
-  mpfr_t lo, hi, t;
-  mpfr_inits2(8000, lo, hi, t, static_cast<mpfr_ptr>(nullptr));
+  mpfr_t lo, hi;
+  mpfr_inits2(8000, lo, hi, static_cast<mpfr_ptr>(nullptr));
   mpfr_const_pi(lo, MPFR_RNDD);
   mpfr_const_pi(hi, MPFR_RNDU);
   const mpq_class lo_q = c * to_mpq(sgn(c) >= 0 ? lo : hi), hi_q = c * to_mpq(sgn(c) >= 0 ? hi : lo);
-  mpfr_clears(lo, hi, t, static_cast<mpfr_ptr>(nullptr));
+  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
   if (lo_q > m) return 1;
   if (hi_q < m) return -1;
   ADD_FAILURE() << "pi * c not separated from m at 8000 bits";
@@ -917,7 +913,7 @@ TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
             const int side = b == 0 ? side_of_pi_times(sc, sm) : (Q23(sc) * radical[b] - Q23(sm)).sign();
             const bool away = side * sign > 0;  // farther from zero than m
             (away ? above : below) += 1;
-            const ExactPi x = b == 0 ? ExactPi{Q23(sc)} : ExactPi{Q23(sc) * radical[b], false};
+            const TestValue x = b == 0 ? TestValue{Q23(sc)} : TestValue{Q23(sc) * radical[b], false};
             SCOPED_TRACE("radical " + std::to_string(radicand[b]) + ", m = " + bd.m.get_str() +
                          ", q = " + std::to_string(q) + ", sign " + std::to_string(sign));
             if (bd.dec_away.empty()) {
@@ -932,15 +928,6 @@ TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
   }
   EXPECT_GT(above, 5000);  // both sides of the boundaries occur often
   EXPECT_GT(below, 5000);
-}
-
-mpq_class to_mpq_rounded(const mpq_class& q, mpfr_prec_t bits, mpfr_rnd_t dir) {
-  mpfr_t r;
-  mpfr_init2(r, bits);
-  mpfr_set_q(r, q.get_mpq_t(), dir);
-  const mpq_class out = to_mpq(r);
-  mpfr_clear(r);
-  return out;
 }
 
 TEST(Q23Interval, ContainsTheValueAndIsAtMostOneUlpWide) {

@@ -1,6 +1,8 @@
 #include "theory/exact/expr.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
@@ -14,6 +16,8 @@ namespace {
 // powers ("2**100000000") beyond these are rejected, far above anything a printed value needs.
 constexpr long max_decimal_exponent = 10000;
 constexpr long max_power = 10000;
+constexpr long max_pi_power = 10000;
+constexpr std::size_t max_power_bits = 1 << 20;  // estimated size of a power's coefficients
 
 bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; }
@@ -113,6 +117,7 @@ std::string pi_power_str(long k) { return k == 0 ? "pi^0" : k == 1 ? "pi" : "pi^
 // c*pi^k in the canonical radical form of c, for messages.
 std::string value_str(const Value& v) {
   if (v.k == 0) return v.c.str();
+  if (v.c == Q23(1)) return pi_power_str(v.k);
   return "(" + v.c.str() + ")*" + pi_power_str(v.k);
 }
 
@@ -235,6 +240,16 @@ class Parser {
       k /= 2;
     }
     if (n < 0 && b.is_zero()) fail(at, "a nonzero base under a negative exponent (division by zero)", "base 0");
+    if (std::abs(k * n) > max_pi_power)
+      fail(at, "a power of pi of magnitude at most " + std::to_string(max_pi_power), pi_power_str(k * n));
+    std::size_t base_bits = 0;
+    for (int i = 0; i < 4; ++i) {
+      const mpq_class& c = b.coeff(i);
+      base_bits = std::max(base_bits, mpz_sizeinbase(c.get_num().get_mpz_t(), 2) + mpz_sizeinbase(c.get_den().get_mpz_t(), 2));
+    }
+    if (base_bits * static_cast<std::size_t>(std::abs(n)) > max_power_bits)
+      fail(at, "a power whose exact value has at most about " + std::to_string(max_power_bits) + " bits",
+           "about " + std::to_string(base_bits * static_cast<std::size_t>(std::abs(n))) + " bits");
     Q23 r = int_power(b, static_cast<unsigned long>(n < 0 ? -n : n));
     if (n < 0) r = r.inverse();
     return Value::of(std::move(r), k * n);
@@ -273,10 +288,10 @@ class Parser {
         if (!accept("(")) fail(pos_, "'(' after sqrt");
         Value arg = expr();
         if (!accept(")")) fail(pos_, "')' to close sqrt( at position " + std::to_string(at));
-        if (arg.k % 2 != 0) fail(at, "sqrt of a value without an odd power of pi", "sqrt(" + value_str(arg) + ")");
-        if (arg.c.sign() < 0) fail(at, "sqrt of a non-negative value", "sqrt(" + arg.c.str() + ")");
+        if (arg.k % 2 != 0) fail(at, "an argument of sqrt without an odd power of pi", "sqrt(" + value_str(arg) + ")");
+        if (arg.c.sign() < 0) fail(at, "a non-negative argument of sqrt", "sqrt(" + arg.c.str() + ")");
         auto root = arg.c.sqrt();
-        if (!root) fail(at, "sqrt of a value whose root lies in Q(sqrt2, sqrt3)", "sqrt(" + arg.c.str() + ")");
+        if (!root) fail(at, "an argument of sqrt whose root lies in Q(sqrt2, sqrt3)", "sqrt(" + arg.c.str() + ")");
         return Value::of(*root, arg.k / 2);
       }
       fail(at, "a number, 'pi', 'sqrt(' or '(' (unknown name '" + std::string(name) + "')");

@@ -201,7 +201,6 @@ std::string decimal_of(const Q23& x, bool times_pi, int digits) {
   if (!times_pi && x.is_rational()) return format_decimal(rational_decimal(x.coeff(Q23::one), digits));
   // Irrational: never exactly on a decimal rounding boundary, so the refinement terminates.
   return format_decimal(refine(x, times_pi, [&](mpfr_t lo, mpfr_t hi) -> std::optional<Decimal> {
-    if (mpfr_sgn(lo) != mpfr_sgn(hi)) return std::nullopt;
     Decimal a = mpfr_decimal(lo, digits), b = mpfr_decimal(hi, digits);
     if (a == b) return a;
     return std::nullopt;

@@ -1,0 +1,49 @@
+// JSON views of the analysis results for `grainproof analyze --json` (issue 4): `strain.<name>` with
+// `gradient` (3x3, e_ij = du_i/dx_j), `symmetric`, `volume` (null when the definition has none), `n_used`;
+// `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components). Numbers as
+// doubles; the library keeps the working precision, the JSON is for reading.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "lib/analysis/emt.hpp"
+#include "lib/analysis/emt_slopes.hpp"
+#include "lib/analysis/strain_bestfit.hpp"
+
+namespace grainproof::analysis {
+
+template <class T, std::size_t R, std::size_t C>
+nlohmann::json matrix_json(const math::Mat<T, R, C>& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < R; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (std::size_t j = 0; j < C; ++j) row.push_back(as_double(m(i, j)));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+template <class T>
+nlohmann::json strain_json(const StrainResult<T>& s) {
+  return {{"gradient", matrix_json(s.gradient)},
+          {"symmetric", matrix_json(s.symmetric)},
+          {"volume", s.volume ? nlohmann::json(as_double(*s.volume)) : nlohmann::json(nullptr)},
+          {"n_used", s.n_used}};
+}
+
+template <class T>
+nlohmann::json emt_json(const StaticEmt<T>& e, EmtConvention conv) {
+  return {{"convention", conv == EmtConvention::canonical ? "eq74" : "eq147_tav"},
+          {"C", matrix_json(e.C)},
+          {"volume", as_double(e.volume)},
+          {"n_spheres", e.n_spheres},
+          {"n_contacts", e.n_contacts},
+          {"fabric_per_sphere", matrix_json(e.fabric_per_sphere)}};
+}
+
+template <class T>
+nlohmann::json emt_slopes_json(const EmtFromSlopes<T>& e) {
+  return {{"C", matrix_json(e.C)}, {"uncertainty", matrix_json(e.uncertainty)}, {"known_columns", e.known}};
+}
+
+}  // namespace grainproof::analysis

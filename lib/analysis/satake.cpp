@@ -1,0 +1,104 @@
+// Satake's strain over the contacts of a snapshot (lib/analysis/satake.hpp), instantiated for double, quad
+// and mpfr50.
+#include "lib/analysis/satake.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "lib/tessellation/cell_geometry.hpp"
+#include "lib/tessellation/selection_mask.hpp"
+
+namespace grainproof::analysis {
+
+template <class T>
+SatakeSystem<T>::SatakeSystem(const PointSet<T>& reference, const Selection& selection,
+                              const tessellation::Options& options)
+    : reference_(reference), frame_(tessellation::make_frame(reference)) {
+  tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::regular,
+                                   options);
+  selected_ = tessellation::selection_mask(reference_, frame_, selection);
+  edges_ = tessellation::edge_table(tess_);
+  const std::size_t ne = edges_.edges.size();
+  h_.assign(ne, math::Vec3<T>{});
+  branch_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto& edge = edges_.edges[e];
+    branch_[e] = frame_.position(tessellation::Node{edge.n, edge.r}) - frame_.x[edge.m];
+  }
+  tessellation::CascadeSum<T> cell_volume, volume;
+  for (std::size_t c = 0; c < tess_.cells.size(); ++c) {
+    const auto& cell = tess_.cells[c];
+    // Local coordinates about node 0: the cell's size sets the round-off, not its distance from the origin.
+    const math::Vec3<T> origin = frame_.position(cell[0]);
+    std::array<math::Vec3<T>, 4> x;
+    std::array<T, 4> w;
+    for (std::size_t k = 0; k < 4; ++k) {
+      x[k] = frame_.position(cell[k]) - origin;
+      w[k] = reference_.radius[cell[k].sphere] * reference_.radius[cell[k].sphere];  // eq. (44): weight r^2
+    }
+    cell_volume.add(tessellation::cell_geometry(x).volume);
+    const math::Vec3<T> D = tessellation::power_centre(x, w);  // eq. (47) Dirichlet centre
+    std::array<math::Vec3<T>, 4> F;  // power centre of the face opposite node k
+    F[0] = tessellation::power_centre(x[1], x[2], x[3], w[1], w[2], w[3]);
+    F[1] = tessellation::power_centre(x[0], x[2], x[3], w[0], w[2], w[3]);
+    F[2] = tessellation::power_centre(x[0], x[1], x[3], w[0], w[1], w[3]);
+    F[3] = tessellation::power_centre(x[0], x[1], x[2], w[0], w[1], w[2]);
+    for (std::size_t k = 0; k < 6; ++k) {
+      const auto [i, j, a, b] = tessellation::cell_edges[k];
+      const math::Vec3<T> p = tessellation::power_point(x[i], x[j], w[i], w[j]);
+      // The part of face i-j in this cell: quadrilateral p, F_ija (opposite b), D, F_ijb (opposite a),
+      // its area vector (1/2)[(F_ija - p) x (D - p) + (D - p) x (F_ijb - p)], along x_j - x_i for a
+      // positively oriented (i, j, a, b).
+      const math::Vec3<T> dp = D - p;
+      math::Vec3<T> piece = (math::cross(F[b] - p, dp) + math::cross(dp, F[a] - p)) / T(2);
+      if (edges_.cell_edge_sign[c][k] < 0) piece = -piece;
+      h_[edges_.cell_edge[c][k]] += piece;
+    }
+  }
+  used_.assign(ne, 0);
+  volume_c_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    volume_c_[e] = math::dot(branch_[e], h_[e]) / T(3);  // eq. (51)
+    const auto& edge = edges_.edges[e];
+    used_[e] = selected_[edge.m] && selected_[edge.n] && !edges_.on_hull[e];
+    if (used_[e]) {
+      ++contacts_used_;
+      volume.add(volume_c_[e]);
+    }
+  }
+  cell_volume_ = cell_volume.value();
+  volume_ = volume.value();
+  if (contacts_used_ == 0)
+    throw std::invalid_argument(
+        "satake: the selection leaves no contact (a contact is used when both its spheres are selected and its "
+        "power face is closed)");
+}
+
+template <class T>
+math::Mat3<T> SatakeSystem<T>::branch_dual_sum() const {
+  tessellation::CascadeSum<math::Mat3<T>> s;
+  for (std::size_t e = 0; e < h_.size(); ++e)
+    if (used_[e]) s.add(math::outer(branch_[e], h_[e]));
+  return s.value();
+}
+
+template <class T>
+tessellation::TessellationStrain<T> SatakeSystem<T>::strain(const tessellation::Displacement<T>& u) const {
+  if (u.u.size() != frame_.x.size())
+    throw std::invalid_argument("satake: " + std::to_string(u.u.size()) + " displacements for " +
+                                std::to_string(frame_.x.size()) + " spheres");
+  tessellation::CascadeSum<math::Mat3<T>> s;
+  for (std::size_t e = 0; e < h_.size(); ++e) {
+    if (!used_[e]) continue;
+    const auto& edge = edges_.edges[e];
+    const math::Vec3<T> uc = u.of(frame_, tessellation::Node{edge.n, edge.r}) - u.u[edge.m];
+    s.add(math::outer(uc, h_[e]));  // eq. (56), gradient convention
+  }
+  return tessellation::make_strain(s.value(), volume_, contacts_used_);
+}
+
+template class SatakeSystem<double>;
+template class SatakeSystem<dem::quad>;
+template class SatakeSystem<dem::mpfr50>;
+
+}  // namespace grainproof::analysis

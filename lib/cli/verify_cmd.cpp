@@ -1,0 +1,77 @@
+// grainproof verify [--label quick|full] [--case NAME] [--json]: the physics validation suite outside
+// ctest (verify/cases/*.toml, format in verify/cases/README.md). A progress line per case on stderr, then the
+// summary table (Markdown) or the JSON of every case on stdout. Exit 0 all passed, 1 a case failed,
+// 2 bad usage or a bad case file.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lib/cli/commands.hpp"
+#include "lib/validation/case.hpp"
+#include "lib/validation/runner.hpp"
+
+namespace grainproof::cli {
+
+namespace {
+struct VerifyOptions {
+  std::string label, name, cases = "verify/cases", root;
+  bool json = false;
+};
+}  // namespace
+
+void register_verify(CLI::App& app) {
+  auto o = std::make_shared<VerifyOptions>();
+  auto* cmd = app.add_subcommand("verify", "Run the physics validation cases (verify/cases/*.toml): simulation against exact theory, thesis beside");
+  cmd->add_option("--label", o->label, "only the cases with this label")->check(CLI::IsMember({"quick", "full"}));
+  cmd->add_option("--case", o->name, "only the case with this name");
+  cmd->add_option("--cases", o->cases, "the case directory (default verify/cases)");
+  cmd->add_option("--root", o->root, "repository root the scene paths are relative to (default: two levels above --cases)");
+  cmd->add_flag("--json", o->json, "print the results as JSON instead of the table");
+  cmd->callback([o] {
+    try {
+      auto all = validation::load_cases(o->cases);
+      std::vector<validation::Case> todo;
+      for (auto& c : all)
+        if ((o->label.empty() || std::count(c.labels.begin(), c.labels.end(), o->label)) && (o->name.empty() || c.name == o->name))
+          todo.push_back(std::move(c));
+      if (todo.empty())
+        throw std::invalid_argument("no case in " + o->cases + " matches" + (o->name.empty() ? "" : " --case " + o->name) +
+                                    (o->label.empty() ? "" : " --label " + o->label));
+      validation::RunnerOptions ro;
+      if (o->root.empty()) {
+        auto dir = std::filesystem::absolute(o->cases).lexically_normal();
+        if (dir.filename().empty()) dir = dir.parent_path();  // "verify/cases/"
+        ro.root = dir.parent_path().parent_path().string();   // verify/cases -> the repository root
+      } else {
+        ro.root = o->root;
+      }
+      std::vector<validation::CaseResult> results;
+      for (std::size_t i = 0; i < todo.size(); ++i) {
+        std::cerr << "[" << i + 1 << "/" << todo.size() << "] " << todo[i].name << " ... " << std::flush;
+        results.push_back(validation::run_case(todo[i], ro));
+        const auto& r = results.back();
+        std::cerr << (r.pass ? "PASS" : "FAIL") << " (" << r.seconds << " s)" << (r.failure.empty() ? "" : ": " + r.failure) << "\n";
+      }
+      if (o->json) {
+        nlohmann::json j = nlohmann::json::array();
+        for (const auto& r : results) j.push_back(validation::to_json(r));
+        std::cout << j.dump(1) << "\n";
+      } else {
+        std::cout << validation::summary_table(results);
+      }
+      const bool ok = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.pass; });
+      set_exit_code(ok ? exit_ok : exit_failed);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "grainproof verify: " << e.what() << "\n";
+      set_exit_code(exit_usage);
+    } catch (const std::exception& e) {
+      std::cerr << "grainproof verify: " << e.what() << "\n";
+      set_exit_code(exit_failed);
+    }
+  });
+}
+
+}  // namespace grainproof::cli
