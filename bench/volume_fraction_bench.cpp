@@ -100,8 +100,7 @@ void moving_average(benchmark::State& st, const analysis::PointSet<double>& ps) 
   double avg = 0;
   for (auto _ : st) {
     const auto ma = analysis::moving_average(ps, opt);
-    avg = ma.average;
-    benchmark::DoNotOptimize(avg);
+    avg = ma.average;  // (not DoNotOptimize(double): Debian's benchmark 1.7 miscompiles it with GCC 12)
   }
   st.counters["spheres"] = static_cast<double>(ps.size());
   st.counters["average"] = avg;

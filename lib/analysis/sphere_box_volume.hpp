@@ -371,7 +371,7 @@ T gauss_kronrod(const F& f, const T& a, const T& b, const T& tol, int depth, T& 
 // the integral over s in [0, h] of the area of the disk at c + (r - s) m with radius^2 = s (2 r - s).
 template <class T>
 VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Vec3<T>& m, const T& h,
-                              const AlignedBox<T>& box, const T& rel_tol) {
+                              const AlignedBox<T>& box, const T& tol) {
   using std::abs;
   using std::sqrt;
   if (!(h > T(0))) return {T(0), T(0)};
@@ -445,7 +445,7 @@ VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Ve
   T err(0), v(0);
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (!(cuts[i + 1] > cuts[i])) continue;
-    v += gauss_kronrod<T>(area, cuts[i], cuts[i + 1], T(rel_tol * full * (cuts[i + 1] - cuts[i]) / h), 30, err);
+    v += gauss_kronrod<T>(area, cuts[i], cuts[i + 1], T(tol * (cuts[i + 1] - cuts[i]) / h), 30, err);
   }
   return {std::max(T(0), std::min(v, full)), err + T(16) * unit_roundoff<T>() * full};
 }
@@ -453,10 +453,11 @@ VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Ve
 }  // namespace detail
 
 // |B_i n B_j n box|: the overlap lens of spheres (ci, ri) and (cj, rj) inside the box (see the header
-// comment); the error bound includes the Gauss-Kronrod error estimate (tolerance rel_tol x lens volume).
+// comment); the error bound includes the Gauss-Kronrod error estimate, asked to meet
+// max(rel_tol x lens volume, abs_tol).
 template <class T>
 VolumeBound<T> lens_box_volume(const math::Vec3<T>& ci, const T& ri, const math::Vec3<T>& cj, const T& rj,
-                               const AlignedBox<T>& box, const T& rel_tol = T(1e-10)) {
+                               const AlignedBox<T>& box, const T& rel_tol = T(1e-10), const T& abs_tol = T(0)) {
   using std::sqrt;
   using std::abs;
   box.validate("lens-box volume: box");
@@ -479,8 +480,9 @@ VolumeBound<T> lens_box_volume(const math::Vec3<T>& ci, const T& ri, const math:
   const T hi = overlap * (d + rj - ri) / (T(2) * d);
   const T hj = overlap * (d + ri - rj) / (T(2) * d);
   const math::Vec3<T> n = b / d;
-  const auto a = detail::cap_box_volume(ci, ri, n, hi, box, rel_tol);
-  const auto c = detail::cap_box_volume(cj, rj, -n, hj, box, rel_tol);
+  const T tol = std::max(T(rel_tol * (detail::cap_volume(ri, hi) + detail::cap_volume(rj, hj))), abs_tol) / T(2);
+  const auto a = detail::cap_box_volume(ci, ri, n, hi, box, tol);
+  const auto c = detail::cap_box_volume(cj, rj, -n, hj, box, tol);
   return {a.volume + c.volume, a.error_bound + c.error_bound};
 }
 

@@ -161,7 +161,7 @@ void for_each_overlapping_pair(const std::vector<Piece<T>>& pieces, const Aligne
             if (j <= i) continue;
             const math::Vec3<T> d = pieces[j].centre - pieces[i].centre;
             const T s = pieces[i].radius + pieces[j].radius;
-            if (math::dot(d, d) < s * s) f(pieces[i], pieces[j]);
+            if (math::dot(d, d) < s * s) f(i, j);
           }
         }
   }
@@ -175,9 +175,8 @@ VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& bo
   using std::floor;
   ps.validate();
   validate_cell_box(box, "volume fraction: box");
-  if (!(options.rel_tol > 0.0) || !(options.lens_rel_tol > 0.0))
-    throw std::invalid_argument("volume fraction: rel_tol = " + std::to_string(options.rel_tol) +
-                                ", lens_rel_tol = " + std::to_string(options.lens_rel_tol) + " (both must be > 0)");
+  if (!(options.rel_tol > 0.0) || !(options.rel_tol < 1.0))
+    throw std::invalid_argument("volume fraction: rel_tol = " + std::to_string(options.rel_tol) + " (need 0 < rel_tol < 1)");
   VolumeFraction<T> out;
   out.box = box;
   out.box_volume = box.volume();
@@ -240,14 +239,22 @@ VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& bo
   const T u = detail::unit_roundoff<T>();
   err += T(4) * u * whole_volume + T(2) * u * out.solid_volume;  // the whole spheres and the compensated sum
   if (options.subtract_lenses) {
+    // Each lens to rel_tol |box| / (2 n_pairs): the lenses add at most rel_tol/2 to the fraction's error, as far
+    // as the Gauss-Kronrod estimates hold.
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for_each_overlapping_pair(touching, box, [&](std::size_t i, std::size_t j) { pairs.emplace_back(i, j); });
+    const T lens_abs_tol = T(options.rel_tol) * out.box_volume / T(2 * std::max<std::size_t>(1, pairs.size()));
     Sum<T> lens;
-    for_each_overlapping_pair(touching, box, [&](const Piece<T>& a, const Piece<T>& b) {
-      const VolumeBound<T> v = lens_box_volume(a.centre, a.radius, b.centre, b.radius, box, T(options.lens_rel_tol));
-      if (!(v.volume > T(0))) return;
+    for (const auto& [i, j] : pairs) {
+      const Piece<T>& a = touching[i];
+      const Piece<T>& b = touching[j];
+      const VolumeBound<T> v =
+          lens_box_volume(a.centre, a.radius, b.centre, b.radius, box, T(0), lens_abs_tol);
+      if (!(v.volume > T(0))) continue;
       lens.add(v.volume);
       err += v.error_bound;
       ++out.lenses;
-    });
+    }
     out.lens_volume = lens.value();
   }
   out.fraction = (out.solid_volume - out.lens_volume) / out.box_volume;

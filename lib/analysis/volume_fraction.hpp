@@ -16,8 +16,8 @@
 //
 // Accuracy (double): each cut sphere is evaluated with an absolute tolerance rel_tol |box| / (2 n_cut),
 // escalating its precision when needed (sphere_box_volume below), so the spheres contribute at most
-// rel_tol/2 to the fraction's error; error_bound adds the round-off of the whole spheres and the lens
-// quadrature estimates. Image positions are formed in T (p + m L): a perturbation of a centre by u |p + m L|.
+// rel_tol/2 to the fraction's error; each lens cut by the box to rel_tol |box| / (2 n_lenses) by its
+// quadrature estimate; error_bound adds these, the round-off of the whole spheres and of the sums. Image positions are formed in T (p + m L): a perturbation of a centre by u |p + m L|.
 #pragma once
 
 #include <cstddef>
@@ -39,8 +39,9 @@ VolumeBound<T> sphere_box_volume(const math::Vec3<T>& centre, const T& radius, c
 
 struct VolumeFractionOptions {
   bool subtract_lenses = false;  // subtract |B_i n B_j n box| for every overlapping pair
-  double rel_tol = 1e-13;        // target for the sphere volumes' share of the fraction's error (absolute)
-  double lens_rel_tol = 1e-10;   // Gauss-Kronrod tolerance, relative to each lens volume
+  // Target for the error of the fraction (absolute): rel_tol/2 for the sphere parts (a bound), rel_tol/2 for the
+  // lens parts (Gauss-Kronrod estimates), shared equally among the cut spheres and among the lenses.
+  double rel_tol = 1e-13;
 };
 
 template <class T>

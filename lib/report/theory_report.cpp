@@ -146,6 +146,13 @@ void internal_relaxation(ReportBuilder& r, const json& t) {
               ". $C^{\\mathrm{affine}}_{1111} = " + dec(pre["affine_voigt"][0][0], 10) + "$, $C^{\\mathrm{relaxed}}_{1111} = " +
               dec(pre["relaxed_voigt"][0][0], 10) + "$ (units $k/l$); the exact slope $\\partial C^{\\mathrm{affine}}/\\partial(\\delta/l)$ is:");
   r.math_block(matrix_latex(pre["affine_voigt_d_dx"], "\\frac{\\partial C^{\\mathrm{affine}}}{\\partial(\\delta/l)} = \\frac{k}{l}"));
+  r.paragraph("A DEM stress-strain slope measures neither of these exactly but the tangent of the Cauchy stress of eq. 11 "
+              "(tension positive, current volume) of the pre-stressed crystal, whose reference stress is $\\sigma_0 = " +
+              radical_latex(pre["prestress"][0][0]["exact"].get<std::string>()) +
+              "\\,k/l\\cdot I$: the relaxed tangent has $d\\sigma_{11}/d\\varepsilon_{11} = " + dec(pre["stress_strain_relaxed_voigt"][0][0], 10) +
+              "$ and $d\\sigma_{22}/d\\varepsilon_{11} = " + dec(pre["stress_strain_relaxed_voigt"][1][0], 10) +
+              "$ (units $k/l$); the transverse entries exceed the elastic constants by $-\\sigma_0\\,\\mathrm{tr}\\,\\varepsilon$. "
+              "These are the references of the validation cases `verify/cases/emt_slopes_*`.");
 }
 
 void unit_cell(ReportBuilder& r, const json& t) {

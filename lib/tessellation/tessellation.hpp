@@ -61,6 +61,10 @@ struct Options {
   std::vector<std::uint32_t> order;
   bool one_at_a_time = false;   // insert one point at a time in `order` (no spatial sort)
   double margin_spacings = 3.0;  // initial margin in mean spacings (V/N)^(1/3)
+  // Delaunay only: re-split degenerate octahedra (co-spherical up to rounding) along the exact theory's
+  // "cgal" diagonal (lib/tessellation/resplit.hpp), so a perfect lattice is split alike in every layer gap.
+  bool resplit_octahedra = true;
+  std::size_t* resplit_count = nullptr;  // if set, receives the number of octahedra re-split
 };
 
 struct Tessellation {

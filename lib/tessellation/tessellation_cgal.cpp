@@ -1,6 +1,7 @@
 // CGAL's Delaunay and regular triangulations behind lib/tessellation/tessellation.hpp (the only translation
 // unit of lib/ that includes CGAL's triangulation headers).
 #include "lib/tessellation/tessellation.hpp"
+#include "lib/tessellation/resplit.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -286,7 +287,11 @@ Tessellation tessellate(const Input& in, Kind kind, const Options& opt) {
   t.kind = kind;
   t.boundary = in.boundary;
   t.spheres = n;
-  return kind == Kind::delaunay ? run<DT>(in, opt, std::move(t)) : run<RT>(in, opt, std::move(t));
+  if (kind == Kind::regular) return run<RT>(in, opt, std::move(t));
+  t = run<DT>(in, opt, std::move(t));
+  const std::size_t resplit = opt.resplit_octahedra ? resplit_degenerate_octahedra(in, t) : 0;
+  if (opt.resplit_count) *opt.resplit_count = resplit;
+  return t;
 }
 
 }  // namespace grainproof::tessellation

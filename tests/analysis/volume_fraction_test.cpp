@@ -571,8 +571,8 @@ TEST(VolumeFraction, BoxThroughHcpConvergesToTheLatticeFraction) {
 
 TEST(VolumeFraction, LensCorrectionGivesTheUnionVolume) {
   // Periodic HCP: 6 contacts per sphere, no point in three spheres (delta/a = 1e-3 < 2 - sqrt3), so the union's
-  // fraction is phi - 6 N lens / V exactly. Lenses cut by the box faces go through the Gauss-Kronrod rule
-  // (1e-10 of each lens volume, i.e. 1e-16 of the fraction).
+  // fraction is phi - 6 N lens / V exactly. Lenses cut by the box faces go through the Gauss-Kronrod rule,
+  // each to 1e-13 |box| / (2 n_lenses), within the reported bound.
   auto s = analysis::testing::perfect_hcp<double>(6, 4, 4);
   const double a = s.a, l = s.l;
   const double phi = static_cast<double>(hcp_fraction(a, l));

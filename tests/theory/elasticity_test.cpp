@@ -191,3 +191,59 @@ TEST(Elasticity, PrestressedHessianMatchesFiniteDifferencesOfTheExactSpringEnerg
       EXPECT_LT(abs(fd - exact), R("1e-30")) << "C" << I << J;
     }
 }
+
+TEST(Elasticity, CauchyTangentMatchesFiniteDifferencesOfTheEq11Stress) {
+  // sigma(eps) = (1/V(eps)) sum_c U'(|l_c|) l_c (x) l_c / |l_c| over the bonds of a cell strained by (I + eps),
+  // with the B sublattice shifted by s(eps) = internal_shift eps for the relaxed tangent; 300 digits, central
+  // differences with h = 1e-30: truncation ~h^2, round-off ~1e-300/h; the normals enter with 120 digits
+  // (1e-120/h = 1e-90). 1e-25 absolute in units k/l catches any O(x) = O(1/2139) error.
+  using R = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<300>>;
+  const Q23 x = Q23::rational(1, 2139);
+  const auto el = hcp_elasticity(x);
+  const auto normals = contact_normals(Layer::A);
+  const R rest = R(1) + R(1) / R(2139);
+  auto stress = [&](const std::array<R, 6>& e, bool relax) {
+    const R eps[3][3] = {{e[0], e[5] / 2, e[4] / 2}, {e[5] / 2, e[1], e[3] / 2}, {e[4] / 2, e[3] / 2, e[2]}};
+    R s[3] = {0, 0, 0};
+    if (relax)
+      for (int p = 0; p < 3; ++p)
+        for (int J = 0; J < 6; ++J) s[p] += R(el.internal_shift(static_cast<std::size_t>(p), static_cast<std::size_t>(J)).decimal(120)) * e[static_cast<std::size_t>(J)];
+    std::array<std::array<R, 3>, 3> sig{};
+    for (std::size_t c = 0; c < 12; ++c) {
+      R v[3], r[3];
+      for (int i = 0; i < 3; ++i) v[i] = R(normals[c][static_cast<std::size_t>(i)].decimal(120));
+      for (int i = 0; i < 3; ++i) r[i] = v[i] + eps[i][0] * v[0] + eps[i][1] * v[1] + eps[i][2] * v[2] + (is_interlayer_contact(c) ? s[i] : R(0));
+      const R len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      const R force = -(rest - len);  // U'(|l|), units k l
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) sig[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] += force * r[i] * r[j] / len;
+    }
+    const R det = (1 + eps[0][0]) * ((1 + eps[1][1]) * (1 + eps[2][2]) - eps[1][2] * eps[2][1]) -
+                  eps[0][1] * (eps[1][0] * (1 + eps[2][2]) - eps[1][2] * eps[2][0]) +
+                  eps[0][2] * (eps[1][0] * eps[2][1] - (1 + eps[1][1]) * eps[2][0]);
+    for (auto& row : sig)
+      for (auto& v : row) v /= sqrt(R(2)) * det;
+    return sig;
+  };
+  const R h("1e-30");
+  for (bool relax : {false, true})
+    for (std::size_t J = 0; J < 6; ++J) {
+      std::array<R, 6> ep{0, 0, 0, 0, 0, 0}, em{0, 0, 0, 0, 0, 0};
+      ep[J] = h;
+      em[J] = -h;
+      const auto sp = stress(ep, relax), sm = stress(em, relax);
+      for (std::size_t I = 0; I < 6; ++I) {
+        const auto [i, j] = math::voigt_pairs[I];
+        const R fd = (sp[i][j] - sm[i][j]) / (2 * h);
+        const R exact((relax ? el.relaxed_cauchy : el.affine_cauchy)(I, J).decimal(60));
+        EXPECT_LT(abs(fd - exact), R("1e-25")) << (relax ? "relaxed " : "affine ") << I << J;
+      }
+    }
+  // and the reference stress: sigma0 = -2 sqrt2 x I (units k/l) from sum n n = 4 I
+  EXPECT_EQ(el.prestress(0, 0), -Q23(2) * Q23::sqrt2() * x);
+  EXPECT_EQ(el.prestress(0, 1), Q23(0));
+  // without pre-stress the tangents are the elastic constants
+  const auto h0 = hcp_elasticity();
+  EXPECT_EQ(h0.affine_cauchy, h0.affine);
+  EXPECT_EQ(h0.relaxed_cauchy, h0.relaxed);
+}

@@ -15,6 +15,19 @@ M3 bond_hessian(const V3& n, const Q23& x) {
 
 // 1/sqrt(2): l^3 / V of the two-sphere periodic cell (eq. 88: V = sqrt2 l^3).
 Q23 inverse_cell_volume() { return Q23(1) / Q23::sqrt2(); }
+
+// Change of one bond's term U'(|l|) l (x) l / |l| of eq. (11) (per V, units k/l) when the bond vector changes
+// by l dv: k l^2 [ (n.dv) n n - x (dv n^T + n dv^T - (n.dv) n n) ] with U'' = k, U' = -k delta = -k x l.
+M3 bond_stress_change(const V3& n, const V3& dv, const Q23& x) {
+  const Q23 ndv = math::dot(n, dv);
+  const M3 nn = math::outer(n, n);
+  return nn * ndv - x * (math::outer(dv, n) + math::outer(n, dv) - nn * ndv);
+}
+
+std::size_t voigt_of(std::size_t I, std::size_t& j) {
+  j = math::voigt_pairs[I].second;
+  return math::voigt_pairs[I].first;
+}
 }  // namespace
 
 Voigt fabric_of_contact(const V3& n) { return math::nnnn_voigt(n); }  // eq. (78)
@@ -53,6 +66,27 @@ HcpElasticity hcp_elasticity(const Q23& x) {
   // Minimise (1/2) sum_AB (E n + s)^T H (E n + s) over s: M s = -B eps (the linear term in s vanishes
   // because sum_AB n = 0, so the pre-stressed reference is an equilibrium of the sublattices).
   out.internal_shift = math::solve_exact(out.shift_stiffness, out.coupling) * Q23(-1);
+  // Cauchy-stress tangents (the DEM slopes): sum of the bond stress changes minus sigma0 tr(eps) (volume change).
+  for (const auto& n : normals) out.prestress -= x * math::outer(n, n);
+  out.prestress *= inverse_cell_volume();
+  for (std::size_t J = 0; J < 6; ++J) {
+    V3 s;
+    for (std::size_t p = 0; p < 3; ++p) s[p] = out.internal_shift(p, J);
+    M3 affine, relaxed;
+    for (std::size_t c = 0; c < 12; ++c) {
+      const V3 En = E[J] * normals[c];
+      affine += bond_stress_change(normals[c], En, x);
+      relaxed += bond_stress_change(normals[c], is_interlayer_contact(c) ? En + s : En, x);
+    }
+    const Q23 trace = E[J](0, 0) + E[J](1, 1) + E[J](2, 2);
+    for (std::size_t I = 0; I < 6; ++I) {
+      std::size_t j = 0;
+      const std::size_t i = voigt_of(I, j);
+      out.affine_cauchy(I, J) = affine(i, j) * inverse_cell_volume() - out.prestress(i, j) * trace;
+      out.relaxed_cauchy(I, J) = relaxed(i, j) * inverse_cell_volume() - out.prestress(i, j) * trace;
+    }
+  }
+
   out.relaxed = out.affine;
   for (std::size_t I = 0; I < 6; ++I)
     for (std::size_t J = 0; J < 6; ++J) {

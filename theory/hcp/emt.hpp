@@ -25,6 +25,12 @@ struct HcpElasticity {
   Shift internal_shift;   // s = internal_shift * eps_voigt, shift of B relative to A in units of l
   math::Mat3<Q23> shift_stiffness;  // M = sum over A->B bonds of the bond Hessian / k
   Shift coupling;         // column J: B_J = sum over A->B bonds of (H/k) (E_J n)
+  // What a DEM stress-strain slope measures: the tangent d sigma_I / d eps_J of the Cauchy stress of eq. 11
+  // (tension positive, current volume) under x -> (I + eps) x, without and with the internal shift. At x = 0
+  // both equal `affine` / `relaxed`; with pre-stress they differ by O(x) terms, among them -sigma0 tr(eps).
+  math::Mat3<Q23> prestress;  // sigma0 = (1/V) sum_c U'(l) l n n, units k/l (negative: compression)
+  Voigt affine_cauchy;
+  Voigt relaxed_cauchy;
 };
 
 // Elastic constants of the perfect periodic HCP with nearest-neighbour linear springs, each contact

@@ -37,9 +37,14 @@ json elasticity_section(json& doc, const ThesisParameters& p) {
       {"relaxed_voigt", to_json_number(pre.relaxed)},
       {"internal_shift", to_json_number(pre.internal_shift)},
       {"affine_voigt_d_dx", to_json_number(pre1.affine - harmonic.affine)},
+      {"prestress", to_json_number(pre.prestress)},
+      {"stress_strain_affine_voigt", to_json_number(pre.affine_cauchy)},
+      {"stress_strain_relaxed_voigt", to_json_number(pre.relaxed_cauchy)},
       {"definition",
        "springs of rest length 2a carrying k delta at the reference (x = delta/l); C = second derivative of "
-       "the energy per volume w.r.t. the symmetric strain of x -> (I+eps)x; bond Hessian k[nn - x(I - nn)]"}};
+       "the energy per volume w.r.t. the symmetric strain of x -> (I+eps)x; bond Hessian k[nn - x(I - nn)]. "
+       "stress_strain_*: the tangent d sigma/d eps of the Cauchy stress of eq. 11 (tension positive, current "
+       "volume) -- what the slope of a DEM stress-strain curve measures"}};
   return doc;
 }
 

@@ -1,0 +1,196 @@
+#include "lib/io/lammps_dump.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <istream>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace grainproof::io {
+
+namespace {
+
+struct LineReader {
+  std::istream& is;
+  const std::string& name;
+  std::size_t line_no = 0;
+  std::string line;
+  bool next() {
+    if (!std::getline(is, line)) return false;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  }
+  [[noreturn]] void fail(const std::string& expected) const {
+    throw std::runtime_error(fmt::format("{}:{}: expected {}, found \"{}\"", name, line_no, expected, line.substr(0, 120)));
+  }
+  [[noreturn]] void truncated(const std::string& expected) const {
+    throw std::runtime_error(fmt::format("{}:{}: file ends early: expected {}", name, line_no + 1, expected));
+  }
+  void need(const std::string& expected) {
+    if (!next()) truncated(expected);
+  }
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  std::string t;
+  while (in >> t) v.push_back(t);
+  return v;
+}
+
+bool to_double(const std::string& t, double& x) {
+  char* end = nullptr;
+  x = std::strtod(t.c_str(), &end);
+  return end != t.c_str() && *end == '\0';
+}
+bool to_long(const std::string& t, long& x) {
+  char* end = nullptr;
+  x = std::strtol(t.c_str(), &end, 10);
+  return end != t.c_str() && *end == '\0';
+}
+
+}  // namespace
+
+std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string& name) {
+  std::vector<LammpsSnapshot> out;
+  LineReader r{is, name};
+  while (r.next()) {
+    if (r.line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (r.line.rfind("ITEM: TIMESTEP", 0) != 0) r.fail("\"ITEM: TIMESTEP\"");
+    LammpsSnapshot s;
+    r.need("the timestep number");
+    {
+      const auto v = split(r.line);
+      if (v.size() != 1 || !to_long(v[0], s.timestep)) r.fail("one integer timestep");
+    }
+    r.need("\"ITEM: NUMBER OF ATOMS\"");
+    if (r.line.rfind("ITEM: NUMBER OF ATOMS", 0) != 0) r.fail("\"ITEM: NUMBER OF ATOMS\"");
+    r.need("the number of atoms");
+    long n = 0;
+    {
+      const auto v = split(r.line);
+      if (v.size() != 1 || !to_long(v[0], n) || n < 0) r.fail("one non-negative integer (the number of atoms)");
+    }
+    r.need("\"ITEM: BOX BOUNDS\"");
+    if (r.line.rfind("ITEM: BOX BOUNDS", 0) != 0) r.fail("\"ITEM: BOX BOUNDS xx yy zz\"");
+    {
+      const auto v = split(r.line.substr(16));
+      if (!v.empty() && (v[0] == "xy" || v.size() > 3)) r.fail("an orthogonal box (triclinic boxes are not supported)");
+      for (std::size_t k = 0; k < 3; ++k) s.periodic[k] = k < v.size() && v[k] == "pp";
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::string what = fmt::format("\"{0}lo {0}hi\" (two numbers)", "xyz"[k]);
+      r.need(what);
+      const auto v = split(r.line);
+      if (v.size() != 2 || !to_double(v[0], s.box[2 * k]) || !to_double(v[1], s.box[2 * k + 1])) r.fail(what);
+      if (!(s.box[2 * k + 1] > s.box[2 * k])) r.fail(fmt::format("{0}hi > {0}lo", "xyz"[k]));
+    }
+    r.need("\"ITEM: ATOMS id x y z ...\"");
+    if (r.line.rfind("ITEM: ATOMS", 0) != 0) r.fail("\"ITEM: ATOMS id x y z ...\"");
+    const auto cols = split(r.line.substr(11));
+    std::map<std::string, std::size_t> col;
+    for (std::size_t c = 0; c < cols.size(); ++c) col.emplace(cols[c], c);
+    auto find = [&](std::initializer_list<const char*> names) -> long {
+      for (const char* nm : names)
+        if (auto it = col.find(nm); it != col.end()) return static_cast<long>(it->second);
+      return -1;
+    };
+    const long cid = find({"id"});
+    std::array<long, 3> cx{find({"x", "xu"}), find({"y", "yu"}), find({"z", "zu"})};
+    std::array<long, 3> cs{find({"xs", "xsu"}), find({"ys", "ysu"}), find({"zs", "zsu"})};
+    const long crad = find({"radius"}), cdia = find({"diameter"});
+    if (cid < 0) r.fail("an \"id\" column in \"ITEM: ATOMS\"");
+    for (std::size_t k = 0; k < 3; ++k)
+      if (cx[k] < 0 && cs[k] < 0) r.fail(fmt::format("a \"{0}\" (or {0}u, {0}s) column in \"ITEM: ATOMS\"", "xyz"[k]));
+    std::vector<long> ids(static_cast<std::size_t>(n));
+    std::vector<std::array<double, 3>> pos(static_cast<std::size_t>(n));
+    std::vector<double> rad((crad >= 0 || cdia >= 0) ? static_cast<std::size_t>(n) : 0);
+    for (long a = 0; a < n; ++a) {
+      r.need(fmt::format("atom line {} of {}", a + 1, n));
+      const auto v = split(r.line);
+      if (v.size() != cols.size()) r.fail(fmt::format("{} columns ({})", cols.size(), r.line.empty() ? "" : "as in ITEM: ATOMS"));
+      const auto i = static_cast<std::size_t>(a);
+      if (!to_long(v[static_cast<std::size_t>(cid)], ids[i])) r.fail("an integer atom id");
+      for (std::size_t k = 0; k < 3; ++k) {
+        double x = 0;
+        if (cx[k] >= 0) {
+          if (!to_double(v[static_cast<std::size_t>(cx[k])], x)) r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cx[k])]));
+        } else {
+          if (!to_double(v[static_cast<std::size_t>(cs[k])], x)) r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cs[k])]));
+          x = s.box[2 * k] + x * (s.box[2 * k + 1] - s.box[2 * k]);
+        }
+        pos[i][k] = x;
+      }
+      if (!rad.empty()) {
+        const long c = crad >= 0 ? crad : cdia;
+        double x = 0;
+        if (!to_double(v[static_cast<std::size_t>(c)], x) || !(x > 0)) r.fail("a positive number in column " + cols[static_cast<std::size_t>(c)]);
+        rad[i] = crad >= 0 ? x : x / 2;
+      }
+    }
+    std::vector<std::size_t> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+    for (std::size_t k = 1; k < order.size(); ++k)
+      if (ids[order[k]] == ids[order[k - 1]])
+        throw std::runtime_error(fmt::format("{}: snapshot at timestep {}: atom id {} appears twice (ids must be unique)", name,
+                                             s.timestep, ids[order[k]]));
+    for (const auto i : order) {
+      s.id.push_back(ids[i]);
+      s.position.push_back(pos[i]);
+      if (!rad.empty()) s.radius.push_back(rad[i]);
+    }
+    out.push_back(std::move(s));
+  }
+  if (out.empty()) throw std::runtime_error(name + ": no snapshot (expected \"ITEM: TIMESTEP\")");
+  return out;
+}
+
+std::vector<LammpsSnapshot> read_lammps_dump_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  return read_lammps_dump(in, path);
+}
+
+void write_lammps_dump(std::ostream& os, const LammpsSnapshot& s, const std::vector<std::string>& columns,
+                       const std::vector<std::size_t>& order, int digits) {
+  std::string out = fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS", s.timestep, s.position.size());
+  for (std::size_t k = 0; k < 3; ++k) out += s.periodic[k] ? " pp" : " ff";
+  out += '\n';
+  for (std::size_t k = 0; k < 3; ++k) out += fmt::format("{:.{}g} {:.{}g}\n", s.box[2 * k], digits, s.box[2 * k + 1], digits);
+  out += "ITEM: ATOMS";
+  for (const auto& c : columns) out += " " + c;
+  out += '\n';
+  const std::size_t n = s.position.size();
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::size_t i = order.empty() ? r : order[r];
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c) out += ' ';
+      const auto& nm = columns[c];
+      if (nm == "id") out += std::to_string(s.id.empty() ? static_cast<long>(i + 1) : s.id[i]);
+      else if (nm == "type") out += "1";
+      else if (nm == "x" || nm == "y" || nm == "z") out += fmt::format("{:.{}g}", s.position[i][static_cast<std::size_t>(nm[0] - 'x')], digits);
+      else if (nm == "radius") out += fmt::format("{:.{}g}", s.radius.at(i), digits);
+      else throw std::invalid_argument("write_lammps_dump: column \"" + nm + "\" is not one of id, type, x, y, z, radius");
+    }
+    out += '\n';
+  }
+  os << out;
+}
+
+bool looks_like_lammps_dump(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return line.rfind("ITEM: TIMESTEP", 0) == 0;
+  return false;
+}
+
+}  // namespace grainproof::io

@@ -1,0 +1,180 @@
+#include "lib/io/snapshot_reader.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "lib/io/lammps_dump.hpp"
+#include "lib/io/mercury.hpp"
+
+namespace grainproof::io {
+
+namespace fs = std::filesystem;
+
+std::pair<std::string, std::string> split_snapshot_name(const std::string& name) {
+  std::error_code ec;
+  if (fs::exists(name, ec)) return {name, ""};
+  const auto colon = name.rfind(':');
+  if (colon == std::string::npos) return {name, ""};
+  return {name.substr(0, colon), name.substr(colon + 1)};
+}
+
+namespace {
+
+// Index of the snapshot WHICH names among `times`.
+std::size_t pick(const std::string& which, const std::vector<double>& times, const std::string& file) {
+  const std::size_t n = times.size();
+  if (n == 0) throw std::runtime_error(file + ": no snapshot in the file");
+  if (which == "first") return 0;
+  if (which == "last") return n - 1;
+  if (!which.empty() && which[0] == '#') {
+    char* end = nullptr;
+    const long k = std::strtol(which.c_str() + 1, &end, 10);
+    if (end == which.c_str() + 1 || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= n)
+      throw std::invalid_argument(fmt::format("snapshot {}:{}: index must be #0..#{} (the file has {} snapshots)", file, which,
+                                              n - 1, n));
+    return static_cast<std::size_t>(k);
+  }
+  char* end = nullptr;
+  const double t = std::strtod(which.c_str(), &end);
+  if (end == which.c_str() || *end != '\0')
+    throw std::invalid_argument(fmt::format("snapshot {}:{}: WHICH must be first, last, #K or a time", file, which));
+  double scale = 0;
+  for (double x : times) scale = std::max(scale, std::abs(x));
+  const double tol = 1e-9 * std::max(scale, 1e-300);  // times are printed with up to 17 digits
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::abs(times[k] - t) <= tol) return k;
+  throw std::invalid_argument(fmt::format("snapshot {}:{}: no snapshot at time {} (the file has {} from {} to {})", file, which,
+                                          t, n, times.front(), times.back()));
+}
+
+// "walls" / "box" in a summary.json, if there is one.
+std::optional<analysis::Boundary> boundary_from_summary(const fs::path& summary) {
+  std::ifstream in(summary);
+  if (!in) return std::nullopt;
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(summary.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (j.contains("walls")) return analysis::Boundary::walls;
+  if (j.contains("box")) return analysis::Boundary::periodic;
+  throw std::runtime_error(summary.string() + ": expected a \"box\" (periodic) or \"walls\" entry");
+}
+
+Snapshot from_data(const std::string& file, const std::string& which, std::optional<analysis::Boundary> boundary,
+                   const std::string& format) {
+  std::vector<DataSnapshot> all;
+  try {
+    all = read_data_file(file);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind(file, 0) == 0 ? what : file + ": " + what);
+  }
+  std::vector<double> times;
+  for (const auto& s : all) times.push_back(s.time);
+  const std::size_t k = pick(which, times, file);
+  const auto& d = all[k];
+  Snapshot out;
+  out.source = file;
+  out.format = format;
+  out.index = k;
+  out.count = all.size();
+  out.time = d.time;
+  auto& ps = out.points;
+  ps.boundary = boundary.value_or(analysis::Boundary::periodic);
+  for (std::size_t a = 0; a < 3; ++a) {
+    ps.box_low[a] = d.box[a];
+    ps.box_length[a] = d.box[3 + a] - d.box[a];
+  }
+  for (std::size_t i = 0; i < d.particles.size(); ++i) {
+    const auto& p = d.particles[i];
+    ps.position.push_back({p[0], p[1], p[2]});
+    ps.radius.push_back(p[6]);
+    ps.id.push_back(static_cast<long>(i + 1));
+  }
+  return out;
+}
+
+Snapshot from_dump(const std::string& file, const std::string& which, const SnapshotOptions& o) {
+  const auto all = read_lammps_dump_file(file);
+  std::vector<double> times;
+  for (const auto& s : all) times.push_back(static_cast<double>(s.timestep));
+  const std::size_t k = pick(which, times, file);
+  const auto& d = all[k];
+  Snapshot out;
+  out.source = file;
+  out.format = "lammps-dump";
+  out.index = k;
+  out.count = all.size();
+  out.time = static_cast<double>(d.timestep);
+  auto& ps = out.points;
+  const int pp = int(d.periodic[0]) + int(d.periodic[1]) + int(d.periodic[2]);
+  if (o.boundary) {
+    ps.boundary = *o.boundary;
+  } else if (pp == 3) {
+    ps.boundary = analysis::Boundary::periodic;
+  } else if (pp == 0) {
+    ps.boundary = analysis::Boundary::walls;
+  } else {
+    throw std::runtime_error(file + ": BOX BOUNDS periodic on some axes only (grainproof needs pp pp pp or none; give --boundary)");
+  }
+  for (std::size_t a = 0; a < 3; ++a) {
+    ps.box_low[a] = d.box[2 * a];
+    ps.box_length[a] = d.box[2 * a + 1] - d.box[2 * a];
+  }
+  if (d.radius.empty() && !o.radius)
+    throw std::runtime_error(file + ": the dump has no radius or diameter column: give the radius (--radius)");
+  for (std::size_t i = 0; i < d.position.size(); ++i) {
+    ps.position.push_back({d.position[i][0], d.position[i][1], d.position[i][2]});
+    ps.radius.push_back(d.radius.empty() ? *o.radius : d.radius[i]);
+  }
+  ps.id = d.id;
+  return out;
+}
+
+}  // namespace
+
+Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
+  auto [path, which] = split_snapshot_name(name);
+  if (which.empty()) which = o.default_which;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file or directory");
+  Snapshot s;
+  if (fs::is_directory(path, ec)) {
+    const fs::path dir(path);
+    const fs::path summary = dir / "summary.json";
+    if (!fs::exists(summary, ec))
+      throw std::runtime_error(path + ": not a grainproof run directory (expected " + summary.string() + ")");
+    std::vector<fs::path> data;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && e.path().extension() == ".data") data.push_back(e.path());
+    if (data.empty())
+      throw std::runtime_error(path + ": the run wrote no .data file (the scene's [output] needs files = [\"data\"])");
+    if (data.size() > 1) throw std::runtime_error(path + ": more than one .data file; name the file instead of the directory");
+    const auto b = o.boundary ? o.boundary : boundary_from_summary(summary);
+    s = from_data(data[0].string(), which, b, "grainproof-run");
+  } else if (looks_like_lammps_dump(path)) {
+    s = from_dump(path, which, o);
+  } else {
+    auto b = o.boundary;
+    const fs::path summary = fs::path(path).parent_path() / "summary.json";
+    if (!b && fs::exists(summary, ec)) b = boundary_from_summary(summary);
+    s = from_data(path, which, b, "mercury-data");
+  }
+  try {
+    s.points.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(s.source + ": " + e.what());
+  }
+  return s;
+}
+
+}  // namespace grainproof::io

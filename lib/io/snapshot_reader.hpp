@@ -1,0 +1,47 @@
+// One snapshot of sphere positions for `grainproof analyze --ref A --cur B`, from any of the formats the
+// project reads, as an analysis::PointSet<double>.
+//
+// A snapshot is named "PATH" or "PATH:WHICH":
+//   PATH   a grainproof run directory (DIR/summary.json and the run's one DIR/<name>.data file), a MercuryDPM
+//          .data file (several snapshots), or a LAMMPS `dump custom` file (recognised by "ITEM: TIMESTEP").
+//   WHICH  first | last | #K (the K-th snapshot, 0-based) | a time (.data: the output time in s; dump: the
+//          timestep), matched to 1e-9 relative of the largest time in the file.
+//   Without WHICH, --ref takes the first snapshot and --cur the last (`default_which`).
+// Boundary: a run directory's summary.json says "walls" or "box" (periodic); a .data file next to a
+// summary.json uses it; a lone .data file is periodic unless the caller overrides; a dump is periodic when
+// every BOX BOUNDS flag is "pp", walls when none is, and otherwise rejected. The box is the file's box of
+// that snapshot (MercuryDPM: xmin ymin zmin xmax ymax zmax).
+// Radii: .data gives them; a dump gives them if it has a radius or diameter column, else `radius` must be
+// given. Ids: .data -> 1..N (the thesis numbering), dump -> the file's ids, sorted.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "lib/analysis/point_set.hpp"
+
+namespace grainproof::io {
+
+struct SnapshotOptions {
+  std::string default_which = "last";             // used when the name has no ":WHICH"
+  std::optional<analysis::Boundary> boundary;     // overrides what the files say
+  std::optional<double> radius;                   // for dumps without a radius column (and overrides none else)
+};
+
+struct Snapshot {
+  analysis::PointSet<double> points;
+  std::string source;       // the file read
+  std::string format;       // "grainproof-run", "mercury-data", "lammps-dump"
+  std::size_t index = 0;    // which snapshot of the file (0-based)
+  std::size_t count = 0;    // snapshots in the file
+  double time = 0;          // .data: s; dump: the timestep
+};
+
+// Throws std::runtime_error naming the file (and line, for malformed input) and std::invalid_argument for a
+// bad WHICH, naming the value and the rule.
+Snapshot read_snapshot(const std::string& name, const SnapshotOptions& options = {});
+
+// "PATH:WHICH" -> (PATH, WHICH); a name that is an existing path is never split.
+std::pair<std::string, std::string> split_snapshot_name(const std::string& name);
+
+}  // namespace grainproof::io

@@ -1,0 +1,183 @@
+#include "lib/tessellation/resplit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+namespace grainproof::tessellation {
+
+namespace {
+
+using D3 = std::array<double, 3>;
+
+D3 sub(const D3& a, const D3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+D3 cross(const D3& a, const D3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+
+D3 node_position(const Input& in, const Node& n) {
+  D3 p = in.position[n.sphere];
+  for (std::size_t a = 0; a < 3; ++a) p[a] += double(n.image[a]) * in.box_length[a];
+  return p;
+}
+
+// Circumcentre and radius of 4 points (relative to the first, for accuracy).
+std::pair<D3, double> circumsphere(const std::array<D3, 4>& x) {
+  const D3 e1 = sub(x[1], x[0]), e2 = sub(x[2], x[0]), e3 = sub(x[3], x[0]);
+  const double det = dot(e1, cross(e2, e3));
+  const D3 c23 = cross(e2, e3), c31 = cross(e3, e1), c12 = cross(e1, e2);
+  D3 c{};
+  for (std::size_t a = 0; a < 3; ++a) c[a] = (dot(e1, e1) * c23[a] + dot(e2, e2) * c31[a] + dot(e3, e3) * c12[a]) / (2 * det);
+  const double r = std::sqrt(dot(c, c));
+  for (std::size_t a = 0; a < 3; ++a) c[a] += x[0][a];
+  return {c, r};
+}
+
+struct Key {
+  long i, j, k;
+  bool operator==(const Key&) const = default;
+};
+struct KeyHash {
+  std::size_t operator()(const Key& k) const {
+    return std::hash<long>()(k.i * 73856093L ^ k.j * 19349663L ^ k.k * 83492791L);
+  }
+};
+
+}  // namespace
+
+std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, double rel_tol) {
+  const std::size_t nc = t.cells.size();
+  if (nc < 4) return 0;
+  const bool periodic = in.boundary == analysis::Boundary::periodic;
+  std::vector<D3> centre(nc);
+  std::vector<double> radius(nc);
+  double rmean = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::array<D3, 4> x;
+    for (std::size_t k = 0; k < 4; ++k) x[k] = node_position(in, t.cells[c][k]);
+    std::tie(centre[c], radius[c]) = circumsphere(x);
+    rmean += radius[c];
+  }
+  rmean /= double(nc);
+  // Bins of width h >> the tolerance: equal centres lie in the same or a neighbouring bin.
+  const double h = 1e-6 * rmean;
+  std::array<long, 3> nb{0, 0, 0};
+  if (periodic)
+    for (std::size_t a = 0; a < 3; ++a) nb[a] = std::max<long>(1, static_cast<long>(std::ceil(in.box_length[a] / h)));
+  auto wrapped = [&](D3 c) {
+    if (periodic)
+      for (std::size_t a = 0; a < 3; ++a) c[a] -= std::floor(c[a] / in.box_length[a]) * in.box_length[a];
+    return c;
+  };
+  auto key_of = [&](const D3& w, long di, long dj, long dk) {
+    std::array<long, 3> q{static_cast<long>(std::floor(w[0] / h)) + di, static_cast<long>(std::floor(w[1] / h)) + dj,
+                          static_cast<long>(std::floor(w[2] / h)) + dk};
+    if (periodic)
+      for (std::size_t a = 0; a < 3; ++a) q[a] = ((q[a] % nb[a]) + nb[a]) % nb[a];
+    return Key{q[0], q[1], q[2]};
+  };
+  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> bins;
+  std::vector<D3> w(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    w[c] = wrapped(centre[c]);
+    bins[key_of(w[c], 0, 0, 0)].push_back(static_cast<std::uint32_t>(c));
+  }
+  // Minimum-image offset (in box lengths) that takes centre b onto centre a, and their distance.
+  auto image_shift = [&](std::size_t a, std::size_t b, std::array<int, 3>& shift) {
+    D3 d = sub(centre[a], centre[b]);
+    shift = {0, 0, 0};
+    if (periodic)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double m = std::round(d[k] / in.box_length[k]);
+        shift[k] = static_cast<int>(m);
+        d[k] -= m * in.box_length[k];
+      }
+    return std::sqrt(dot(d, d));
+  };
+  std::vector<char> done(nc, 0);
+  std::size_t resplit = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (done[c]) continue;
+    std::vector<std::pair<std::uint32_t, std::array<int, 3>>> group;
+    const double tol = rel_tol * radius[c];
+    for (long di = -1; di <= 1; ++di)
+      for (long dj = -1; dj <= 1; ++dj)
+        for (long dk = -1; dk <= 1; ++dk) {
+          auto it = bins.find(key_of(w[c], di, dj, dk));
+          if (it == bins.end()) continue;
+          for (const auto o : it->second) {
+            std::array<int, 3> s{};
+            if (image_shift(c, o, s) <= tol &&
+                std::none_of(group.begin(), group.end(), [&](const auto& g) { return g.first == o; }))
+              group.push_back({o, s});
+          }
+        }
+    for (const auto& g : group) done[g.first] = 1;
+    if (group.size() != 4) continue;
+    bool hull = false;
+    for (const auto& g : group) hull = hull || (!t.hull_faces.empty() && t.hull_faces[g.first] != 0);
+    if (hull) continue;
+    // The 6 vertices, each cell translated onto cell c's copy of the octahedron.
+    std::vector<Node> v;
+    for (const auto& [o, s] : group)
+      for (Node n : t.cells[o]) {
+        for (std::size_t a = 0; a < 3; ++a) n.image[a] = static_cast<std::int8_t>(n.image[a] + s[a]);
+        if (std::find(v.begin(), v.end(), n) == v.end()) v.push_back(n);
+      }
+    if (v.size() != 6) continue;
+    const double lt = rel_tol * radius[c];
+    auto lex_less = [&](const Node& a, const Node& b) {
+      const D3 pa = node_position(in, a), pb = node_position(in, b);
+      for (std::size_t k = 0; k < 3; ++k)
+        if (std::abs(pa[k] - pb[k]) > lt) return pa[k] < pb[k];
+      return false;
+    };
+    std::stable_sort(v.begin(), v.end(), lex_less);
+    const Node p = v[2], q = v[3];
+    const D3 xp = node_position(in, p), xq = node_position(in, q);
+    auto opposite = [&](const D3& a, const D3& b) {
+      D3 m{};
+      for (std::size_t k = 0; k < 3; ++k) m[k] = 0.5 * (a[k] + b[k]) - centre[c][k];
+      return std::sqrt(dot(m, m)) <= 1e-6 * radius[c];
+    };
+    if (!opposite(xp, xq)) continue;
+    std::vector<Node> eq;
+    for (std::size_t k = 0; k < 6; ++k)
+      if (k != 2 && k != 3) eq.push_back(v[k]);
+    // ring e0, e1, e2 = opposite of e0, e3
+    std::array<Node, 4> ring{};
+    ring[0] = eq[0];
+    std::vector<Node> rest;
+    int opp = -1;
+    for (std::size_t k = 1; k < 4; ++k)
+      if (opposite(node_position(in, eq[0]), node_position(in, eq[k]))) opp = static_cast<int>(k);
+    if (opp < 0) continue;
+    for (std::size_t k = 1; k < 4; ++k)
+      if (static_cast<int>(k) != opp) rest.push_back(eq[k]);
+    ring = {eq[0], rest[0], eq[static_cast<std::size_t>(opp)], rest[1]};
+    std::array<Cell, 4> fresh;
+    for (std::size_t k = 0; k < 4; ++k) {
+      Cell cell{p, q, ring[k], ring[(k + 1) % 4]};
+      const D3 x0 = node_position(in, cell[0]);
+      const double o = dot(sub(node_position(in, cell[1]), x0),
+                           cross(sub(node_position(in, cell[2]), x0), sub(node_position(in, cell[3]), x0)));
+      if (o < 0) std::swap(cell[2], cell[3]);
+      // canonical translate: the smallest node at image (0, 0, 0)
+      const Node best = *std::min_element(cell.begin(), cell.end(), node_less);
+      for (auto& n : cell)
+        for (std::size_t a = 0; a < 3; ++a) n.image[a] = static_cast<std::int8_t>(n.image[a] - best.image[a]);
+      fresh[k] = cell;
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      t.cells[group[k].first] = fresh[k];
+      if (!t.hull_faces.empty()) t.hull_faces[group[k].first] = 0;
+    }
+    ++resplit;
+  }
+  return resplit;
+}
+
+}  // namespace grainproof::tessellation
