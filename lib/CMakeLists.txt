@@ -1,14 +1,21 @@
 # grainproof -- the DEM and analysis library (packing, dem, analysis, tessellation, io) and the CLI.
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
   packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp validation/*.cpp)
-add_library(grainproof_lib ${LIB_SOURCES} math/vec.hpp)
+# CGAL is confined to *_cgal.cpp, compiled apart: CGAL adds -frounding-math, which must not slow the DEM kernels.
+file(GLOB LIB_CGAL_SOURCES CONFIGURE_DEPENDS tessellation/*_cgal.cpp)
+list(REMOVE_ITEM LIB_SOURCES ${LIB_CGAL_SOURCES})
+add_library(grainproof_cgal_objects OBJECT ${LIB_CGAL_SOURCES})
+target_include_directories(grainproof_cgal_objects PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(grainproof_cgal_objects PRIVATE CGAL::CGAL Eigen3::Eigen Boost::boost PkgConfig::GP_GMPXX PkgConfig::GP_MPFR)
+set_target_properties(grainproof_cgal_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(grainproof_lib ${LIB_SOURCES} $<TARGET_OBJECTS:grainproof_cgal_objects> math/vec.hpp)
 add_library(grainproof::grainproof ALIAS grainproof_lib)
 set_target_properties(grainproof_lib PROPERTIES OUTPUT_NAME grainproof EXPORT_NAME grainproof)
 set_target_properties(grainproof_theory PROPERTIES EXPORT_NAME theory)
 target_include_directories(grainproof_lib PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/grainproof>)
 target_link_libraries(grainproof_lib PUBLIC grainproof_theory Eigen3::Eigen Boost::boost nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt quadmath)
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt quadmath)
 
 add_subdirectory(cli)
 

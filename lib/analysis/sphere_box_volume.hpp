@@ -8,8 +8,9 @@
 //   V = sum_{i,j,k} w_i w_j w_k Q(x_i, y_j, z_k),   Q(a, b, c) = |{x > a, y > b, z > c} n unit ball|,
 // where Q is the orthant ("spherical corner") volume with a closed form: for 0 <= a <= b <= c with
 // a^2 + b^2 + c^2 < 1 and zm = sqrt(1 - a^2 - b^2),  Q = G(zm) - G(c),  G the antiderivative in z of the area
-// of the disk corner {x > a, y > b, x^2 + y^2 < 1 - z^2} (derived and checked in the test). Q(0, 0, c) is a
-// quarter of the cap pi h^2 (3 - h) / 3, h = 1 - c. A box inside the sphere returns its own volume (the
+// of the disk corner {x > a, y > b, x^2 + y^2 < 1 - z^2} (sector minus two triangles; G by parts, written out
+// at orthant_volume() below; the test checks Q against an independent quadrature). Q(0, 0, c) is a quarter
+// of the cap pi h^2 (3 - h) / 3, h = 1 - c. A box inside the sphere returns its own volume (the
 // product of its widths) and a sphere inside the box (4/3) pi r^3, exactly as computed; a box that misses the
 // sphere, only touches it (tangent face), or has a zero width returns exactly 0. The result is clamped to
 // [0, min(box volume, sphere volume)], so it is never NaN and never above the box volume.
@@ -30,8 +31,8 @@
 // Lens and box (adaptive quadrature along the contact normal). A lens is the union of two caps, each a
 // stack of disks normal to the branch vector; the area of a disk inside the box is exact (the box cut by
 // the disk's plane is a convex polygon; the disk-polygon area is a sum of triangles and sectors), and the
-// integral over the cap height is an adaptive Gauss-Kronrod (7, 15) rule whose estimated error meets a
-// tolerance relative to the lens volume (an estimate, not a bound). Exact shortcuts: the whole lens when its
+// integral over the cap height, split where the section changes shape, is an adaptive Gauss-Kronrod (7, 15)
+// rule whose estimated error meets max(rel_tol x lens volume, abs_tol) (an estimate, not a bound). Exact shortcuts: the whole lens when its
 // bounding box is inside the box, 0 when outside, and sphere i n box when the box lies inside sphere j.
 #pragma once
 
@@ -102,7 +103,11 @@ T cap_volume(const T& r, const T& h) {
   return pi_of<T>() * h * h * (T(3) * r - h) / T(3);
 }
 
-// The part of G(z) that belongs to one cutting plane s (a or b) of the disk corner, with Y = sqrt(1 - s^2 - z^2):
+// The disk corner at height z, rho^2 = 1 - z^2, Y_s = sqrt(rho^2 - s^2), is a sector minus two triangles:
+//   K(z) = a b - (a Y_a + b Y_b)/2 + rho^2/2 (pi/2 - asin(a/rho) - asin(b/rho)),
+// and G(z) = a b z + pi/4 (z - z^3/3) - T_a(z) - T_b(z) has dG/dz = K (the asin terms integrated by parts:
+// d/dz asin(s/rho) = s z / (rho^2 Y_s), and int dz / ((1 - z^2) Y_s) = atan(s z / Y_s) / s). T_s is the part of
+// G that belongs to one cutting plane s (a or b):
 //   T_s(z) = s z Y / 3 + s (3 - s^2) / 6 atan2(z, Y) + (z - z^3/3) / 2 atan2(s, Y) - atan2(s z, Y) / 3.
 template <class T>
 T orthant_plane_term(const T& s, const T& z, const T& Y) {

@@ -62,12 +62,13 @@ bool evaluate_in(const math::Vec3<T>& c, const T& r, const AlignedBox<T>& box, c
                  VolumeBound<T>& out) {
   AlignedBox<W> b{widen<W>(box.low), widen<W>(box.high)};
   const VolumeBound<W> v = sphere_box_volume_in<W>(widen<W>(c), widen<W>(r), b);
-  out.volume = narrow<T>(v.volume);
+  using std::min;
+  out.volume = min(narrow<T>(v.volume), box.volume());  // rounding into T must not lift it above the box volume
   out.bits = v.bits;
   // + the rounding of the result into T
   out.error_bound = narrow<T>(v.error_bound) + (std::is_same_v<T, W> ? T(0) : detail::unit_roundoff<T>() * out.volume);
   using std::max;
-  return out.error_bound <= max(rel_tol * out.volume, abs_tol);
+  return out.error_bound <= max(T(rel_tol * out.volume), abs_tol);
 }
 
 template <class T>
@@ -321,6 +322,8 @@ AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverag
   check_divisions(options.divisions);
   if (options.samples < 1)
     throw std::invalid_argument("moving average: samples = " + std::to_string(options.samples) + " (need >= 1)");
+  if (!(options.reach < 1e6))
+    throw std::invalid_argument("moving average: reach = " + std::to_string(options.reach) + " (cell edges; need < 1e6)");
   if (sample < 0 || sample >= options.samples)
     throw std::invalid_argument("moving average: sample = " + std::to_string(sample) + " (need 0 <= sample < " +
                                 std::to_string(options.samples) + ")");
@@ -332,17 +335,24 @@ AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverag
     const bool shifted = options.direction == ShiftDirection::diagonal || static_cast<std::size_t>(options.direction) == k;
     if (!shifted) continue;
     const T L = whole.width(k);
-    c.low[k] = whole.low[k] + L * T((m - 1) * sample) / T(m * (K - 1));
-    c.high[k] = whole.low[k] + L * T((m - 1) * sample + (K - 1)) / T(m * (K - 1));
+    if (options.reach < 0) {  // from the first grid cell to the last: low + L (m - 1) s / (m (K - 1))
+      c.low[k] = whole.low[k] + L * T((m - 1) * sample) / T(m * (K - 1));
+      c.high[k] = whole.low[k] + L * T((m - 1) * sample + (K - 1)) / T(m * (K - 1));
+    } else {
+      const T shift = T(options.reach) * T(2 * sample - (K - 1)) / T(K - 1) * L / T(m);
+      c.low[k] += shift;
+      c.high[k] += shift;
+    }
   }
   return c;
 }
 
 template <class T>
 MovingAverage<T> moving_average(const PointSet<T>& ps, const AlignedBox<T>& whole, const MovingAverageOptions& options) {
+  moving_average_cell(whole, options, 0);  // validates the options
   MovingAverage<T> out;
   T sum(0), err(0);
-  for (int s = 0; s < options.samples || (options.samples < 1 && s == 0); ++s) {
+  for (int s = 0; s < options.samples; ++s) {
     out.samples.push_back(volume_fraction(ps, moving_average_cell(whole, options, s), options.fraction));
     sum += out.samples.back().fraction;
     err += out.samples.back().error_bound;

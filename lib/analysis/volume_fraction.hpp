@@ -85,7 +85,10 @@ AlignedBox<T> centre_cell(const AlignedBox<T>& whole, int divisions, EvenCentre 
 // on an axis that is not shifted the cell stays the centre cell. So sample 0 is the bottom-left-front grid
 // cell (for x: the left cell of the middle row), sample K-1 the top-right-back one, and for odd K the middle
 // sample is the centre cell itself for every direction (Table 7's shift 6 of 11 is the same 0.761 in all four
-// columns, which supports this reading). K = 1 is the centre cell alone.
+// columns, which supports this reading). K = 1 is the centre cell alone. Table 7's end samples (0.758, 0.742
+// diagonally) show no wall effect, unlike the corner cells (0.64, 0.60 here for its 1584-sphere packing): the
+// thesis may have moved the cell less far; `reach` sets the end samples' distance from the centre cell in cell
+// edges (default (m - 1)/2 = 1: the corner cells), low_s = centre low + (2 s / (K - 1) - 1) reach L/m.
 enum class ShiftDirection { x, y, z, diagonal };
 ShiftDirection parse_shift_direction(const std::string& text);  // "x", "y", "z", "diagonal"; throws otherwise
 const char* shift_direction_name(ShiftDirection d);
@@ -94,6 +97,7 @@ struct MovingAverageOptions {
   ShiftDirection direction = ShiftDirection::diagonal;
   int samples = 11;   // K (Table 7)
   int divisions = 2;  // cuts per axis (3 x 3 x 3 in the thesis)
+  double reach = -1;  // end samples' offset from the centre cell, in cell edges; < 0: (m - 1)/2 (grid end cells)
   VolumeFractionOptions fraction;
 };
 

@@ -16,5 +16,6 @@ int last_exit_code();
 void register_theory(CLI::App& app);
 void register_run(CLI::App&);
 void register_verify(CLI::App& app);
+void register_analyze(CLI::App& app);
 
 }  // namespace grainproof::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   grainproof::cli::register_theory(app);
   grainproof::cli::register_run(app);
   grainproof::cli::register_verify(app);
+  grainproof::cli::register_analyze(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -74,9 +74,14 @@ class Engine {
 
   // Eq. 117 for a sphere-sphere pair (m12 = m/2): omega = sqrt(k/m12 - eta0^2), t_c = pi/omega.
   static T contact_time(const SystemSpec& spec);
-  // Velocity Verlet is stable for dt < 2/omega0 with omega0 = sqrt(k/m12) of the stiffest contact:
-  // a sphere-sphere contact (m12 = m/2) is stiffer than a sphere-wall contact (m12 = m).
+  // Velocity Verlet is stable for dt < 2/omega_max, omega_max the highest normal-mode frequency of the scene:
+  // of its initial contact network (a crystal: omega_max = 2 omega0 for HCP and FCC, sqrt2 omega0 for simple
+  // cubic) and at least that of a single sphere-sphere contact, omega0 = sqrt(k/m12), m12 = m/2 (a contact that
+  // forms later). Built from a throw-away engine of the scene with dt = "auto".
   static T stability_limit(const SystemSpec& spec);
+  // The highest normal-mode frequency of the linearised contact network of the current state (sphere pairs
+  // and walls, springs only): power iteration on the mass-weighted stiffness matrix, rad/s. 0 without contacts.
+  T highest_mode_frequency() const;
 
   T kinetic_energy() const;
   T potential_energy() const;  // sum of k delta^2 / 2 over sphere pairs and wall contacts (J)

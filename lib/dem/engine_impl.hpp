@@ -104,9 +104,59 @@ T Engine<T>::contact_time(const SystemSpec& spec) {
 template <class T>
 T Engine<T>::stability_limit(const SystemSpec& spec) {
   using std::sqrt;
+  SystemSpec probe = spec;
+  probe.dt = 0;  // "auto": the probe only builds the contact network
+  const Engine<T> e(std::move(probe));
   const T a(spec.radius);
   const T m = T(spec.material.density) * T(4) / T(3) * pi<T>() * a * a * a;
-  return T(2) / sqrt(T(spec.material.stiffness) / (m / T(2)));
+  const T omega0 = sqrt(T(spec.material.stiffness) / (m / T(2)));
+  const T omega = std::max(omega0, e.highest_mode_frequency());
+  return T(2) / omega;
+}
+
+template <class T>
+T Engine<T>::highest_mode_frequency() const {
+  using std::sqrt;
+  // y = (K/m) x with K the stiffness of the springs: a pair (i, j, n) adds k n n^T (x_j - x_i) to j and the
+  // opposite to i, a wall contact k n n^T x_i. Rayleigh quotients of the power iteration increase towards
+  // lambda_max; stop when they change by less than 1e-7 relative (or after 2000 iterations).
+  const auto cs = contacts();
+  if (cs.empty()) return T(0);
+  const double km = to_double(law_.stiffness) / to_double(mass_);
+  std::vector<double> x(3 * n_), y(3 * n_);
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
+  for (auto& v : x) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    v = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  }
+  double lambda = 0;
+  for (int it = 0; it < 2000; ++it) {
+    std::fill(y.begin(), y.end(), 0.0);
+    for (const auto& c : cs) {
+      const double n[3] = {to_double(c.normal[0]), to_double(c.normal[1]), to_double(c.normal[2])};
+      const std::size_t i = c.i;
+      if (c.j >= 0) {
+        const std::size_t j = static_cast<std::size_t>(c.j);
+        const double r = km * (n[0] * (x[3 * j] - x[3 * i]) + n[1] * (x[3 * j + 1] - x[3 * i + 1]) + n[2] * (x[3 * j + 2] - x[3 * i + 2]));
+        for (int k = 0; k < 3; ++k) y[3 * j + k] += r * n[k], y[3 * i + k] -= r * n[k];
+      } else {
+        const double r = km * (n[0] * x[3 * i] + n[1] * x[3 * i + 1] + n[2] * x[3 * i + 2]);
+        for (int k = 0; k < 3; ++k) y[3 * i + k] += r * n[k];
+      }
+    }
+    double xy = 0, xx = 0, yy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) xy += x[k] * y[k], xx += x[k] * x[k], yy += y[k] * y[k];
+    const double next = xy / xx;
+    if (yy == 0) return T(0);
+    const double scale = 1 / std::sqrt(yy);
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = y[k] * scale;
+    if (it > 20 && std::abs(next - lambda) <= 1e-7 * next) {
+      lambda = next;
+      break;
+    }
+    lambda = next;
+  }
+  return sqrt(T(lambda));
 }
 
 template <class T>
@@ -147,20 +197,9 @@ Engine<T>::Engine(SystemSpec spec) : spec_(std::move(spec)) {
   skin_ = spec_.skin < 0 ? T(0.2) * a_ : T(spec_.skin);
   if (!(skin_ > T(0))) bad("run.skin", spec_.skin, "must be > 0 (m)");
 
-  // Time step: eq. 117 and the velocity Verlet limit.
-  const T limit = stability_limit(spec_);
-  if (spec_.dt > 0) {
-    dt_ = T(spec_.dt);
-    if (!(dt_ < limit)) {
-      const T omega = T(2) / limit;
-      throw std::invalid_argument("run.dt = " + detail::num(spec_.dt) +
-                                  " s: exceeds the velocity Verlet stability limit dt < 2/omega0 = " +
-                                  detail::num(to_double(limit)) + " s of the stiffest contact (sphere-sphere, omega0 = sqrt(k/m12) = " +
-                                  detail::num(to_double(omega)) + " rad/s, m12 = m/2; a sphere-wall contact has omega0/sqrt2)");
-    }
-  } else {
-    dt_ = contact_time(spec_) / T(50);  // dt = "auto": t_c / 50 (sec. 4.1.1: 40-50 steps a collision)
-  }
+  // Time step: eq. 117 ("auto": t_c/50, sec. 4.1.1: 40-50 steps a collision); an explicit dt is checked against
+  // the velocity Verlet limit once the contact network exists (end of the constructor).
+  dt_ = spec_.dt > 0 ? T(spec_.dt) : contact_time(spec_) / T(50);
 
   for (int k = 0; k < 3; ++k) {
     const auto& r = pk.frame.unit_sq[static_cast<std::size_t>(k)];
@@ -201,6 +240,17 @@ Engine<T>::Engine(SystemSpec spec) : spec_(std::move(spec)) {
   if (damped_) vp_ = v_;
   rebuild();
   compute_forces();
+  if (spec_.dt > 0) {
+    const T omega0 = sqrt(law_.stiffness / (mass_ / T(2)));
+    const T omega_net = highest_mode_frequency();
+    const T omega = std::max(omega0, omega_net);
+    if (!(dt_ < T(2) / omega))
+      throw std::invalid_argument(
+          "run.dt = " + detail::num(spec_.dt) + " s: exceeds the velocity Verlet stability limit dt < 2/omega_max = " +
+          detail::num(to_double(T(2) / omega)) + " s (omega_max = " + detail::num(to_double(omega)) +
+          " rad/s, the highest normal mode of the scene's contact network; a single sphere-sphere contact has omega0 = "
+          "sqrt(k/m12) = " + detail::num(to_double(omega0)) + " rad/s)");
+  }
   energy_bound_ = to_double(T(n_) * law_.energy(a_)) + 10.0 * to_double(kinetic_energy() + potential_energy());
 }
 

@@ -161,8 +161,8 @@ Case load_case(const std::string& path) {
     if (c.measure_saving && c.dynamics) cx.fail("setup.measure_saving", "true", "needs setup.dynamics = false");
     c.dt_factor = num(cx, *s, "setup.", "dt_factor", 0.0, true);
     c.dt_limit = str(cx, *s, "setup.", "dt_limit", false, "engine");
-    if (c.dt_limit != "engine" && c.dt_limit != "lattice")
-      cx.fail("setup.dt_limit", '"' + c.dt_limit + '"', "must be \"engine\" or \"lattice\"");
+    if (c.dt_limit != "engine" && c.dt_limit != "two_body")
+      cx.fail("setup.dt_limit", '"' + c.dt_limit + '"', "must be \"engine\" or \"two_body\"");
     const double samples = num(cx, *s, "setup.", "samples", 101, true);
     if (samples < 2 || samples != static_cast<int>(samples) || samples > 100000)
       cx.fail("setup.samples", std::to_string(samples), "must be an integer in 2..100000");

@@ -43,7 +43,7 @@ struct Case {
   bool dynamics = true;                 // false: build the packing and the engine only (no time step)
   bool measure_saving = false;          // with dynamics = false: also time the scene's dynamics
   double dt_factor = 0.0;               // > 0: dt = dt_factor * the limit named by dt_limit
-  std::string dt_limit = "engine";      // "engine" (Engine::stability_limit) | "lattice" (hcp_stability_limit)
+  std::string dt_limit = "engine";      // "engine" (Engine::stability_limit) | "two_body" (2/omega0 of one contact)
   int samples = 101;                    // state samples over the run (stress-strain slopes, energies)
   std::string expect_error;             // non-empty: the run must be refused/stopped with this in its message
   std::vector<Check> checks;

@@ -231,7 +231,11 @@ void judge(const Case& c, const std::map<std::string, T>& vars, const std::strin
 
 }  // namespace
 
-double hcp_stability_limit(double engine_limit) { return engine_limit / 2; }
+// 2/omega0 of a single sphere-sphere contact (omega0 = sqrt(k/m12), m12 = m/2): too large a step for a crystal.
+double two_body_stability_limit(const dem::SystemSpec& spec) {
+  const double m = spec.material.density * 4.0 / 3.0 * std::acos(-1.0) * std::pow(spec.radius, 3);
+  return 2.0 / std::sqrt(spec.material.stiffness / (m / 2));
+}
 
 CaseResult run_case(const Case& c, const RunnerOptions& opt) {
   CaseResult res;
@@ -267,8 +271,8 @@ CaseResult run_case(const Case& c, const RunnerOptions& opt) {
           spec.material.background_damping /= s;
         }
         if (c.dt_factor > 0) {
-          const double engine_limit = dem::to_double(dem::Engine<double>::stability_limit(spec));
-          spec.dt = c.dt_factor * (c.dt_limit == "lattice" ? hcp_stability_limit(engine_limit) : engine_limit);
+          spec.dt = c.dt_factor * (c.dt_limit == "two_body" ? two_body_stability_limit(spec)
+                                                            : dem::to_double(dem::Engine<double>::stability_limit(spec)));
         }
         rec.precision = dem::precision_name(sc.precision);
         rec.stages.push_back({"scene", since(ts), 0});

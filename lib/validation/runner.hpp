@@ -63,6 +63,5 @@ nlohmann::json to_json(const CaseResult& r);
 // highest normal mode at omega_max^2 = 8 k / m (every contact stretched at 1 - cos = 2; the 12 normals
 // give sum n n = 4 I), twice omega0 = sqrt(k / m12) of a single contact, so dt < 2 / omega_max =
 // 1 / omega0 = half of Engine::stability_limit.
-double hcp_stability_limit(double engine_limit);
 
 }  // namespace grainproof::validation

@@ -313,7 +313,8 @@ void check_against_reference(const V3& c, double r, const AlignedBox<double>& bo
 }
 
 TEST(SphereBoxVolume, AgreesWithIndependentQuadratureOnRandomBoxes) {
-  // Boxes of every size relative to the sphere, faces anywhere (long double reference, ~1e-18 absolute).
+  // Boxes of every size relative to the sphere, faces anywhere; intersections above 1e-6 r^3 (long double
+  // reference converged to 1e-17 relative; smaller ones are in the float128 test below).
   Rng rng{3};
   const V3 c{0.25, -0.5, 1.0};
   const double r = 0.8;
@@ -375,8 +376,8 @@ TEST(SphereBoxVolume, TinyBoxesNeverFailAndNeverExceedTheirVolume) {
 }
 
 TEST(SphereBoxVolume, GenericOverTheScalarType) {
-  // The same closed form in float128 and MPFR 50 digits agrees with the float128 reference to their precision
-  // (1e-28 and 1e-30 relative: the reference tolerance, not the types, limits the comparison).
+  // The same closed form in float128 and MPFR 50 digits agrees with the float128 reference to 1e-28 relative (the
+  // reference, converged to 1e-32 in float128, limits the comparison); MPFR's own bound is below 1e-45.
   const auto box = make_box(-0.3, 0.45, 0.2, 1.3, -0.9, 0.35);
   const V3 c{0.1, 0.3, -0.2};
   const double r = 0.9;
@@ -534,6 +535,18 @@ TEST(VolumeFraction, PeriodicHcpBoxOfWholeCellsIsExact) {
     EXPECT_NEAR(v.fraction, phi, v.error_bound + 3 * u) << "cells " << nx << " " << ny << " " << nz;
     EXPECT_NEAR(v.spheres, 4.0 * nx * ny * nz, 1e-11 * nx * ny * nz);
   }
+}
+
+TEST(VolumeFraction, PeriodicHcpBoxIsExactInFloat128) {
+  // The same invariant in float128: the periodic box gives pi / (3 sqrt2) (2a/l)^3 to the float128 bound (the
+  // closed form's 64 u per term, u = 1e-34) plus the box lengths' rounding (3 u).
+  auto s = analysis::testing::perfect_hcp<quad>(6, 4, 4);
+  const quad x = quad(2) * s.a / s.l;
+  const quad phi = boost::math::constants::pi<quad>() / (quad(3) * sqrt(quad(2))) * x * x * x;
+  const auto vf = analysis::volume_fraction(s.ps, analysis::packing_box(s.ps));
+  const quad uq = std::numeric_limits<quad>::epsilon() / 2;
+  EXPECT_LT(static_cast<double>(vf.error_bound), 1e-30);
+  EXPECT_LE(static_cast<double>(abs(vf.fraction - phi)), static_cast<double>(vf.error_bound + 3 * uq));
 }
 
 TEST(VolumeFraction, BoxThroughHcpConvergesToTheLatticeFraction) {
@@ -734,6 +747,17 @@ TEST(SubCells, MovingAverageCellsFollowFig25) {
   EXPECT_NEAR(y0.low[0], centre.low[0], 1e-15);  // x and z stay at the centre cell
   EXPECT_NEAR(y0.low[2], centre.low[2], 1e-15);
   EXPECT_NEAR(y0.low[1], whole.low[1], 1e-15);
+  // An explicit reach of 1 cell edge is the same path as the default for 3 x 3 x 3; 0.5 stops half-way.
+  opt.direction = analysis::ShiftDirection::diagonal;
+  opt.reach = 1.0;
+  const auto first1 = analysis::moving_average_cell(whole, opt, 0);
+  opt.reach = 0.5;
+  const auto first_half = analysis::moving_average_cell(whole, opt, 0);
+  for (int k = 0; k < 3; ++k) {
+    const double L = whole.width(k), tol = 4 * u * std::abs(whole.high[k]);
+    EXPECT_NEAR(first1.low[k], first.low[k], tol);
+    EXPECT_NEAR(first_half.low[k], whole.low[k] + L / 6, tol);
+  }
   opt.samples = 0;
   EXPECT_THROW(analysis::moving_average_cell(whole, opt, 0), std::invalid_argument);
 }

@@ -161,7 +161,7 @@ TEST(RunScene, OnlyWhatTheSceneAsksForIsWritten) {
 
 TEST(RunScene, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
   std::string text = kScene;
-  text.replace(text.find("dt = \"auto\""), 11, "dt = 2e-5");  // the limit is 1.43e-5 s here
+  text.replace(text.find("dt = \"auto\""), 11, "dt = 2e-5");  // the limit 2/omega_max is ~7.8e-6 s here
   const auto sc = io::parse_scene(text, "fast.toml");
   const double limit = grainproof::dem::Engine<double>::stability_limit(sc.system);
   io::RunOptions o;
@@ -171,11 +171,11 @@ TEST(RunScene, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("fast.toml: run.dt = 2e-05 s: exceeds the velocity Verlet stability limit dt < 2/omega0 = "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("fast.toml: run.dt = 2e-05 s: exceeds the velocity Verlet stability limit dt < 2/omega_max = "), std::string::npos) << msg;
     std::ostringstream l;
     l.precision(6);
     l << limit;
-    EXPECT_NE(msg.find(l.str() + " s of the stiffest contact (sphere-sphere"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(l.str() + " s (omega_max = "), std::string::npos) << msg;
   }
   fs::remove_all(o.out_dir);
 }

@@ -1,0 +1,56 @@
+// Explain mode of `grainproof analyze --explain` (teaching): the worked computation of one edge or one sphere,
+// in Markdown, in the thesis' layout.
+//   Bagi (secs. 2.2.1, 5.3.1; Tables 16-17, eqs. 162-170): the space cells containing edge m-n, their
+//     b^{k(t)} (eq. 15) and a^{k(t)} = -b^{k(t)}/3 (eq. 16) of the two edge nodes, the sum of eq. (20)
+//     d^{mn} = (1/4) sum_t (a^{m(t)} - a^{n(t)}), Delta u^{mn} = u^m - u^n, and the edge's contribution
+//     Delta u^{mn} (x) d^{mn} / V to e-bar (eq. 21, gradient convention e_ij = du_i/dx_j).
+//   Satake (sec. 2.4, eqs. 44-56): the power (Dirichlet) face of contact m-n, its Dirichlet centres (eq. 47),
+//     area S_c, dual branch vector h_c (eq. 49), V_c = l.h/3 (eq. 51), u_c, and u_c (x) h_c / V (eq. 56).
+//   Best-fit (eqs. 30-33): the sphere's x - x_mean, u - u_mean, the fitted e (x - x_mean) and the residual.
+// Exact values: when the reference snapshot is a perfect HCP of the thesis' generator (every centre within
+// 1e-12 l of a site of theory/hcp/lattice.hpp about the edge's first sphere, box a lattice vector), each
+// vector is also printed exactly in Q(sqrt2, sqrt3), in units of the branch length l, after the double
+// value computed from the snapshot was matched to it within 1e-12 relative (else the exact column says so).
+// Bagi's exact print uses the subdivision `split` (theory/hcp/space_cells.hpp): "cgal" is the split the
+// snapshot's tessellation makes (lib/tessellation/resplit.hpp), "thesis" that of Fig. 36 / Table 16.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/analysis/bagi.hpp"
+#include "lib/analysis/point_set.hpp"
+#include "lib/analysis/satake.hpp"
+#include "lib/math/vec.hpp"
+#include "theory/hcp/lattice.hpp"
+
+namespace grainproof::analysis {
+
+// A snapshot that is an exact HCP lattice about one of its spheres.
+struct ExactLattice {
+  double l = 0;                          // branch length (nearest-neighbour distance)
+  math::Vec3<double> origin;             // the A site the exact coordinates are taken from
+  std::vector<theory::V3> site;          // per sphere: exact (frame-wrapped position - origin) / l
+  theory::V3 box;                        // periodic: exact box lengths / l (zero otherwise)
+};
+
+// The exact lattice about sphere `centre` (index), or nullopt when some position is further than
+// rel_tol l from an HCP site (A site at `centre`, or `centre` a B site) or a periodic box length is not a
+// lattice translation.
+std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& frame, const PointSet<double>& ps,
+                                              std::size_t centre, double rel_tol = 1e-12);
+
+// The index of the sphere with file id `id` (ids empty: id = index + 1); throws std::invalid_argument
+// naming the id.
+std::size_t sphere_index(const PointSet<double>& ps, long id);
+
+std::string explain_bagi_edge(const BagiSystem<double>& system, const PointSet<double>& reference,
+                              const tessellation::Displacement<double>& u, long m, long n,
+                              const std::string& split = "cgal");
+std::string explain_satake_edge(const SatakeSystem<double>& system, const PointSet<double>& reference,
+                                const tessellation::Displacement<double>& u, long m, long n);
+std::string explain_bestfit_sphere(const PointSet<double>& reference, const std::vector<math::Vec3<double>>& u,
+                                   const std::vector<char>& in, long id);
+
+}  // namespace grainproof::analysis

@@ -1,0 +1,7 @@
+# End-to-end tests of `grainproof analyze`: run a small periodic scene with the engine, analyze it, check the
+# JSON against the imposed box strain, the leave-out stage log, explain mode and the exit codes.
+add_test(NAME cli.analyze_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze.py --grainproof $<TARGET_FILE:grainproof>
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_work)
+set_tests_properties(cli.analyze_end_to_end PROPERTIES LABELS quick TIMEOUT 120)
