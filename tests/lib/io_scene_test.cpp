@@ -2,6 +2,8 @@
 // unknown keys suggest the nearest valid key.
 #include <gtest/gtest.h>
 
+#include "tests/lib/scene_fixtures.hpp"
+
 #include <filesystem>
 #include <string>
 
@@ -12,39 +14,12 @@ namespace io = grainproof::io;
 
 namespace {
 
-const char* kBase = R"(
-[packing]
-lattice = "hcp"
-boundary = "periodic"
-n = 3
-p = 2
-q = 2
-radius = 1.07e-3
-overlap = 1e-6
+const std::string kBase = grainproof::testing::minimal_periodic_scene();
 
-[material]
-density = 2000.0
-stiffness = 1e5
-dashpot = 4e-2
-
-[run]
-duration = 1e-4
-dt = "auto"
-)";
-
-std::string error_of(const std::string& text) {
-  try {
-    io::parse_scene(text, "bad.toml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return grainproof::testing::scene_error_of(text); }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return s.replace(pos, from.size(), to);
+  return grainproof::testing::replace_once(std::move(s), from, to);
 }
 
 }  // namespace
