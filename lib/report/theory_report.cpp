@@ -277,8 +277,8 @@ void bagi(ReportBuilder& r, const json& t) {
     for (const auto& [node, b] : cell["b"].items())
       rows.push_back({key, node, vec_ex(b), vec_ex(cell["a"][node])});
   r.table({"cell", "node $k$", "$b^k$ ($l^2$)", "$a^k$ ($l^2$)"}, rows);
-  r.paragraph("Eq. 20 sums $a^{1(t)} - a^{8(t)}$ over the six cells and divides by $D+1 = 4$: $d^{1-8} = " +
-              vec_ex(t["complementary_area"]["1-8"]) + "\\,l^2$ (eq. 170). The same cells surround edge 6-10, whose $d$ is " +
+  r.paragraph("Eq. 20 sums $a^{1(t)} - a^{8(t)}$ over the six cells and divides by $D+1 = 4$: $d^{1-8}$ = " +
+              vec_ex(t["complementary_area"]["1-8"]) + " $l^2$ (eq. 170). The same cells surround edge 6-10, whose $d$ is " +
               vec_ex(t["complementary_area"]["6-10"]) + ".");
   r.heading(2, "All complementary area vectors (Table 18)");
   std::vector<std::vector<std::string>> drows;
