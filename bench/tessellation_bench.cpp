@@ -2,7 +2,8 @@
 // (BM_BagiFull, BM_SatakeFull: a separate name, so that `--benchmark_filter=-Full` or the quick run
 // skips them). Each iteration: tessellate the reference (CGAL, periodic images), the geometry of every
 // cell and edge, and the strain of one affine field. Reported: seconds per sphere and spheres per second.
-// Target (issue 4): Bagi and Satake on 1e6 spheres under 20 s.
+// Target (issue 4): Bagi and Satake on 1e6 spheres under 20 s. Peer: bench/yade_peer.py (Yade's
+// TesselationWrapper on the same packing); table and commands in bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <unordered_map>
+#include <compare>
+#include <cstdint>
 #include <vector>
 
 namespace grainproof::tessellation {
@@ -38,12 +39,13 @@ std::pair<D3, double> circumsphere(const std::array<D3, 4>& x) {
 
 struct Key {
   long i, j, k;
-  bool operator==(const Key&) const = default;
+  auto operator<=>(const Key&) const = default;
 };
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
-    return std::hash<long>()(k.i * 73856093L ^ k.j * 19349663L ^ k.k * 83492791L);
-  }
+// One cell in the bin table, sorted by bin then cell index (the order the cells are met in each bin).
+struct Binned {
+  Key key;
+  std::uint32_t cell;
+  auto operator<=>(const Binned&) const = default;
 };
 
 }  // namespace
@@ -79,12 +81,34 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
       for (std::size_t a = 0; a < 3; ++a) q[a] = ((q[a] % nb[a]) + nb[a]) % nb[a];
     return Key{q[0], q[1], q[2]};
   };
-  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> bins;
-  std::vector<D3> w(nc);
+  // The bins as one sorted array (a hash map of vectors costs a few cache misses per probe, 27 probes per
+  // cell): cells within the tolerance of each other share a bin unless one lies within it of a bin face.
+  std::vector<Binned> bins(nc);
+  std::vector<char> near(nc);  // near_face of the wrapped centre, at the cell's tolerance
+  auto bin_range = [&](const Key& k) {
+    const auto lo = std::lower_bound(bins.begin(), bins.end(), Binned{k, 0});
+    auto hi = lo;
+    while (hi != bins.end() && hi->key == k) ++hi;
+    return std::pair{lo, hi};
+  };
+  // Whether centre w lies within d of a face of its bin (or of the periodic box): only then can a cell within
+  // d of it lie in another bin. The slack 2x covers the rounding of w / h (~1e-8 h << d).
+  auto near_face = [&](const D3& wc, double d) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double f = wc[a] - std::floor(wc[a] / h) * h;
+      if (f < 2 * d || h - f < 2 * d) return true;
+      if (periodic && (wc[a] < 2 * d || in.box_length[a] - wc[a] < 2 * d)) return true;
+    }
+    return false;
+  };
   for (std::size_t c = 0; c < nc; ++c) {
-    w[c] = wrapped(centre[c]);
-    bins[key_of(w[c], 0, 0, 0)].push_back(static_cast<std::uint32_t>(c));
+    const D3 wc = wrapped(centre[c]);
+    bins[c] = Binned{key_of(wc, 0, 0, 0), static_cast<std::uint32_t>(c)};
+    near[c] = near_face(wc, rel_tol * radius[c]);
   }
+  std::sort(bins.begin(), bins.end());
+  std::vector<std::uint32_t> slot(nc);  // position of each cell in `bins`
+  for (std::size_t p = 0; p < nc; ++p) slot[bins[p].cell] = static_cast<std::uint32_t>(p);
   // Minimum-image offset (in box lengths) that takes centre b onto centre a, and their distance.
   auto image_shift = [&](std::size_t a, std::size_t b, std::array<int, 3>& shift) {
     D3 d = sub(centre[a], centre[b]);
@@ -103,18 +127,29 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
     if (done[c]) continue;
     std::vector<std::pair<std::uint32_t, std::array<int, 3>>> group;
     const double tol = rel_tol * radius[c];
-    for (long di = -1; di <= 1; ++di)
-      for (long dj = -1; dj <= 1; ++dj)
-        for (long dk = -1; dk <= 1; ++dk) {
-          auto it = bins.find(key_of(w[c], di, dj, dk));
-          if (it == bins.end()) continue;
-          for (const auto o : it->second) {
-            std::array<int, 3> s{};
-            if (image_shift(c, o, s) <= tol &&
-                std::none_of(group.begin(), group.end(), [&](const auto& g) { return g.first == o; }))
-              group.push_back({o, s});
+    auto visit = [&](auto lo, auto hi) {
+      for (auto it = lo; it != hi; ++it) {
+        const auto o = it->cell;
+        std::array<int, 3> s{};
+        if (image_shift(c, o, s) <= tol &&
+            std::none_of(group.begin(), group.end(), [&](const auto& g) { return g.first == o; }))
+          group.push_back({o, s});
+      }
+    };
+    if (!near[c]) {
+      // Own bin only: the run of equal keys around this cell's slot.
+      auto lo = bins.begin() + slot[c], hi = lo;
+      while (lo != bins.begin() && (lo - 1)->key == bins[slot[c]].key) --lo;
+      while (hi != bins.end() && hi->key == bins[slot[c]].key) ++hi;
+      visit(lo, hi);
+    } else {
+      for (long di = -1; di <= 1; ++di)
+        for (long dj = -1; dj <= 1; ++dj)
+          for (long dk = -1; dk <= 1; ++dk) {
+            const auto [lo, hi] = bin_range(key_of(wrapped(centre[c]), di, dj, dk));
+            visit(lo, hi);
           }
-        }
+    }
     for (const auto& g : group) done[g.first] = 1;
     if (group.size() != 4) continue;
     bool hull = false;

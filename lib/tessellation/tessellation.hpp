@@ -71,7 +71,7 @@ struct Tessellation {
   Kind kind = Kind::delaunay;
   analysis::Boundary boundary = analysis::Boundary::open;
   std::size_t spheres = 0;
-  std::vector<Cell> cells;               // each cell once (periodic: one per translation class)
+  std::vector<Cell> cells;               // each cell once (periodic: one per translation class), by smallest sphere
   std::vector<std::uint8_t> hull_faces;  // per cell, bit k: the face opposite node k lies on the convex hull
   // Periodic bookkeeping: final margin (same units as the input), imaged points tessellated, rounds needed.
   double margin = 0;

@@ -8,6 +8,7 @@
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Regular_triangulation_cell_base_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -30,12 +31,21 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using WPoint = K::Weighted_point_3;
 
+// Per CGAL cell, the completeness check's verdict once computed (a cell is checked as a kept cell and as
+// the neighbour of up to 4 kept cells): bit 0 its test ball lies inside the imaged region, bit 1 so does the
+// ball translated by the cell's canonical shift.
+struct BallCheck {
+  std::int8_t state = -1;  // -1: not yet computed
+};
+
 using DVb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
-using DTds = CGAL::Triangulation_data_structure_3<DVb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using DCb = CGAL::Triangulation_cell_base_with_info_3<BallCheck, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using DTds = CGAL::Triangulation_data_structure_3<DVb, DCb>;
 using DT = CGAL::Delaunay_triangulation_3<K, DTds>;
 
 using RVb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K, CGAL::Regular_triangulation_vertex_base_3<K>>;
-using RTds = CGAL::Triangulation_data_structure_3<RVb, CGAL::Regular_triangulation_cell_base_3<K>>;
+using RCb = CGAL::Triangulation_cell_base_with_info_3<BallCheck, K, CGAL::Regular_triangulation_cell_base_3<K>>;
+using RTds = CGAL::Triangulation_data_structure_3<RVb, RCb>;
 using RT = CGAL::Regular_triangulation_3<K, RTds>;
 
 // One tessellated point: a sphere or one of its images, in exact combinatorial coordinates.
@@ -171,6 +181,12 @@ bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>
       }
     }
   }
+  // Locality: the images of a sphere lie far apart, so keep each image block together (the spheres in their
+  // given order within it); the cells' lookups of their sites then stay near each other in memory. The
+  // triangulation itself does not depend on the insertion order (symbolic perturbation). one_at_a_time keeps
+  // the caller's order literally.
+  if (!opt.one_at_a_time)
+    std::stable_sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.node.image < b.node.image; });
   Tr tr;
   triangulate(tr, sites, opt.one_at_a_time);
   t.imaged_points = sites.size();
@@ -197,6 +213,15 @@ bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>
     return best->node.image;
   };
   const Image zero{0, 0, 0};
+  auto check = [&](typename Tr::Cell_handle c) {
+    std::int8_t& state = c->info().state;
+    if (state < 0) {
+      const auto cs = cell_sites(c);
+      const auto [cc, cr2] = test_ball(cs, w_max);
+      state = std::int8_t((ball_inside(cc, cr2, zero) ? 1 : 0) | (ball_inside(cc, cr2, canonical(cs)) ? 2 : 0));
+    }
+    return state;
+  };
 
   t.cells.clear();
   t.hull_faces.clear();
@@ -204,14 +229,11 @@ bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
     const auto s = cell_sites(c);
     if (canonical(s) != zero) continue;
-    const auto [centre, r2] = test_ball(s, w_max);
-    if (!ball_inside(centre, r2, zero)) return false;
+    if (!(check(c) & 1)) return false;
     for (int k = 0; k < 4; ++k) {
       const auto nb = c->neighbor(k);
       if (tr.is_infinite(nb)) return false;
-      const auto ns = cell_sites(nb);
-      const auto [nc, nr2] = test_ball(ns, w_max);
-      if (!ball_inside(nc, nr2, zero) || !ball_inside(nc, nr2, canonical(ns))) return false;
+      if (check(nb) != 3) return false;
     }
     Cell cell;
     for (int k = 0; k < 4; ++k) {
@@ -223,6 +245,28 @@ bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>
   }
   t.hidden = n - std::size_t(std::accumulate(sphere_seen.begin(), sphere_seen.end(), std::size_t(0)));
   return true;
+}
+
+// Cells in the order of their smallest sphere (a stable counting sort): the edge table and the geometry
+// that walk the cells then touch the spheres nearly in order instead of in CGAL's storage order.
+void sort_cells_by_sphere(Tessellation& t) {
+  const std::size_t nc = t.cells.size();
+  std::vector<std::uint32_t> key(nc), start(t.spheres + 1, 0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Cell& cell = t.cells[c];
+    key[c] = std::min({cell[0].sphere, cell[1].sphere, cell[2].sphere, cell[3].sphere});
+    ++start[key[c] + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Cell> cells(nc);
+  std::vector<std::uint8_t> hull(t.hull_faces.size());
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t to = start[key[c]]++;
+    cells[to] = t.cells[c];
+    if (!hull.empty()) hull[to] = t.hull_faces[c];
+  }
+  t.cells = std::move(cells);
+  t.hull_faces = std::move(hull);
 }
 
 template <class Tr>
@@ -287,10 +331,16 @@ Tessellation tessellate(const Input& in, Kind kind, const Options& opt) {
   t.kind = kind;
   t.boundary = in.boundary;
   t.spheres = n;
-  if (kind == Kind::regular) return run<RT>(in, opt, std::move(t));
-  t = run<DT>(in, opt, std::move(t));
-  const std::size_t resplit = opt.resplit_octahedra ? resplit_degenerate_octahedra(in, t) : 0;
-  if (opt.resplit_count) *opt.resplit_count = resplit;
+  if (kind == Kind::regular) {
+    t = run<RT>(in, opt, std::move(t));
+  } else {
+    t = run<DT>(in, opt, std::move(t));
+    sort_cells_by_sphere(t);  // first, so that the re-split pass too walks the cells in sphere order
+    const std::size_t resplit = opt.resplit_octahedra ? resplit_degenerate_octahedra(in, t) : 0;
+    if (opt.resplit_count) *opt.resplit_count = resplit;
+    return t;
+  }
+  sort_cells_by_sphere(t);
   return t;
 }
 
