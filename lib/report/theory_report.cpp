@@ -16,6 +16,27 @@ namespace {
 
 const char* const voigt_names[6] = {"11", "22", "33", "23", "13", "12"};
 
+// A value as the thesis prints it, from verify/thesis-printed.json (the only place its numbers are typed in):
+// the first printed form of `quantity`, descending into `index` for a vector or matrix; "?" if absent.
+std::string printed(const std::string& quantity, std::vector<std::size_t> index = {}) {
+  const auto all = theory::thesis_printed(quantity);
+  for (const auto& p : all) {
+    const nlohmann::json* v = &p;
+    for (std::size_t i : index) {
+      if (!v->is_array() || i >= v->size()) {
+        v = nullptr;
+        break;
+      }
+      v = &(*v)[i];
+    }
+    if (v && v->is_string()) {
+      const std::string s = v->get<std::string>();
+      if (s.find_first_of("0123456789") != std::string::npos && s.find("sqrt") == std::string::npos) return s;
+    }
+  }
+  return "?";
+}
+
 // An exact number object as inline math.
 std::string ex(const json& num) {
   if (!num.contains("exact") || num["exact"].is_null()) return num.value("decimal", std::string("?"));
@@ -86,7 +107,7 @@ void elastic_moduli(ReportBuilder& r, const json& t) {
              "perfect periodic packing at the thesis' $l$, $C^*_{1111} = " +
                  radical_latex(conv["eq147_tav"]["perfect_periodic_per_metre"][0][0]["exact"].get<std::string>()) +
                  "\\,\\mathrm{m}^{-1} \\approx " + dec(conv["eq147_tav"]["perfect_periodic_per_metre"][0][0], 6) +
-                 "$ (the thesis prints 411.15 for its run, eq. 156, with its own box volume).",
+                 "$ (the thesis prints " + printed("sim/eq156", {0, 0}) + " for its run, eq. 156, with its own box volume).",
              "eq. 149/157: $nnnn = C^*\\,4V/(Nl^2)$ inverts eq. 147; eq. 153: $nnnn = C\\,2V/(Nl^2)$ inverts the "
              "normalisation above. Both recover the fabric of eq. 79."});
 }
@@ -124,12 +145,17 @@ void internal_relaxation(ReportBuilder& r, const json& t) {
               ". All other entries, including $C_{33}$, $C_{13}$, $C_{44}$ and $C_{55}$, are unchanged: the shift couples only to "
               "$\\varepsilon_{11}-\\varepsilon_{22}$ and $\\gamma_{12}$, and the relaxed tensor still satisfies the hexagonal "
               "relation $C_{66} = (C_{11}-C_{12})/2$.");
+  auto rel_change = [&](std::size_t I, std::size_t J) {
+    return percent(t["emt_relaxed_minus_affine"][I][J]["value"].get<double>() / t["emt_affine_voigt"][I][J]["value"].get<double>());
+  };
   r.paragraph(
-      "What it explains in the thesis: sec. 5.2.4 finds the periodic EMT from stress-strain slopes about 3.4% below eq. 79 "
-      "in the first two diagonal entries and $C_{1122}$ too high; the relaxed tensor is 3.33% lower in $C_{1111}$ and "
-      "$C_{2222}$ and 10% higher in $C_{1122}$, while $C_{33}$-related entries agree -- as the thesis observed. The thesis' "
-      "Table 19 relative displacements of the x-compression (P_1000_x) contain a y-component of about $-2.90\\cdot10^{-7}$ m on every "
-      "A-B edge: that is the internal shift.");
+      "What it explains in the thesis: sec. 5.2.4 finds the periodic EMT from stress-strain slopes about " +
+      printed("sim/sec524/periodic/snapshots_diagonal_deviation") +
+      " % below eq. 79 in the first two diagonal entries and $C_{1122}$ too high; the relaxed tensor differs by " +
+      rel_change(0, 0) + " in $C_{1111}$ and $C_{2222}$ and by " + rel_change(0, 1) +
+      " in $C_{1122}$, while the $C_{33}$-related entries agree -- as the thesis observed. The thesis' Table 19 relative "
+      "displacements of the x-compression (P_1000_x) contain a y-component of " + printed("sim/table19/1-8/du", {1}) +
+      " m on every A-B edge: that is the internal shift (predicted below).");
   const auto& p19 = t["table19_prediction"];
   std::vector<std::vector<std::string>> r19;
   for (const auto& row : p19["delta_u"]) {
@@ -174,8 +200,10 @@ void unit_cell(ReportBuilder& r, const json& t) {
               dec(ov["sphere_volume_over_box"], 8) + "$ (what the DEM ene files report); subtracting the 6 lenses per sphere "
               "(two caps of height $\\delta/2$ each, " + dec(ov["lens_volume"], 4) + " m$^3$) gives the solid fraction $" +
               dec(ov["solid_fraction_lens_corrected"], 8) +
-              "$. The thesis' periodic 0.7451 (sec. 5.2.1) is therefore not explained by the overlap: the overlap raises "
-              "0.74048 only to 0.74152, which is the 0.7415 the thesis itself finds for large wall packings.");
+              "$. The thesis' periodic " + printed("periodic_volume_fraction") +
+              " (sec. 5.2.1) is therefore not explained by the overlap: the overlap raises " + dec(t["volume_fraction"], 5) +
+              " only to " + dec(ov["sphere_volume_over_box"], 5) + ", which is the " + printed("wall_volume_fraction_limit") +
+              " the thesis itself finds for large wall packings.");
   std::vector<std::vector<std::string>> rows;
   for (const auto& w : t["wall_counts"])
     rows.push_back({std::to_string(w["n"].get<int>()), std::to_string(w["p"].get<int>()), std::to_string(w["q"].get<int>()),
@@ -333,7 +361,8 @@ void hand_worked(ReportBuilder& r, const json& t, const json& printed_173, const
     }
   r.table({"component", "thesis (printed)", "recomputed, printed vectors", "exact vectors"}, rows);
   r.paragraph("With the exact vectors both definitions return the imposed strain $\\varepsilon_{xx}$ to the digits of "
-              "the printed displacements, and no shear: the thesis' 1.04 % (Bagi) and 0.50 % (Satake) deviations of "
+              "the printed displacements, and no shear: the thesis' " + printed("sim/table23/P_1000_x/bagi") + " % (Bagi) and " +
+              printed("sim/table23/P_1000_x/satake") + " % (Satake) deviations of "
               "Table 23 (P_1000_x) and its off-diagonal $\\bar e_{12}, \\bar e_{13}$ come from the errata in Table 18 "
               "($d^{9-10}$) and Table 22 (the square faces), not from the simulation. The $y$-components of Table 19 -- the "
               "internal shift -- do not enter either result, since the A-B vectors sum to zero in both definitions.");
