@@ -122,21 +122,29 @@ std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>&
   return std::nullopt;
 }
 
+// The index of edge m-n of a tessellation-based system (the shortest periodic image if there are several),
+// or -1 if m and n are not joined.
+template <class System>
+long shortest_edge(const System& sys, std::size_t m, std::size_t n) {
+  const auto& edges = sys.edges();
+  long best = -1;
+  double best_len = INFINITY;
+  for (std::size_t e = 0; e < edges.edges.size(); ++e) {
+    const auto& ed = edges.edges[e];
+    if ((ed.m == m && ed.n == n) || (ed.m == n && ed.n == m)) {
+      const double len = norm(sys.branch()[e]);
+      if (len < best_len) best_len = len, best = static_cast<long>(e);
+    }
+  }
+  return best;
+}
+
 std::string explain_bagi_edge(const BagiSystem<double>& sys, const PointSet<double>& ps,
                               const tessellation::Displacement<double>& u, long id_m, long id_n, const std::string& split) {
   const auto& f = sys.frame();
   const auto& edges = sys.edges();
   const std::size_t M = sphere_index(ps, id_m), Nn = sphere_index(ps, id_n);
-  // The edge (shortest image if several).
-  long best = -1;
-  double best_len = INFINITY;
-  for (std::size_t e = 0; e < edges.edges.size(); ++e) {
-    const auto& ed = edges.edges[e];
-    if ((ed.m == M && ed.n == Nn) || (ed.m == Nn && ed.n == M)) {
-      const double len = norm(sys.branch()[e]);
-      if (len < best_len) best_len = len, best = static_cast<long>(e);
-    }
-  }
+  const long best = shortest_edge(sys, M, Nn);  // the edge (shortest image if several)
   if (best < 0)
     throw std::invalid_argument(fmt::format("explain bagi: {}-{} is not an edge of the used space cells (eq. 20 needs an edge)", id_m, id_n));
   const auto& ed = edges.edges[static_cast<std::size_t>(best)];
@@ -338,15 +346,7 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const PointSet<
   const auto& f = sys.frame();
   const auto& edges = sys.edges();
   const std::size_t M = sphere_index(ps, id_m), Nn = sphere_index(ps, id_n);
-  long best = -1;
-  double best_len = INFINITY;
-  for (std::size_t e = 0; e < edges.edges.size(); ++e) {
-    const auto& ed = edges.edges[e];
-    if ((ed.m == M && ed.n == Nn) || (ed.m == Nn && ed.n == M)) {
-      const double len = norm(sys.branch()[e]);
-      if (len < best_len) best_len = len, best = static_cast<long>(e);
-    }
-  }
+  const long best = shortest_edge(sys, M, Nn);
   if (best < 0) throw std::invalid_argument(fmt::format("explain satake: {}-{} is not a (real or virtual) contact of the tessellation", id_m, id_n));
   const std::size_t e = static_cast<std::size_t>(best);
   const auto& ed = edges.edges[e];
