@@ -91,7 +91,7 @@ Case load_case(const std::string& path) {
     os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
     throw std::invalid_argument(os.str());
   }
-  check_keys(cx, root, "", {"name", "title", "where", "labels", "setup", "run", "check"});
+  check_keys(cx, root, "", {"name", "title", "where", "report", "labels", "setup", "run", "check"});
   Case c;
   c.path = path;
   c.name = str(cx, root, "", "name", true);
@@ -99,6 +99,9 @@ Case load_case(const std::string& path) {
   if (c.name != stem) cx.fail("name", '"' + c.name + '"', "must equal the file name \"" + stem + "\"");
   c.title = str(cx, root, "", "title", true);
   c.where = str(cx, root, "", "where", true);
+  c.report = str(cx, root, "", "report", false, "other");
+  if (c.report.empty() || c.report.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos)
+    cx.fail("report", '"' + c.report + '"', "must be a report page name of lower-case letters, digits and '-' (e.g. \"table23\")");
   const toml::array* labels = root["labels"].as_array();
   if (!labels || labels->empty()) cx.fail("labels", "", "is required: a list of \"quick\" and/or \"full\"");
   for (const auto& l : *labels) {

@@ -34,6 +34,7 @@ struct Check {
 
 struct Case {
   std::string path, name, title, where;
+  std::string report = "other";     // the reports/ page this case's results go to (e.g. "table23")
   std::vector<std::string> labels;  // "quick", "full"
   std::vector<CaseRun> runs;
   nlohmann::json overrides = nlohmann::json::object();  // "table.key" -> value, applied to every scene

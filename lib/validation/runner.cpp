@@ -466,6 +466,7 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   vars["energy_density"] = engine.potential_energy() / V;
   vars["kinetic_over_potential"] = ke_over_pe;
   if (wants_contacts(c)) contact_observables(c, engine, vars, rec);
+  // extension point: observables computed in their own files (lib/validation/observables_*.hpp), one call each
   if (load_axis >= 0) {
     if (eps.size() < 3) throw std::invalid_argument(c.path + ": setup.samples: fewer than 3 samples during the loading half period");
     vars["L0"] = L0;
@@ -540,7 +541,7 @@ double two_body_stability_limit(const dem::SystemSpec& spec) {
 
 CaseResult run_case(const Case& c, const RunnerOptions& opt) {
   CaseResult res;
-  res.name = c.name, res.title = c.title, res.where = c.where, res.labels = c.labels;
+  res.name = c.name, res.title = c.title, res.where = c.where, res.report = c.report, res.labels = c.labels;
   const auto t0 = Clock::now();
   std::map<std::size_t, std::vector<double>> spread;
   try {
@@ -665,7 +666,7 @@ std::string summary_table(const std::vector<CaseResult>& results) {
 
 nlohmann::json to_json(const CaseResult& r) {
   nlohmann::json j;
-  j["name"] = r.name, j["title"] = r.title, j["where"] = r.where, j["labels"] = r.labels;
+  j["name"] = r.name, j["title"] = r.title, j["where"] = r.where, j["report"] = r.report, j["labels"] = r.labels;
   j["pass"] = r.pass, j["seconds"] = r.seconds;
   if (!r.failure.empty()) j["failure"] = r.failure;
   for (const auto& run : r.runs) {

@@ -40,7 +40,7 @@ struct RunRecord {
 };
 
 struct CaseResult {
-  std::string name, title, where;
+  std::string name, title, where, report;
   std::vector<std::string> labels;
   bool pass = false;
   double seconds = 0;
