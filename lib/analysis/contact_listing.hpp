@@ -34,12 +34,15 @@ long sphere_id(const PointSet<T>& ps, std::size_t p) {
 
 namespace detail {
 // Sort key of the thesis' numbering rule.
+// The HCP normals have n_x in {0, +-1/2, +-1} and in-plane angles at multiples of 30 deg, so a tolerance of
+// 1e-3 separates the classes while a relaxed snapshot's normals (off by ~delta/l ~ 1e-6..1e-4) stay in theirs.
+inline constexpr double order_tolerance = 1e-3;
 inline std::array<double, 3> thesis_order_key(const math::Vec3<double>& n) {
   const double group = n[2] >= 0.5 ? 1 : n[2] <= -0.5 ? 2 : 0;  // in-plane, above, below
   double angle = std::atan2(n[1], n[0]);
-  if (angle < -1e-9) angle += 2 * std::numbers::pi;
+  if (angle < -order_tolerance) angle += 2 * std::numbers::pi;
   if (group == 0) return {group, 0, angle};
-  const double side = n[0] > 1e-6 ? 0 : n[0] < -1e-6 ? 1 : 2;  // x > 0, x < 0, x ~ 0
+  const double side = n[0] > order_tolerance ? 0 : n[0] < -order_tolerance ? 1 : 2;  // x > 0, x < 0, x ~ 0
   return {group, side, angle};
 }
 }  // namespace detail

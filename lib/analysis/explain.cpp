@@ -284,19 +284,20 @@ std::string explain_bagi_edge(const BagiSystem<double>& sys, const PointSet<doub
     else out += fmt::format("| {} | {} | {} |\n", t + 1, sph, num(ec.g.volume));
   }
   out += fmt::format("\n### Vectors b and a of the edge nodes (eq. 15 b = outward face area vector, eq. 16 a = -b/3; Table 17)\n\n");
-  out += exact_ok ? "| t | vector | a (double) | a exact / l^2 |\n|---|---|---|---|\n" : "| t | vector | a |\n|---|---|---|\n";
+  out += exact_ok ? "| t | node | b (double) | a (double) | b exact / l^2 | a exact / l^2 |\n|---|---|---|---|---|---|\n"
+                  : "| t | node | b | a |\n|---|---|---|---|\n";
   D3 dsum{};
   V3 dexact{};
   for (std::size_t t = 0; t < cells.size(); ++t) {
     const auto& ec = cells[t];
     for (const std::size_t q : {ec.im, ec.in}) {
       const D3 a = ec.g.b[q] * (-1.0 / 3.0);
-      const std::string name = fmt::format("a^{{{}({})}}", q == ec.im ? id_m : id_n, t + 1);
+      const std::string name = fmt::format("{}({})", q == ec.im ? id_m : id_n, t + 1);
       if (exact_ok) {
         const V3 ae = ec.exact->b[q] * Q23::rational(-1, 3);
-        out += fmt::format("| {} | {} | {} | {} |\n", t + 1, name, vec(a), vec(ae));
+        out += fmt::format("| {} | {} | {} | {} | {} | {} |\n", t + 1, name, vec(ec.g.b[q]), vec(a), vec(ec.exact->b[q]), vec(ae));
       } else {
-        out += fmt::format("| {} | {} | {} |\n", t + 1, name, vec(a));
+        out += fmt::format("| {} | {} | {} | {} |\n", t + 1, name, vec(ec.g.b[q]), vec(a));
       }
     }
     dsum += (ec.g.b[ec.in] - ec.g.b[ec.im]) * (1.0 / 12.0);  // (a^m - a^n)/4 with a = -b/3
@@ -362,7 +363,19 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const PointSet<
   // The face: the Dirichlet (power) centres of the cells around the edge, eq. (47); exact when a lattice.
   const auto& tess = sys.tessellation();
   out += "\n### The power (Dirichlet) face: Dirichlet centres of the cells around the contact (eq. 47)\n\n";
-  out += lat ? "| cell | D - x_m | exact / l |\n|---|---|---|\n" : "| cell | D - x_m |\n|---|---|\n";
+  // The face's vertices in cyclic order (counter-clockwise about +l_c): the cells around the edge sorted by
+  // the angle of D about the vertices' mean in the plane normal to l_c (a power face is convex); cells of one
+  // degenerate hole share their centre and sit side by side.
+  struct FaceVertex {
+    std::size_t cell = 0;
+    D3 D;
+    std::optional<V3> De;
+    double angle = 0;
+  };
+  std::vector<FaceVertex> face;
+  const D3 ln = l / norm(l);
+  const D3 e1 = std::abs(ln[0]) < 0.9 ? math::cross(ln, D3{1, 0, 0}) : math::cross(ln, D3{0, 1, 0});
+  const D3 b1 = e1 / norm(e1), b2 = math::cross(ln, b1);
   V3 h_exact{};
   bool exact_ok = lat.has_value();
   std::size_t t = 0;
@@ -406,19 +419,48 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const PointSet<
         const int s = edges.cell_edge_sign[c][k] * (forward ? 1 : -1);
         if (s < 0) piece = -piece;
         h_exact += piece;
-        out += fmt::format("| {} | {} | {} |\n", t, vec(D), vec(De));
+        face.push_back(FaceVertex{c, D, De, 0});
       } else {
-        out += fmt::format("| {} | {} |\n", t, vec(D));
+        face.push_back(FaceVertex{c, D, std::nullopt, 0});
       }
     }
+  {
+    // about the mean of the vertices: inside the convex face (the edge's power point need not be, for unequal radii)
+    D3 p{};
+    for (const auto& v : face) p += v.D / double(face.size());
+    for (auto& v : face) v.angle = std::atan2(math::dot(v.D - p, b2), math::dot(v.D - p, b1));
+    std::stable_sort(face.begin(), face.end(), [](const FaceVertex& x, const FaceVertex& y) { return x.angle < y.angle; });
+  }
+  out += lat ? "| vertex | cell | D - x_m | exact / l |\n|---|---|---|---|\n" : "| vertex | cell | D - x_m |\n|---|---|---|\n";
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    if (face[k].De) out += fmt::format("| {} | {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D), vec(*face[k].De));
+    else out += fmt::format("| {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D));
+  }
+  // The polygon in this order has the vector area (1/2) sum_k D_k x D_{k+1} (about x_m): it is h_c (eq. 49)
+  // only if the order is cyclic -- printed as the check of the order.
+  D3 shoelace{};
+  V3 shoelace_exact{};
+  bool all_exact = !face.empty();
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    const auto& v = face[k];
+    const auto& w = face[(k + 1) % face.size()];
+    shoelace += math::cross(v.D, w.D) * 0.5;
+    if (v.De && w.De) shoelace_exact += math::cross(*v.De, *w.De) / Q23(2);
+    else all_exact = false;
+  }
+  (void)t;
   exact_ok = exact_ok && matches(h, h_exact, lat ? lat->l * lat->l : 1.0);
   out += fmt::format("\n### Contact region\n\nl_c = x_{1} - x_{0} = {2}\n\nface area S_c = |h_c| = {3}\n\n"
                      "dual branch vector h_c = S_c n_c (eq. 49) = {4}\n\nV_c = l_c . h_c / 3 (eq. 51) = {5}\n",
                      id_m, id_n, vec(l), num(S), vec(h), num(Vc));
+  out += fmt::format("\nvector area of the face polygon in the order above, (1/2) sum_k D_k x D_(k+1) = {}\n", vec(shoelace));
   if (exact_ok) {
     const V3 le = *snap(l / lat->l, 1e-12);
     out += fmt::format("\nexact (units of l): l_c = {}, h_c = {} l^2, S_c^2 = {} l^4, V_c = {} l^3\n", vec(le), vec(h_exact),
                        math::dot(h_exact, h_exact).str(), (math::dot(le, h_exact) / Q23(3)).str());
+    if (all_exact)
+      out += fmt::format("\nexact polygon area vector in the order above = {} l^2 ({})\n", vec(shoelace_exact),
+                         shoelace_exact == h_exact ? "= h_c: the vertices are in cyclic order" : "DIFFERENT from h_c");
   } else if (lat) {
     out += "\n(exact values not printed: the double ones differ from the lattice's by more than 1e-12 relative)\n";
   }
@@ -445,7 +487,41 @@ std::string explain_bestfit_sphere(const PointSet<double>& ps, const std::vector
                      n, (in.empty() || in[p]) ? "" : fmt::format(" (sphere {} is not one of them)", id));
   out += fmt::format("x^p - x_mean = {}\n\nu^p - u_mean = {}\n\nfitted e (x^p - x_mean) = {}\n\nresidual = {} (|residual| = {})\n", vec(x),
                      vec(v), vec(fit), vec(res), num(norm(res)));
-  out += "\nThe fitted gradient e_ij = du_i/dx_j:\n\n" + matrix(r.gradient);
+  // Exact column: when the reference is an exact HCP lattice, the geometry of the fit is exact -- x^p - x_mean
+  // and the normal matrix A = sum (x - x_mean)(x - x_mean)^T in units of l (the displacements are data).
+  // The exact sums cost ~10 field operations a sphere: skipped for big snapshots.
+  constexpr std::size_t exact_limit = 20000;
+  if (ps.size() <= exact_limit) {
+    tessellation::Frame<double> as_stored;
+    as_stored.x = ps.position;
+    as_stored.low = ps.box_low;
+    as_stored.length = ps.box_length;
+    if (const auto lat = exact_hcp_lattice(as_stored, ps, p)) {
+      V3 mean{};
+      for (std::size_t q = 0; q < ps.size(); ++q)
+        if (in.empty() || in[q]) mean += lat->site[q];
+      mean = mean / Q23(long(n));
+      math::Mat3<Q23> A;
+      for (std::size_t q = 0; q < ps.size(); ++q)
+        if (in.empty() || in[q]) A += math::outer(lat->site[q] - mean, lat->site[q] - mean);
+      const V3 xe = lat->site[p] - mean;
+      const bool ok = matches(x, xe, lat->l);
+      if (ok) {
+        out += fmt::format("\nThe positions are an exact HCP lattice (within 1e-12 l), l = {}. Exact, in units of l:\n\n"
+                           "x^p - x_mean = {}\n\nA / l^2 = sum_p (x^p - x_mean) (x^p - x_mean)^T =\n\n",
+                           num(lat->l), vec(xe));
+        std::string t = "| | 1 | 2 | 3 |\n|---|---|---|---|\n";
+        for (std::size_t i = 0; i < 3; ++i) t += fmt::format("| {} | {} | {} | {} |\n", i + 1, A(i, 0).str(), A(i, 1).str(), A(i, 2).str());
+        out += t;
+      } else {
+        out += "\n(exact values not printed: the double ones differ from the lattice's by more than 1e-12 relative)\n";
+      }
+    } else {
+      out += "\nThe positions are not an exact HCP lattice (within 1e-12 l): double values only.\n";
+    }
+  } else {
+    out += fmt::format("\n(exact column skipped: more than {} spheres)\n", exact_limit);
+  }
   return out;
 }
 

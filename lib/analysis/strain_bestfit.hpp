@@ -8,13 +8,14 @@
 //   Cambou, eq. (40): the same with Delta u^c = u_j - u_i, the relative displacement of the centres;
 //   Cambou on Delaunay edges, eq. (41): eq. (40) over the edges of a Delaunay tessellation (an input here);
 //   rotational part, eq. (42)-(43): e_rot = (sum_c (Delta^c - Delta u^c) l^T) F^-1 = Liao - Cambou, with
-//     Delta - Delta u = phi_j x (x_c - x_j) - phi_i x (x_c - x_i) for small rotations phi.
+//     Delta - Delta u = (Q_j - I)(x_c - x_j) - (Q_i - I)(x_c - x_i) for the spheres' rotation matrices Q
+//     (lib/analysis/rotation.hpp): phi_j x (x_c - x_j) - phi_i x (x_c - x_i) for small rotations phi.
 // Index order: the thesis writes eqs. (33) and (39) as e_ij = z_ik sum u_j x_k, which is the transpose
 // du_j/dx_i of the gradient of eq. (30) (u_i = alpha_ij x_j); we return du_i/dx_j. The symmetric parts agree.
 //
 // Rotations: the frictionless spheres of the thesis carry no tangential force and no torque, so they do
 // not rotate; then Delta = Delta u, Liao equals Cambou and e_rot = 0 identically (returned as exact zero, with
-// `rotations_given = false`). If rotations are given, eq. (43) is applied.
+// `rotations_given = false`). If rotations are given, eq. (43) is applied (in its finite form, see rotation.hpp).
 //
 // Periodic systems: a pair joined through image m of the reference cell has l = x_j + h m - x_i and relative
 // displacement u_j - u_i + H h m, where H is the displacement gradient of the cell itself
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "lib/analysis/contacts.hpp"
+#include "lib/analysis/rotation.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 
 namespace grainproof::analysis {
@@ -179,11 +181,12 @@ struct ContactStrains {
 };
 
 // eqs. (39), (40), (42) over the contacts of the reference network `net` (both spheres selected).
-// `rotation`: small rotation vectors phi_p from the reference to the current snapshot, or empty (no
-// rotations: frictionless spheres -- Liao = Cambou and the rotational part is exactly zero).
+// `rotation`: each sphere's rotation matrix Q_p from the reference to the current snapshot
+// (relative_rotations; small_rotation(phi) for eq. 43's small phi), or empty (no rotations: frictionless
+// spheres -- Liao = Cambou and the rotational part is exactly zero).
 template <class T>
 ContactStrains<T> contact_strains(const PointSet<T>& ref, const ContactNetwork<T>& net, const std::vector<math::Vec3<T>>& u,
-                                  const math::Mat3<T>& cell_gradient = {}, const std::vector<math::Vec3<T>>& rotation = {},
+                                  const math::Mat3<T>& cell_gradient = {}, const std::vector<math::Mat3<T>>& rotation = {},
                                   const std::vector<char>& in = {}, std::optional<T> volume = std::nullopt) {
   if (u.size() != ref.size())
     throw std::invalid_argument("strain liao/cambou: " + std::to_string(u.size()) + " displacements for " +
@@ -198,11 +201,13 @@ ContactStrains<T> contact_strains(const PointSet<T>& ref, const ContactNetwork<T
     if (!in.empty() && !(in[c.i] && in[c.j])) continue;
     const math::Vec3<T>& l = c.branch;
     const math::Vec3<T> du = u[c.j] - u[c.i] + cell_gradient * cell.shift(c.image);
-    math::Vec3<T> rot;  // eq. (43): Delta - Delta u
+    math::Vec3<T> rot;  // eq. (43): Delta - Delta u = (Q_j - I)(x_c - x_j) - (Q_i - I)(x_c - x_i)
     if (!rotation.empty()) {
       const math::Vec3<T> ci = c.normal * (ref.radius[c.i] - c.overlap / T(2));   // x_c - x_i
       const math::Vec3<T> cj = -c.normal * (ref.radius[c.j] - c.overlap / T(2));  // x_c - x_j
-      rot = math::cross(rotation[c.j], cj) - math::cross(rotation[c.i], ci);
+      // (Q - I) formed first: for a small rotation its entries are the exact phi's, Q v - v would cancel.
+      const math::Mat3<T> I = math::Mat3<T>::identity();
+      rot = (rotation[c.j] - I) * cj - (rotation[c.i] - I) * ci;
     }
     for (std::size_t a = 0; a < 3; ++a)
       for (std::size_t b = 0; b < 3; ++b) {

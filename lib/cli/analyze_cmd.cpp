@@ -2,6 +2,7 @@
 // (lib/analysis), computing only what is asked. Snapshot names: lib/io/snapshot_reader.hpp.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "lib/analysis/bagi.hpp"
 #include "lib/analysis/contact_listing.hpp"
 #include "lib/analysis/contacts.hpp"
+#include "lib/analysis/rotation.hpp"
 #include "lib/analysis/emt.hpp"
 #include "lib/analysis/explain.hpp"
 #include "lib/analysis/satake.hpp"
@@ -33,8 +35,9 @@ using json = nlohmann::json;
 
 struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary;
+  std::string moving_average, density_correction;
   long sphere = 0;
-  bool json_out = false, stress = false, contacts = false, log_stages = false;
+  bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false;
   double stiffness = 0, radius = 0;
 };
 
@@ -101,8 +104,12 @@ int analyze(const AnalyzeOptions& o) {
       if (std::find(strains.begin(), strains.end(), s) == strains.end()) strains.push_back(s);
     }
   const bool want_emt = !o.emt.empty();
-  if (strains.empty() && !o.stress && !want_emt && o.volume_fraction.empty() && !o.contacts && o.explain.empty())
-    throw std::invalid_argument("nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --contacts or --explain");
+  if (strains.empty() && !o.stress && !want_emt && o.volume_fraction.empty() && o.moving_average.empty() && !o.contacts &&
+      o.explain.empty())
+    throw std::invalid_argument(
+        "nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --moving-average DIR, --contacts or --explain");
+  if (!o.density_correction.empty() && !want_emt)
+    throw std::invalid_argument("--density-correction " + o.density_correction + ": needs --emt (it scales the EMT)");
   if (!o.explain.empty()) {
     if (o.explain == "bestfit" ? o.sphere == 0 : o.edge.empty())
       throw std::invalid_argument("--explain " + o.explain + " needs " + (o.explain == "bestfit" ? "--sphere ID" : "--edge M-N"));
@@ -128,7 +135,17 @@ int analyze(const AnalyzeOptions& o) {
     throw std::invalid_argument(fmt::format("--cur {}: {} spheres, the reference has {} (the snapshots must hold the same spheres)",
                                             o.cur, C.size(), R.size()));
   if (!R.id.empty() && R.id != C.id) throw std::invalid_argument("--cur: the sphere ids differ from the reference's");
-  const auto sel = analysis::Selection::parse(o.select);
+  // division:D -- the centre sub-cell of Table 14's division D (0..8: the box cut D times per axis), a box
+  // selection of the reference snapshot's box.
+  const auto sel = [&] {
+    if (o.select.rfind("division:", 0) != 0) return analysis::Selection::parse(o.select);
+    char* end = nullptr;
+    const std::string d = o.select.substr(9);
+    const long D = std::strtol(d.c_str(), &end, 10);
+    if (d.empty() || *end != '\0' || D < 0 || D > 64)
+      throw std::invalid_argument("--select " + o.select + ": division:D needs an integer D in 0..64 (Table 14 uses 0..8)");
+    return analysis::division_cell(R, int(D));
+  }();
   const auto in_ref = analysis::select(R, sel);
   const auto volume = analysis::selection_volume(R, sel);
 
@@ -166,9 +183,27 @@ int analyze(const AnalyzeOptions& o) {
     run.stage("contacts_ref");
     const auto net = analysis::find_contacts(R, o.stiffness > 0 ? o.stiffness : 1.0);
     run.stage("liao_cambou");
-    const auto cs = analysis::contact_strains(R, net, disp.u, disp.cell_gradient, {}, in_ref, volume);
+    // Rotations (eqs. 42-43): each sphere's Q = R_cur R_ref^T from the snapshots' orientations, when both carry
+    // them and some angle is nonzero; else none (frictionless spheres: Liao = Cambou, eq. 42 exactly zero).
+    const bool rotations = !ref.orientation.empty() && !cur.orientation.empty() &&
+                           (ref.orientation_angles || cur.orientation_angles);
+    const auto Q = rotations ? analysis::relative_rotations(ref.orientation, cur.orientation)
+                             : std::vector<math::Mat3<double>>{};
+    const auto cs = analysis::contact_strains(R, net, disp.u, disp.cell_gradient, Q, in_ref, volume);
     if (wants("liao")) add_strain("liao", cs.liao.gradient, cs.liao.symmetric, cs.liao.volume, cs.liao.n_used);
     if (wants("cambou")) add_strain("cambou", cs.cambou.gradient, cs.cambou.symmetric, cs.cambou.volume, cs.cambou.n_used);
+    json rot = {{"present", rotations}, {"used", cs.rotations_given}};
+    if (rotations) {
+      rot["source"] = "orientations (Euler angles) of the reference and current snapshots: Q = R_cur R_ref^T per sphere";
+      rot["rotational"] = analysis::strain_json(cs.rotational);
+      text += fmt::format("\nrotations: present in the input and used (eqs. 42-43); rotational part e_rot = liao - cambou\n{}",
+                          matrix_text(cs.rotational.gradient));
+    } else {
+      rot["source"] = ref.orientation.empty() || cur.orientation.empty() ? "the input format carries no orientations"
+                                                                          : "every orientation angle is zero";
+      rot["note"] = "no rotations: frictionless spheres do not rotate, Liao = Cambou and eq. (42)'s rotational part is zero";
+    }
+    out["rotations"] = rot;
   }
   std::optional<analysis::BagiSystem<double>> bagi;
   if (wants("bagi") || wants("cambou_delaunay") || o.explain == "bagi") {
@@ -203,8 +238,6 @@ int analyze(const AnalyzeOptions& o) {
     }
   }
   if (!strains.empty()) out["strain"] = strain_out;
-  if (wants("liao") || wants("cambou"))
-    out["rotations"] = "none in the input: frictionless spheres do not rotate, Liao = Cambou and eq. (42)'s rotational part is zero";
 
   if (o.stress || want_emt || o.contacts) {
     run.stage("contacts_cur");
@@ -224,6 +257,30 @@ int analyze(const AnalyzeOptions& o) {
       const auto conv = o.emt == "tav" ? analysis::EmtConvention::tav : analysis::EmtConvention::canonical;
       const auto e = analysis::emt_static(net, *Vc, conv, sel.kind == analysis::Selection::Kind::all ? std::vector<char>{} : in_cur);
       out["emt"] = analysis::emt_json(e, conv);
+      if (!o.density_correction.empty()) {
+        // sec. 5.2.4, ch. 7: C phi_reference / phi_measured, phi_measured the exact volume fraction of the EMT's
+        // region (the selection's box, else the packing's box); phi_reference a number or "hcp" = pi/(3 sqrt 2).
+        double phi_ref = M_PI / (3 * std::sqrt(2.0));
+        if (o.density_correction != "hcp") {
+          char* end = nullptr;
+          phi_ref = std::strtod(o.density_correction.c_str(), &end);
+          if (end == o.density_correction.c_str() || *end != '\0')
+            throw std::invalid_argument("--density-correction " + o.density_correction + ": must be hcp or a volume fraction in (0, 1]");
+        }
+        analysis::AlignedBox<double> region = analysis::packing_box(C);
+        if (sel.kind == analysis::Selection::Kind::box)
+          for (std::size_t k = 0; k < 3; ++k) region.low[k] = sel.box[2 * k], region.high[k] = sel.box[2 * k + 1];
+        const auto vf = analysis::volume_fraction(C, region);
+        const auto Cc = analysis::density_corrected(e.C, vf.fraction, phi_ref);
+        out["emt"]["density_corrected"] = {{"phi_measured", vf.fraction}, {"phi_reference", phi_ref},
+                                           {"C", analysis::matrix_json(Cc)}};
+        text += fmt::format("density-corrected (x {:.10g} / {:.10g}, sec. 5.2.4):\n", phi_ref, vf.fraction);
+        for (std::size_t i = 0; i < 6; ++i) {
+          text += "   ";
+          for (std::size_t j = 0; j < 6; ++j) text += fmt::format(" {:>12.5e}", Cc(i, j));
+          text += "\n";
+        }
+      }
       text += fmt::format("\nEMT ({}), Voigt 11,22,33,23,13,12, current snapshot:\n", o.emt == "tav" ? "eq. 147, TAV" : "eq. 74");
       for (std::size_t i = 0; i < 6; ++i) {
         text += "   ";
@@ -253,11 +310,37 @@ int analyze(const AnalyzeOptions& o) {
     const auto b = parse_box(o.volume_fraction, "--volume-fraction");
     analysis::AlignedBox<double> box;
     for (std::size_t k = 0; k < 3; ++k) box.low[k] = b[2 * k], box.high[k] = b[2 * k + 1];
-    const auto vf = analysis::volume_fraction(C, box);
+    analysis::VolumeFractionOptions vo;
+    vo.subtract_lenses = o.subtract_lenses;
+    const auto vf = analysis::volume_fraction(C, box, vo);
     out["volume_fraction"] = {{"fraction", vf.fraction}, {"box_volume", vf.box_volume}, {"solid_volume", vf.solid_volume},
+                              {"lens_volume", vf.lens_volume}, {"lenses_subtracted", o.subtract_lenses},
                               {"spheres", vf.spheres}, {"error_bound", vf.error_bound}, {"whole", vf.whole}, {"cut", vf.cut}};
     text += fmt::format("\nvolume fraction of box {} (exact sphere-box volumes, current snapshot): {:.15g} (+- {:.1e}), {:.6g} spheres\n",
                         o.volume_fraction, vf.fraction, vf.error_bound, vf.spheres);
+  }
+  if (!o.moving_average.empty()) {
+    // sec. 4.4.2, Table 7: the 3 x 3 x 3 centre cell shifted along DIR in K steps (DIR[:K], K = 11 by default).
+    run.stage("moving_average");
+    analysis::MovingAverageOptions mo;
+    mo.fraction.subtract_lenses = o.subtract_lenses;
+    const auto colon = o.moving_average.find(':');
+    mo.direction = analysis::parse_shift_direction(o.moving_average.substr(0, colon));
+    if (colon != std::string::npos) {
+      char* end = nullptr;
+      const std::string k = o.moving_average.substr(colon + 1);
+      const long K = std::strtol(k.c_str(), &end, 10);
+      if (k.empty() || *end != '\0' || K < 1 || K > 10000)
+        throw std::invalid_argument("--moving-average " + o.moving_average + ": K must be an integer in 1..10000 (Table 7: 11)");
+      mo.samples = int(K);
+    }
+    const auto ma = analysis::moving_average(C, mo);
+    json f = json::array();
+    for (const auto& v : ma.samples) f.push_back(v.fraction);
+    out["moving_average"] = {{"direction", analysis::shift_direction_name(mo.direction)}, {"samples", mo.samples},
+                             {"average", ma.average}, {"error_bound", ma.error_bound}, {"fractions", f}};
+    text += fmt::format("\nmoving average (sec. 4.4.2), centre cell of 3 x 3 x 3 shifted {} in {} steps: {:.15g} (+- {:.1e})\n",
+                        analysis::shift_direction_name(mo.direction), mo.samples, ma.average, ma.error_bound);
   }
   std::string explanation;
   if (!o.explain.empty()) {
@@ -298,7 +381,9 @@ void register_analyze(CLI::App& app) {
       "e_ij = du_i/dx_j; the symmetric part is the strain. Exit 0 ok, 1 failed, 2 bad usage or input.");
   cmd->add_option("--ref", o->ref, "reference snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--cur", o->cur, "current snapshot (PATH[:WHICH])")->required();
-  cmd->add_option("--select", o->select, "all | center:N | box:x0,x1,y0,y1,z0,z1 (spheres, cells and contacts used)");
+  cmd->add_option("--select", o->select,
+                  "all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14's centre sub-cell of the box cut D times per "
+                  "axis) -- spheres, cells and contacts used");
   cmd->add_option("--strain", o->strain,
                   "comma list of bestfit (eqs. 30-33), liao (eq. 39), cambou (eq. 40), cambou_delaunay (eq. 41), bagi (eqs. 12-21, "
                   "Delaunay space cells), satake (eqs. 44-56, power diagram), or all");
@@ -308,6 +393,14 @@ void register_analyze(CLI::App& app) {
       ->expected(0, 1)
       ->default_str("eq74");
   cmd->add_option("--volume-fraction", o->volume_fraction, "x0,x1,y0,y1,z0,z1: exact volume fraction of that box (current snapshot)");
+  cmd->add_option("--moving-average", o->moving_average,
+                  "DIR[:K]: moving-average volume fraction (sec. 4.4.2, Table 7), the 3x3x3 centre cell shifted along x, y, z "
+                  "or diagonal in K steps (default 11), current snapshot");
+  cmd->add_flag("--subtract-lenses", o->subtract_lenses,
+                "--volume-fraction / --moving-average: subtract the overlap lenses of touching spheres inside the box");
+  cmd->add_option("--density-correction", o->density_correction,
+                  "with --emt: also C phi_ref / phi_measured (sec. 5.2.4), phi_measured the exact volume fraction of the "
+                  "selection's box (else the packing's); phi_ref a number or hcp (pi/(3 sqrt2))");
   cmd->add_flag("--contacts", o->contacts, "contact network of the current snapshot against the exact HCP (sec. 5.2.2; with --sphere: Table 9/11/12 listing)");
   cmd->add_option("--stiffness", o->stiffness, "contact stiffness k, N/m (forces k delta)");
   cmd->add_option("--explain", o->explain, "worked computation in Markdown: bagi or satake (--edge M-N), bestfit (--sphere ID)")

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "lib/analysis/rotation.hpp"
 #include "lib/io/lammps_dump.hpp"
 #include "lib/io/mercury.hpp"
 
@@ -99,6 +100,8 @@ Snapshot from_data(const std::string& file, const std::string& which, std::optio
     ps.position.push_back({p[0], p[1], p[2]});
     ps.radius.push_back(p[6]);
     ps.id.push_back(static_cast<long>(i + 1));
+    out.orientation.push_back(analysis::euler_xyz_orientation(p[7], p[8], p[9]));
+    out.orientation_angles = out.orientation_angles || p[7] != 0 || p[8] != 0 || p[9] != 0;
   }
   return out;
 }

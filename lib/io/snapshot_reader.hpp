@@ -11,12 +11,16 @@
 // summary.json uses it; a lone .data file is periodic unless the caller overrides; a dump is periodic when
 // every BOX BOUNDS flag is "pp", walls when none is, and otherwise rejected. The box is the file's box of
 // that snapshot (MercuryDPM: xmin ymin zmin xmax ymax zmax).
+// Orientations: a .data file's Euler angles e1 e2 e3 (MercuryDPM's roll, pitch, yaw; lib/analysis/rotation.hpp)
+// become one rotation matrix per sphere, and `orientation_angles` says whether any angle is nonzero (a run of
+// frictionless spheres writes zeros). A dump carries none here.
 // Radii: .data gives them; a dump gives them if it has a radius or diameter column, else `radius` must be
 // given. Ids: .data -> 1..N (the thesis numbering), dump -> the file's ids, sorted.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lib/analysis/point_set.hpp"
 
@@ -35,6 +39,8 @@ struct Snapshot {
   std::size_t index = 0;    // which snapshot of the file (0-based)
   std::size_t count = 0;    // snapshots in the file
   double time = 0;          // .data: s; dump: the timestep
+  std::vector<math::Mat3<double>> orientation;  // per sphere (.data); empty when the format carries none
+  bool orientation_angles = false;              // some angle of this snapshot is nonzero
 };
 
 // Throws std::runtime_error naming the file (and line, for malformed input) and std::invalid_argument for a

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lib/tessellation/huge_page_allocator.hpp"
 #include "lib/tessellation/tessellation.hpp"
 
 namespace grainproof::tessellation {
@@ -23,13 +24,18 @@ EdgeTable edge_table(const Tessellation& t, const std::vector<char>& use_cell) {
   EdgeTable e;
   e.cell_edge.resize(t.cells.size());
   e.cell_edge_sign.resize(t.cells.size());
-  // Adjacency of the edge's first sphere m: (n, r, edge index), searched linearly (about 14 per sphere).
+  // Adjacency of the edge's first sphere m: (n, r, edge index), searched linearly (about 7 edges have a given
+  // first sphere). A flat table of `slots` entries per sphere (one or two cache lines, the spheres in order,
+  // huge pages) instead of a vector per sphere; the rare sphere with more edges continues in `overflow`.
   struct Entry {
     std::uint32_t n;
     Image r;
     std::uint32_t index;
   };
-  std::vector<std::vector<Entry>> adjacency(t.spheres);
+  constexpr std::size_t slots = 8;
+  std::vector<Entry, HugePageAllocator<Entry>> table(t.spheres * slots);
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> used(t.spheres, 0);  // edges per first sphere
+  std::vector<std::vector<Entry>> overflow;  // allocated on first use
   e.edges.reserve(t.cells.size() * 7 / 6 + 16);
   for (std::size_t c = 0; c < t.cells.size(); ++c) {
     if (!use_cell.empty() && !use_cell[c]) continue;
@@ -43,17 +49,34 @@ EdgeTable edge_table(const Tessellation& t, const std::vector<char>& use_cell) {
         edge = Edge{b.sphere, a.sphere, negate(edge.r)};
         sign = -1;
       }
-      auto& adj = adjacency[edge.m];
-      auto it = std::find_if(adj.begin(), adj.end(), [&](const Entry& x) { return x.n == edge.n && x.r == edge.r; });
+      const Entry* row = table.data() + std::size_t(edge.m) * slots;
+      const std::size_t k_used = used[edge.m];
+      const auto same = [&](const Entry& x) { return x.n == edge.n && x.r == edge.r; };
+      const Entry* hit = std::find_if(row, row + std::min(k_used, slots), same);
+      if (hit == row + std::min(k_used, slots)) {
+        hit = nullptr;
+        if (k_used > slots) {
+          const auto& more = overflow[edge.m];
+          const auto it = std::find_if(more.begin(), more.end(), same);
+          if (it != more.end()) hit = &*it;
+        }
+      }
       std::uint32_t index;
-      if (it == adj.end()) {
+      if (hit == nullptr) {
         index = std::uint32_t(e.edges.size());
-        adj.push_back(Entry{edge.n, edge.r, index});
+        const Entry entry{edge.n, edge.r, index};
+        if (k_used < slots) {
+          table[std::size_t(edge.m) * slots + k_used] = entry;
+        } else {
+          if (overflow.empty()) overflow.resize(t.spheres);
+          overflow[edge.m].push_back(entry);
+        }
+        used[edge.m] = std::uint32_t(k_used + 1);
         e.edges.push_back(edge);
         e.on_hull.push_back(0);
         e.cells_around.push_back(0);
       } else {
-        index = it->index;
+        index = hit->index;
       }
       e.cell_edge[c][k] = index;
       e.cell_edge_sign[c][k] = sign;

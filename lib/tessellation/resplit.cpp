@@ -1,4 +1,5 @@
 #include "lib/tessellation/resplit.hpp"
+#include "lib/tessellation/huge_page_allocator.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,10 @@ namespace grainproof::tessellation {
 namespace {
 
 using D3 = std::array<double, 3>;
+// The per-cell work arrays (~70 bytes a cell, ~400 MB at 10^6 spheres) are first touched here and dropped at the
+// end: huge pages spare most of their page faults (lib/tessellation/huge_page_allocator.hpp).
+template <class T>
+using WorkVector = std::vector<T, HugePageAllocator<T>>;
 
 D3 sub(const D3& a, const D3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -54,8 +59,8 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
   const std::size_t nc = t.cells.size();
   if (nc < 4) return 0;
   const bool periodic = in.boundary == analysis::Boundary::periodic;
-  std::vector<D3> centre(nc);
-  std::vector<double> radius(nc);
+  WorkVector<D3> centre(nc);
+  WorkVector<double> radius(nc);
   double rmean = 0;
   for (std::size_t c = 0; c < nc; ++c) {
     std::array<D3, 4> x;
@@ -83,8 +88,8 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
   };
   // The bins as one sorted array (a hash map of vectors costs a few cache misses per probe, 27 probes per
   // cell): cells within the tolerance of each other share a bin unless one lies within it of a bin face.
-  std::vector<Binned> bins(nc);
-  std::vector<char> near(nc);  // near_face of the wrapped centre, at the cell's tolerance
+  WorkVector<Binned> bins(nc);
+  WorkVector<char> near(nc);  // near_face of the wrapped centre, at the cell's tolerance
   auto bin_range = [&](const Key& k) {
     const auto lo = std::lower_bound(bins.begin(), bins.end(), Binned{k, 0});
     auto hi = lo;
@@ -107,7 +112,7 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
     near[c] = near_face(wc, rel_tol * radius[c]);
   }
   std::sort(bins.begin(), bins.end());
-  std::vector<std::uint32_t> slot(nc);  // position of each cell in `bins`
+  WorkVector<std::uint32_t> slot(nc);  // position of each cell in `bins`
   for (std::size_t p = 0; p < nc; ++p) slot[bins[p].cell] = static_cast<std::uint32_t>(p);
   // Minimum-image offset (in box lengths) that takes centre b onto centre a, and their distance.
   auto image_shift = [&](std::size_t a, std::size_t b, std::array<int, 3>& shift) {
@@ -121,11 +126,12 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
       }
     return std::sqrt(dot(d, d));
   };
-  std::vector<char> done(nc, 0);
+  WorkVector<char> done(nc, 0);
   std::size_t resplit = 0;
+  std::vector<std::pair<std::uint32_t, std::array<int, 3>>> group;  // reused: one allocation, not one per cell
   for (std::size_t c = 0; c < nc; ++c) {
     if (done[c]) continue;
-    std::vector<std::pair<std::uint32_t, std::array<int, 3>>> group;
+    group.clear();
     const double tol = rel_tol * radius[c];
     auto visit = [&](auto lo, auto hi) {
       for (auto it = lo; it != hi; ++it) {

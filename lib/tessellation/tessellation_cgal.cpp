@@ -1,8 +1,13 @@
 // CGAL's Delaunay and regular triangulations behind lib/tessellation/tessellation.hpp (the only translation
 // unit of lib/ that includes CGAL's triangulation headers).
 #include "lib/tessellation/tessellation.hpp"
+#include "lib/tessellation/huge_page_allocator.hpp"
 #include "lib/tessellation/resplit.hpp"
 
+// CGAL's cell and vertex containers (Compact_container) take their blocks from huge-page arenas: the page
+// faults of first touching ~1 GB were a fifth of a 10^6-sphere run. Every CGAL type of this translation unit
+// carries its own cell type (anonymous namespace), so no other unit sees a different definition.
+#define CGAL_ALLOCATOR(T) ::grainproof::tessellation::HugePageAllocator<T>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
@@ -95,7 +100,7 @@ struct Traits<RT> {
 template <class Tr>
 void triangulate(Tr& tr, const std::vector<Site>& sites, bool one_at_a_time) {
   using Tt = Traits<Tr>;
-  std::vector<typename Tt::Input> in;
+  std::vector<typename Tt::Input, HugePageAllocator<typename Tt::Input>> in;
   in.reserve(sites.size());
   for (std::uint32_t i = 0; i < sites.size(); ++i) in.push_back(Tt::make(sites[i], i));
   if (!one_at_a_time) {
@@ -225,6 +230,10 @@ bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>
 
   t.cells.clear();
   t.hull_faces.clear();
+  // About n / imaged of CGAL's cells are kept; reserving all of them costs address space only (untouched
+  // pages are never faulted in), and spares the copies of a growing vector.
+  t.cells.reserve(tr.number_of_finite_cells());
+  t.hull_faces.reserve(tr.number_of_finite_cells());
   std::vector<std::uint32_t> sphere_seen(n, 0);
   for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
     const auto s = cell_sites(c);

@@ -126,6 +126,21 @@ TEST(Contacts, ListingFollowsTheThesisNumbering) {
   }
 }
 
+// A relaxed snapshot's normals deviate by ~1e-6..1e-4 from the lattice's (the thesis' own Table 9 row 507 has
+// n_x = -3.6e-6 where the lattice has 0): the order key must not move such a normal into another class.
+TEST(Contacts, ListingOrderSurvivesRelaxationSizedDeviations) {
+  const auto exact = grainproof::theory::contact_normals(grainproof::theory::Layer::A);
+  for (const double eps : {3.6e-6, -3.6e-6, 1e-4, -1e-4}) {
+    std::vector<std::array<double, 3>> keys;
+    for (const auto& e : exact) {
+      auto n = ga::from_exact<double>(e);
+      n[0] += eps, n[1] -= eps;  // both signs of both components, beyond the old 1e-6 threshold
+      keys.push_back(ga::detail::thesis_order_key(n));
+    }
+    for (std::size_t c = 1; c < keys.size(); ++c) EXPECT_LT(keys[c - 1], keys[c]) << "eps " << eps << " contact " << c;
+  }
+}
+
 TEST(Contacts, CheckReportsTheLargestDeviationAndMissingContacts) {
   auto hcp = perfect_hcp<double>(6, 4, 4);
   const std::size_t q = 30;

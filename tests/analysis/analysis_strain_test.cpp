@@ -119,7 +119,7 @@ TEST(BestFit, RigidRotationHasNoSymmetricPart) {
   const auto bf = ga::bestfit_translations(hcp.ps, u);
   EXPECT_LT(ga::frobenius(bf.symmetric), 1e-14 * w);  // round-off of the fit, as above
   EXPECT_LT(rel_err(bf.gradient, W), 1e-13);
-  const std::vector<Vec3<double>> spin(hcp.ps.size(), phi);
+  const std::vector<Mat3<double>> spin(hcp.ps.size(), ga::small_rotation(phi));  // eq. (43)'s phi x
   const auto cs = ga::contact_strains(hcp.ps, net, u, W, spin);
   EXPECT_TRUE(cs.rotations_given);
   EXPECT_LT(ga::frobenius(cs.cambou.symmetric), 1e-14 * w);
@@ -128,6 +128,78 @@ TEST(BestFit, RigidRotationHasNoSymmetricPart) {
   EXPECT_LT(rel_err(cs.rotational.gradient, W * -1.0), 1e-13);
   const auto cd = ga::cambou_pairs(hcp.ps, ga::minimum_image_pairs(hcp.ps, test_edges(hcp.ps, net, hcp.l)), u, W);
   EXPECT_LT(ga::frobenius(cd.symmetric), 1e-14 * w);
+}
+
+// A finite rigid rotation Q (about an oblique axis, 0.3 rad) of the whole packing, the cell turning with it
+// (H = Q - I) and every sphere turning by Q too: u = (Q - I) x. Then every contact point is carried along:
+// Delta^c = (Q - I) l + (Q - I)(x_c - x_j) - (Q - I)(x_c - x_i) = (Q - I)(l - l) = 0, since
+// (x_c - x_i) - (x_c - x_j) = l. Liao (eq. 39) is zero -- gradient and symmetric part, at any angle --, Cambou
+// (eq. 40) is Q - I, and the rotational part (eq. 42) is I - Q.
+TEST(BestFit, FiniteRigidRotationWithSpheresGivesZeroLiao) {
+  const auto hcp = perturbed_hcp<double>(13);
+  const double th = 0.3;
+  const Vec3<double> axis = Vec3<double>{1.0, -2.0, 2.0} * (1.0 / 3.0);  // unit
+  Mat3<double> K;  // [axis]x
+  K(0, 1) = -axis[2], K(1, 0) = axis[2], K(0, 2) = axis[1], K(2, 0) = -axis[1], K(1, 2) = -axis[0], K(2, 1) = axis[0];
+  const Mat3<double> Q = Mat3<double>::identity() + K * std::sin(th) + (K * K) * (1 - std::cos(th));  // Rodrigues
+  const Mat3<double> QmI = Q - Mat3<double>::identity();
+  std::vector<Vec3<double>> u;
+  for (const auto& x : hcp.ps.position) u.push_back(QmI * x);
+  const auto net = ga::find_contacts(hcp.ps, hcp.k);
+  const auto cs = ga::contact_strains(hcp.ps, net, u, QmI, std::vector<Mat3<double>>(hcp.ps.size(), Q));
+  ASSERT_TRUE(cs.rotations_given);
+  const double q = ga::frobenius(QmI);
+  // Round-off: Delta^c is a difference of O(|Q - I| l) terms, ~1e-16 relative each, summed over ~3000
+  // contacts with a normal matrix of condition ~10: 1e-13 leaves a margin of ~100.
+  EXPECT_LT(ga::frobenius(cs.liao.gradient), 1e-13 * q);
+  EXPECT_LT(ga::frobenius(cs.liao.symmetric), 1e-13 * q);
+  EXPECT_LT(rel_err(cs.cambou.gradient, QmI), 1e-13);
+  EXPECT_LT(rel_err(cs.rotational.gradient, QmI * -1.0), 1e-13);
+  // Cambou's symmetric part is (Q + Q^T)/2 - I = (1 - cos th)(K K): second order, not zero, unlike Liao's.
+  EXPECT_LT(rel_err(cs.cambou.symmetric, (K * K) * (1 - std::cos(th))), 1e-12);
+}
+
+// Spins without translation: u = 0 and every sphere turned by the same Q = Rz(th). For each contact
+// Delta^c = (Q - I)(x_c - x_j) - (Q - I)(x_c - x_i) = -(Q - I) l, so eq. (39) gives e = -(Q - I) F F^-1 = I - Q:
+// e = [[1 - cos th, sin th, 0], [-sin th, 1 - cos th, 0], [0, 0, 0]]; Cambou (eq. 40) is zero and the
+// rotational part (eq. 42) equals Liao. Through the Euler-angle reader path as well (e3 = th).
+TEST(BestFit, SpinsWithoutTranslationGiveLiaoOfEq42) {
+  const auto hcp = perturbed_hcp<double>(17);
+  const double th = 0.05;
+  const auto ref = std::vector<Mat3<double>>(hcp.ps.size(), ga::euler_xyz_orientation(0.2, -0.1, 0.4));
+  std::vector<Mat3<double>> cur;
+  for (const auto& R : ref) cur.push_back(ga::euler_xyz_orientation(0, 0, th) * R);  // turned about z after R
+  const auto Q = ga::relative_rotations(ref, cur);
+  const std::vector<Vec3<double>> u(hcp.ps.size());
+  const auto net = ga::find_contacts(hcp.ps, hcp.k);
+  const auto cs = ga::contact_strains(hcp.ps, net, u, {}, Q);
+  Mat3<double> want;
+  want(0, 0) = want(1, 1) = 1 - std::cos(th);
+  want(0, 1) = std::sin(th);
+  want(1, 0) = -std::sin(th);
+  // Round-off: Q comes from products of cosines and sines (~1e-16 each, relative to |Q - I| ~ th: 1e-15),
+  // then the fit as above.
+  EXPECT_LT(rel_err(cs.liao.gradient, want), 1e-12);
+  EXPECT_LT(rel_err(cs.rotational.gradient, want), 1e-12);
+  EXPECT_TRUE(cs.cambou.gradient == Mat3<double>());  // u = 0: exactly zero
+  EXPECT_LT(std::abs(cs.liao.symmetric(0, 0) - (1 - std::cos(th))), 1e-12 * th);
+  EXPECT_LT(std::abs(cs.liao.symmetric(0, 1)), 1e-12 * th);  // the spin part is antisymmetric
+}
+
+TEST(Rotation, EulerAnglesAreRollPitchYaw) {
+  // Rz(e3) Ry(e2) Rx(e1): each angle alone is the plain rotation about its axis.
+  const double t = 0.7, c = std::cos(t), s = std::sin(t);
+  const auto Rx = ga::euler_xyz_orientation(t, 0, 0), Ry = ga::euler_xyz_orientation(0, t, 0),
+             Rz = ga::euler_xyz_orientation(0, 0, t);
+  EXPECT_EQ(Rx(1, 1), c);
+  EXPECT_EQ(Rx(2, 1), s);
+  EXPECT_EQ(Ry(0, 2), s);
+  EXPECT_EQ(Ry(2, 0), -s);
+  EXPECT_EQ(Rz(1, 0), s);
+  EXPECT_EQ(Rz(0, 1), -s);
+  const auto R = ga::euler_xyz_orientation(0.3, -0.2, 1.1);
+  const auto P = ga::euler_xyz_orientation(0, 0, 1.1) * ga::euler_xyz_orientation(0, -0.2, 0) * ga::euler_xyz_orientation(0.3, 0, 0);
+  EXPECT_LT(ga::frobenius<double>(R - P), 1e-15);  // the same products in another order: round-off only
 }
 
 TEST(BestFit, TranslationGivesZero) {

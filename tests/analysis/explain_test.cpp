@@ -10,6 +10,7 @@
 #include "lib/analysis/satake.hpp"
 #include "lib/tessellation/resplit.hpp"
 #include "tests/analysis/hcp_fixture.hpp"
+#include "theory/hcp/dirichlet.hpp"
 #include "theory/hcp/space_cells.hpp"
 
 namespace {
@@ -136,6 +137,51 @@ TEST(Explain, SatakeEdgeExactFaceOfAnInPlaneContact) {
   // it matched the double one; its x component is the face area.
   EXPECT_NE(md.find("exact (units of l)"), std::string::npos) << md;
   EXPECT_NE(md.find("l_c = (1, 0, 0)"), std::string::npos) << md;
+  // h_c exactly as the exact theory's Dirichlet cell of an A sphere gives it (theory/hcp/dirichlet.hpp, eq. 49):
+  // the face of sphere 1 towards the contact whose branch is (1, 0, 0).
+  const auto sp = theory::thesis_spheres(theory::Layer::A);
+  const auto h = theory::dual_branch(theory::Layer::A);
+  long c = -1;
+  for (std::size_t k = 0; k < 12; ++k)
+    if (sp[k + 2] - sp[1] == V3{Q23(1), Q23(0), Q23(0)}) c = long(k);
+  ASSERT_GE(c, 0);
+  EXPECT_NE(md.find("h_c = " + vec(h[std::size_t(c)]) + " l^2"), std::string::npos) << md;
+  // The face vertices are printed in cyclic order: the polygon's exact vector area in the printed order is h_c
+  // (in any other order of a face with 4 distinct corners it would not be).
+  EXPECT_NE(md.find("exact polygon area vector in the order above = " + vec(h[std::size_t(c)]) + " l^2 (= h_c"),
+            std::string::npos)
+      << md;
+}
+
+TEST(Explain, SatakeEdge18RhombusFaceInCyclicOrder) {
+  // The thesis' 1-8 contact (to the layer above): its Dirichlet face is a rhombus (theory::rhombus_dimensions).
+  const auto s = perfect_hcp<double>(nx, ny, nz);
+  const analysis::SatakeSystem<double> sys(s.ps);
+  const std::string md = analysis::explain_satake_edge(sys, s.ps, sys.affine({}), id1, id8);
+  const auto sp = theory::thesis_spheres(theory::Layer::A);
+  const V3 h18 = theory::dual_branch(theory::Layer::A)[8 - 2];  // contact order 1-2 .. 1-13
+  EXPECT_NE(md.find("l_c = " + vec(sp[8] - sp[1])), std::string::npos) << md;
+  EXPECT_NE(md.find("h_c = " + vec(h18) + " l^2"), std::string::npos) << md;
+  EXPECT_NE(md.find("exact polygon area vector in the order above = " + vec(h18) + " l^2 (= h_c"), std::string::npos) << md;
+}
+
+TEST(Explain, BestfitExactColumnOnALattice) {
+  const auto s = perfect_hcp<double>(nx, ny, nz);
+  std::vector<math::Vec3<double>> u(s.ps.size());
+  const std::string md = analysis::explain_bestfit_sphere(s.ps, u, {}, 7);
+  // x^7 - x_mean from the fixture's exact sites, and A / l^2 = sum (x - x_mean)(x - x_mean)^T, derived here.
+  V3 mean{};
+  for (const auto& x : s.exact) mean += x;
+  mean = mean / Q23(long(s.exact.size()));
+  math::Mat3<Q23> A;
+  for (const auto& x : s.exact) A += math::outer(x - mean, x - mean);
+  EXPECT_NE(md.find("x^p - x_mean = " + vec(s.exact[6] - mean)), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | " + A(0, 0).str() + " | " + A(0, 1).str() + " | " + A(0, 2).str() + " |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3 | " + A(2, 0).str() + " | " + A(2, 1).str() + " | " + A(2, 2).str() + " |"), std::string::npos) << md;
+  auto off = s;
+  off.ps.position[3][1] += 1e-9 * s.l;  // no lattice any more (1e-9 l >> 1e-12 l)
+  const std::string md2 = analysis::explain_bestfit_sphere(off.ps, u, {}, 7);
+  EXPECT_NE(md2.find("not an exact HCP lattice"), std::string::npos) << md2;
 }
 
 TEST(Explain, BestfitResidualOfAnAffineFieldIsZero) {

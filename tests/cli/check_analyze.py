@@ -1,6 +1,7 @@
 """End-to-end check of `grainproof analyze` (tests/cli/CMakeLists.txt). Standard library only."""
 import argparse
 import json
+import math
 import shutil
 import subprocess
 import sys
@@ -78,6 +79,56 @@ def main():
     check(out["emt"]["convention"] == "eq74", "emt convention")
     check(0 < out["volume_fraction"]["fraction"] <= 1, f"volume fraction {out['volume_fraction']}")
     check(out["contacts"]["count"] == 6 * 48, f"contacts {out['contacts']['count']}")
+
+    # 3b. Table 14's sub-cells, the moving average (sec. 4.4.2) and the EMT density correction (sec. 5.2.4)
+    p = run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--emt", "--stiffness", "1e5", "--select", "division:0",
+             "--density-correction", "hcp", "--json"])
+    out = json.loads(p.stdout)
+    dc = out["emt"]["density_corrected"]
+    ratio = dc["phi_reference"] / dc["phi_measured"]
+    check(abs(dc["phi_reference"] - math.pi / (3 * math.sqrt(2))) < 1e-15, f"phi_reference {dc['phi_reference']}")
+    check(0 < dc["phi_measured"] <= 1, f"phi_measured {dc['phi_measured']}")
+    c, cc = out["emt"]["C"], dc["C"]
+    check(all(abs(cc[i][j] - c[i][j] * ratio) <= 1e-15 * abs(c[0][0]) * ratio for i in range(6) for j in range(6)),
+          "density-corrected C = C phi_ref / phi_measured")
+    p = run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--emt", "--stiffness", "1e5", "--select", "division:1", "--json"])
+    sub = json.loads(p.stdout)["emt"]
+    check(0 < sub["n_spheres"] < out["emt"]["n_spheres"], f"division:1 uses {sub['n_spheres']} of {out['emt']['n_spheres']} spheres")
+    p = run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--moving-average", "diagonal:5", "--json"])
+    ma = json.loads(p.stdout)["moving_average"]
+    check(ma["samples"] == 5 and len(ma["fractions"]) == 5, f"moving average samples {ma}")
+    check(abs(ma["average"] - sum(ma["fractions"]) / 5) <= 1e-15, f"moving average mean {ma}")
+    run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--select", "division:x", "--strain", "bestfit"], 2)
+    run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--density-correction", "hcp", "--strain", "bestfit"], 2)
+
+    # 3c. rotations (eqs. 42-43): the engine's frictionless spheres write zero angles -> none; a copy of its .data
+    # with every sphere turned about z by th between the first and the last snapshot (e3 column) -> present and
+    # used, and the rotational part is I - Rz(th) whatever the translations (Delta - Delta u = -(Q - I) l).
+    p = run([g, "analyze", "--ref", f"{rd}:first", "--cur", f"{rd}:last", "--strain", "liao,cambou", "--json"])
+    rot = json.loads(p.stdout)["rotations"]
+    check(rot["present"] is False and rot["used"] is False, f"engine run rotations {rot}")
+    data = next(rd.glob("*.data"))
+    lines = data.read_text().split("\n")
+    heads = [i for i, ln in enumerate(lines) if len(ln.split()) == 8]
+    th = 0.01
+    for k, h in enumerate(heads):
+        n = int(lines[h].split()[0])
+        for i in range(h + 1, h + 1 + n):
+            t = lines[i].split()
+            t[9] = repr(th * k / (len(heads) - 1))
+            lines[i] = " ".join(t)
+    (work / "rot.data").write_text("\n".join(lines))
+    p = run([g, "analyze", "--ref", f"{work / 'rot.data'}:first", "--cur", f"{work / 'rot.data'}:last", "--strain", "liao,cambou",
+             "--json"])
+    out = json.loads(p.stdout)
+    rot = out["rotations"]
+    check(rot["present"] is True and rot["used"] is True, f"rotated copy: rotations {rot}")
+    er = rot["rotational"]["gradient"]
+    want = [[1 - math.cos(th), math.sin(th), 0], [-math.sin(th), 1 - math.cos(th), 0], [0, 0, 0]]
+    # cos/sin of 17-digit angles and the fit over ~300 contacts: 1e-12 of th
+    check(all(abs(er[i][j] - want[i][j]) <= 1e-12 * th for i in range(3) for j in range(3)), f"rotational part {er}")
+    lg, cg = out["strain"]["liao"]["gradient"], out["strain"]["cambou"]["gradient"]
+    check(all(abs(lg[i][j] - cg[i][j] - er[i][j]) <= 1e-15 for i in range(3) for j in range(3)), "liao = cambou + rotational")
 
     # 4. explain mode, human output
     p = run([g, "analyze", "--ref", f"{rd}:first", "--cur", f"{rd}:last", "--explain", "bagi", "--edge", "1-13", "--split", "thesis"])

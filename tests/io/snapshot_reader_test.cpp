@@ -2,6 +2,7 @@
 // LAMMPS dumps with shuffled columns and ids, malformed and truncated files -> errors naming file and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -36,6 +37,31 @@ io::DataSnapshot data_snapshot(double t, double shift) {
   for (int i = 0; i < 5; ++i)
     s.particles.push_back({0.1 * i + shift, 0.3, 0.1 + 0.5 * i, 0, 0, 0, 0.05 + 0.01 * i, 0, 0, 0, 0, 0, 0, 0});
   return s;
+}
+
+// Euler angles e1 e2 e3 of a .data line become the orientation Rz(e3) Ry(e2) Rx(e1); all-zero angles (a
+// frictionless run) say so through orientation_angles; a dump carries no orientation.
+TEST(SnapshotReader, MercuryDataOrientationsFromEulerAngles) {
+  const auto d = temp_dir("euler");
+  io::DataSnapshot s0 = data_snapshot(0, 0), s1 = data_snapshot(1, 0);
+  s1.particles[2][7] = 0.25, s1.particles[2][8] = -0.5, s1.particles[2][9] = 1.5;
+  {
+    std::ofstream out(d / "r.data");
+    io::write_data(out, s0);
+    io::write_data(out, s1);
+  }
+  const std::string f = (d / "r.data").string();
+  const auto a = io::read_snapshot(f + ":first"), b = io::read_snapshot(f + ":last");
+  EXPECT_FALSE(a.orientation_angles);
+  EXPECT_TRUE(b.orientation_angles);
+  ASSERT_EQ(b.orientation.size(), 5u);
+  EXPECT_TRUE(a.orientation[2] == math::Mat3<double>::identity());  // cos 0 = 1, sin 0 = 0 exactly
+  EXPECT_TRUE(b.orientation[1] == math::Mat3<double>::identity());
+  // R(2, 0) = -sin e2 and R(0, 0) = cos e3 cos e2 (17 digits round-trip the angles exactly)
+  EXPECT_EQ(b.orientation[2](2, 0), -std::sin(-0.5));
+  EXPECT_EQ(b.orientation[2](0, 0), std::cos(1.5) * std::cos(-0.5));
+  EXPECT_EQ(b.orientation[2](2, 2), std::cos(-0.5) * std::cos(0.25));
+  fs::remove_all(d);
 }
 
 TEST(SnapshotReader, MercuryDataRoundTripPicksFirstLastIndexAndTime) {
@@ -132,6 +158,8 @@ TEST(LammpsDump, ShuffledColumnsAndIdsComeBackSortedById) {
   write(d / "a.dump", os.str());
   const auto snap = io::read_snapshot((d / "a.dump").string());
   EXPECT_EQ(snap.format, "lammps-dump");
+  EXPECT_TRUE(snap.orientation.empty());  // a dump carries no orientation here
+  EXPECT_FALSE(snap.orientation_angles);
   EXPECT_EQ(snap.points.boundary, analysis::Boundary::periodic);
   EXPECT_EQ(snap.points.id.front(), 10);
   EXPECT_EQ(snap.points.box_low[1], -2.0);
