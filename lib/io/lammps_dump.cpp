@@ -106,17 +106,30 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
     std::array<long, 3> cx{find({"x", "xu"}), find({"y", "yu"}), find({"z", "zu"})};
     std::array<long, 3> cs{find({"xs", "xsu"}), find({"ys", "ysu"}), find({"zs", "zsu"})};
     const long crad = find({"radius"}), cdia = find({"diameter"});
+    const std::array<long, 3> cv{find({"vx"}), find({"vy"}), find({"vz"})};
+    const bool has_v = cv[0] >= 0 && cv[1] >= 0 && cv[2] >= 0;
     if (cid < 0) r.fail("an \"id\" column in \"ITEM: ATOMS\"");
     for (std::size_t k = 0; k < 3; ++k)
       if (cx[k] < 0 && cs[k] < 0) r.fail(fmt::format("a \"{0}\" (or {0}u, {0}s) column in \"ITEM: ATOMS\"", "xyz"[k]));
-    std::vector<long> ids(static_cast<std::size_t>(n));
-    std::vector<std::array<double, 3>> pos(static_cast<std::size_t>(n));
-    std::vector<double> rad((crad >= 0 || cdia >= 0) ? static_cast<std::size_t>(n) : 0);
+    // The header's atom count is not trusted for allocation (a corrupt count must give an error at the first
+    // missing line, not an out-of-memory abort): grow per atom line, reserving at most 65536 ahead.
+    const bool has_r = crad >= 0 || cdia >= 0;
+    const std::size_t ahead = static_cast<std::size_t>(std::min<long>(n, 65536));
+    std::vector<long> ids;
+    std::vector<std::array<double, 3>> pos;
+    std::vector<double> rad;
+    std::vector<std::array<double, 3>> vel;
+    ids.reserve(ahead), pos.reserve(ahead);
+    if (has_r) rad.reserve(ahead);
+    if (has_v) vel.reserve(ahead);
     for (long a = 0; a < n; ++a) {
       r.need(fmt::format("atom line {} of {}", a + 1, n));
       const auto v = split(r.line);
       if (v.size() != cols.size()) r.fail(fmt::format("{} columns ({})", cols.size(), r.line.empty() ? "" : "as in ITEM: ATOMS"));
       const auto i = static_cast<std::size_t>(a);
+      ids.emplace_back(), pos.emplace_back();
+      if (has_r) rad.emplace_back();
+      if (has_v) vel.emplace_back();
       if (!to_long(v[static_cast<std::size_t>(cid)], ids[i])) r.fail("an integer atom id");
       for (std::size_t k = 0; k < 3; ++k) {
         double x = 0;
@@ -128,12 +141,15 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
         }
         pos[i][k] = x;
       }
-      if (!rad.empty()) {
+      if (has_r) {
         const long c = crad >= 0 ? crad : cdia;
         double x = 0;
         if (!to_double(v[static_cast<std::size_t>(c)], x) || !(x > 0)) r.fail("a positive number in column " + cols[static_cast<std::size_t>(c)]);
         rad[i] = crad >= 0 ? x : x / 2;
       }
+      if (has_v)
+        for (std::size_t k = 0; k < 3; ++k)
+          if (!to_double(v[static_cast<std::size_t>(cv[k])], vel[i][k])) r.fail(fmt::format("a number in column v{}", "xyz"[k]));
     }
     std::vector<std::size_t> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -145,7 +161,8 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
     for (const auto i : order) {
       s.id.push_back(ids[i]);
       s.position.push_back(pos[i]);
-      if (!rad.empty()) s.radius.push_back(rad[i]);
+      if (has_r) s.radius.push_back(rad[i]);
+      if (has_v) s.velocity.push_back(vel[i]);
     }
     out.push_back(std::move(s));
   }
@@ -178,7 +195,8 @@ void write_lammps_dump(std::ostream& os, const LammpsSnapshot& s, const std::vec
       else if (nm == "type") out += "1";
       else if (nm == "x" || nm == "y" || nm == "z") out += fmt::format("{:.{}g}", s.position[i][static_cast<std::size_t>(nm[0] - 'x')], digits);
       else if (nm == "radius") out += fmt::format("{:.{}g}", s.radius.at(i), digits);
-      else throw std::invalid_argument("write_lammps_dump: column \"" + nm + "\" is not one of id, type, x, y, z, radius");
+      else if (nm == "vx" || nm == "vy" || nm == "vz") out += fmt::format("{:.{}g}", s.velocity.at(i)[static_cast<std::size_t>(nm[1] - 'x')], digits);
+      else throw std::invalid_argument("write_lammps_dump: column \"" + nm + "\" is not one of id, type, x, y, z, radius, vx, vy, vz");
     }
     out += '\n';
   }

@@ -1,0 +1,211 @@
+#include "lib/io/lammps_export.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "lib/dem/engine.hpp"
+#include "lib/io/atomic_file.hpp"
+
+namespace grainproof::io {
+
+namespace {
+
+long steps_for(double seconds, double dt) { return std::lround(seconds / dt); }
+
+// The shortest decimal that reads back as the same double (std::to_chars): exact, and readable (1e-05, not
+// 1.0000000000000001e-05).
+std::string exact_decimal(double x) {
+  char b[64];
+  const auto r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
+}
+
+// eq. 119 as an equal-style LAMMPS variable: s(t) = A sin^2(omega tau / 2) for 0 < omega tau < pi, A after,
+// 0 before, tau = time - t0 - start (t0 = the end of the relaxation); and its rate A/2 omega sin(omega tau).
+struct Eq119 {
+  std::string displacement, rate;
+};
+Eq119 eq119(const dem::Load& ld, const std::string& t0) {
+  const std::string tau = fmt::format("(time-{}-{})", t0, exact_decimal(ld.start));
+  const std::string omega = fmt::format("(2*PI/{})", exact_decimal(ld.period));
+  const std::string in = fmt::format("({0}>0)*({0}<{1})", tau, exact_decimal(ld.period / 2));
+  const std::string after = fmt::format("({}>={})", tau, exact_decimal(ld.period / 2));
+  return {fmt::format("({0}*{1}*sin({2}*{3}/2)^2+{0}*{4})", exact_decimal(ld.amplitude), in, omega, tau, after),
+          fmt::format("({0}/2*{1}*sin({1}*{2})*{3})", exact_decimal(ld.amplitude), omega, tau, in)};
+}
+
+}  // namespace
+
+LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
+  const auto& spec = sc.system;
+  const auto& pk = spec.packing;
+  const auto& mat = spec.material;
+  if (pk.boundary == packing::BoundaryKind::open && !spec.loads.empty())
+    throw std::invalid_argument(sc.path + ": load: an open packing has no boundary to move");
+  dem::SystemSpec s0 = spec;
+  s0.loads.clear();
+  const dem::Engine<double> e(s0);  // the initial state and dt exactly as `grainproof run` builds them
+  const double a = e.radius();
+  LammpsDeck d;
+  auto& m = d.mapping;
+  m.mass = e.mass();
+  m.dt = e.dt();
+  m.kn = mat.stiffness;
+  m.gamma_n_pair = mat.dashpot / (m.mass / 2);  // LAMMPS: m_eff gamma_n v_n, m_eff = m/2 for equal spheres
+  m.gamma_n_wall = mat.dashpot / m.mass;        // sphere-wall: m_eff = m
+  m.skin = spec.skin < 0 ? 0.2 * a : spec.skin;
+  m.dump_every = sc.output.every > 0 ? std::max<long>(1, steps_for(sc.output.every, m.dt)) : 0;
+  m.run_steps = steps_for(sc.duration, m.dt);
+  if (sc.relax.enabled) {
+    m.relax_steps = steps_for(sc.relax.time_limit, m.dt);
+    m.relax_check = sc.relax.check_every > 0 ? std::max<long>(1, steps_for(sc.relax.check_every, m.dt)) : 100;
+  }
+  const bool periodic = pk.boundary == packing::BoundaryKind::periodic;
+  const bool walls = pk.boundary == packing::BoundaryKind::walls;
+  const std::size_t n = e.size();
+
+  // --- data file
+  std::array<double, 6> box{};  // xlo xhi ylo yhi zlo zhi
+  std::array<double, 6> wall{};
+  if (periodic) {
+    const auto hi = e.box_high();
+    for (std::size_t k = 0; k < 3; ++k) box[2 * k + 1] = hi[k];
+  } else {
+    // walls: the box is the walls (boundary f: the sphere centres lie inside; `grainproof import lammps` reads the
+    // box of a non-periodic dump as the walls); open: the spheres' extent plus 2a
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto x = e.position(i);
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], x[k]);
+        hi[k] = std::max(hi[k], x[k]);
+      }
+    }
+    if (walls) wall = e.wall_positions();
+    for (std::size_t k = 0; k < 3; ++k) {
+      box[2 * k] = walls ? wall[2 * k] : lo[k] - 2 * a;
+      box[2 * k + 1] = walls ? wall[2 * k + 1] : hi[k] + 2 * a;
+    }
+  }
+  std::string data = fmt::format("LAMMPS data file written by grainproof export lammps from {} ({})\n\n{} atoms\n1 atom types\n\n",
+                                 sc.path, sc.description, n);
+  for (std::size_t k = 0; k < 3; ++k) data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(box[2 * k]), exact_decimal(box[2 * k + 1]));
+  data += "\nAtoms # sphere\n\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto x = periodic ? e.wrapped_position(i) : e.position(i);
+    data += fmt::format("{} 1 {} {} {} {} {}\n", i + 1, exact_decimal(2 * a), exact_decimal(mat.density), exact_decimal(x[0]), exact_decimal(x[1]), exact_decimal(x[2]));
+  }
+  if (!spec.initial_velocity.empty()) {
+    data += "\nVelocities\n\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto v = e.velocity(i);
+      data += fmt::format("{} {} {} {} 0 0 0\n", i + 1, exact_decimal(v[0]), exact_decimal(v[1]), exact_decimal(v[2]));
+    }
+  }
+  d.data = std::move(data);
+
+  // --- input deck
+  std::string in;
+  in += fmt::format("# LAMMPS input written by grainproof export lammps (lib/io/lammps_export.hpp documents the mapping)\n");
+  in += fmt::format("# scene: {}\n# {}\n", sc.path, sc.description);
+  if (sc.precision != dem::Precision::double_)
+    in += fmt::format("# note: the scene asks for precision {}; LAMMPS runs in double\n", dem::precision_name(sc.precision));
+  in += "units si\natom_style sphere\natom_modify map array\n";
+  in += periodic ? "boundary p p p\n" : walls ? "boundary f f f\n" : "boundary s s s\n";
+  in += "comm_modify vel yes\n";
+  in += fmt::format("read_data {}\n", opt.data_name);
+  in += fmt::format("# contact law f = k delta + gamma0 d(delta)/dt, frictionless: kn = k = {} N/m, gamma_n = gamma0/(m/2) = {} 1/s "
+                    "(m = {} kg), xmu = 0\n", exact_decimal(m.kn), exact_decimal(m.gamma_n_pair), exact_decimal(m.mass));
+  in += fmt::format("pair_style gran/hooke {} NULL {} NULL 0.0 0\npair_coeff * *\n", exact_decimal(m.kn), exact_decimal(m.gamma_n_pair));
+  in += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes\n", exact_decimal(m.skin));
+  in += fmt::format("timestep {}\n", exact_decimal(m.dt));
+  in += "fix integrate all nve/sphere\n";
+  if (mat.background_damping != 0) in += fmt::format("fix background all viscous {}\n", exact_decimal(mat.background_damping));
+  {
+    const auto& g = spec.gravity;
+    const double gm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (gm > 0) in += fmt::format("fix gravity all gravity {} vector {} {} {}\n", exact_decimal(gm), exact_decimal(g[0] / gm), exact_decimal(g[1] / gm), exact_decimal(g[2] / gm));
+  }
+  // walls that no load moves: fix wall/gran per axis; the moved ones are added with the loads
+  std::array<bool, 6> moved{};
+  for (const auto& ld : spec.loads) moved[static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0))] = walls;
+  const std::string wall_law =
+      fmt::format("hooke {} 0.0 {} 0.0 0.0 0", exact_decimal(m.kn), exact_decimal(m.gamma_n_wall));
+  if (walls)
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (moved[2 * k] && moved[2 * k + 1]) continue;
+      in += fmt::format("fix wall_{0} all wall/gran {1} {0}plane {2} {3}\n", "xyz"[k], wall_law,
+                        moved[2 * k] ? "NULL" : exact_decimal(wall[2 * k]), moved[2 * k + 1] ? "NULL" : exact_decimal(wall[2 * k + 1]));
+    }
+  in += "compute ke all ke\nthermo_style custom step time c_ke pe press lx ly lz\n";
+  in += fmt::format("thermo {}\n", m.dump_every > 0 ? m.dump_every : std::max<long>(1, m.run_steps / 10));
+  std::string cols = "id type radius x y z vx vy vz";
+  if (opt.forces) cols += " fx fy fz";
+  if (m.dump_every > 0) {
+    in += fmt::format("dump out all custom {} {} {}\n", m.dump_every, opt.dump_name, cols);
+    in += "dump_modify out sort id format float %.17g\n";
+  }
+  if (sc.relax.enabled) {
+    in += "# [relax]: ends at a check when E_kin < kinetic_energy_below, or after time_limit\n";
+    in += "variable ke equal c_ke\n";
+    in += fmt::format("fix relax all halt {} v_ke < {} error continue\n", m.relax_check, exact_decimal(sc.relax.kinetic_energy_below));
+    in += fmt::format("run {}\nunfix relax\n", m.relax_steps);
+  }
+  in += "variable t0 equal $(time:%.17g)\n";  // the end of the relaxation (0 without one), frozen now
+  // loads
+  std::array<std::string, 3> dl{"0", "0", "0"}, rate{"0", "0", "0"};
+  int k_load = 0;
+  for (const auto& ld : spec.loads) {
+    const auto f = eq119(ld, "${t0}");
+    const auto ax = static_cast<std::size_t>(ld.axis);
+    if (periodic) {
+      dl[ax] += "-" + f.displacement;
+      rate[ax] += "-" + f.rate;
+    } else {
+      const auto w = static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0));
+      const double inward = ld.side > 0 ? -1.0 : 1.0;
+      const std::string name = fmt::format("load{}", k_load++);
+      in += fmt::format("variable {} equal {}*{}\n", name, inward, f.displacement);
+      std::string mv[3] = {"NULL", "NULL", "NULL"};
+      mv[ax] = "v_" + name;
+      std::string p[3] = {"0", "0", "0"}, nrm[3] = {"0", "0", "0"};
+      p[ax] = exact_decimal(wall[w]);
+      nrm[ax] = ld.side > 0 ? "-1" : "1";  // the half-space of the spheres
+      in += fmt::format("region {0} plane {1} {2} {3} {4} {5} {6} side in move {7} {8} {9} units box\n", name, p[0], p[1], p[2], nrm[0],
+                        nrm[1], nrm[2], mv[0], mv[1], mv[2]);
+      in += fmt::format("fix wall_{0} all wall/gran/region {1} region {0}\n", name, wall_law);
+    }
+  }
+  if (periodic && !spec.loads.empty()) {
+    std::string args;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (dl[k] == "0") continue;
+      in += fmt::format("variable dL{0} equal {1}\nvariable rate{0} equal {2}\n", "xyz"[k], dl[k], rate[k]);
+      args += fmt::format(" {0} variable v_dL{0} v_rate{0}", "xyz"[k]);
+    }
+    in += fmt::format("# eq. 119: the box edge shortens by A sin^2(omega t/2) (LAMMPS: symmetric about the centre)\n");
+    in += fmt::format("fix load all deform 1{} remap {}\n", args, spec.remap ? "x" : "none");
+  }
+  in += fmt::format("run {}\n", m.run_steps);
+  if (m.dump_every > 0)
+    in += fmt::format("if \"$(step%{}) != 0\" then \"write_dump all custom {} {} modify sort id format float %.17g append yes\"\n",
+                      m.dump_every, opt.dump_name, cols);
+  else
+    in += fmt::format("write_dump all custom {} {} modify sort id format float %.17g\n", opt.dump_name, cols);
+  d.input = std::move(in);
+  return d;
+}
+
+LammpsDeck export_lammps(const Scene& scene, const std::string& dir, const LammpsExportOptions& options) {
+  auto d = lammps_deck(scene, options);
+  std::filesystem::create_directories(dir);
+  write_file_atomically((std::filesystem::path(dir) / options.data_name).string(), d.data);
+  write_file_atomically((std::filesystem::path(dir) / options.input_name).string(), d.input);
+  return d;
+}
+
+}  // namespace grainproof::io

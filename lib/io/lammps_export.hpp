@@ -1,0 +1,75 @@
+// A scene (scene.hpp) as a LAMMPS input deck and data file: the same packing, material, loads, time step and
+// output times, for `grainproof export lammps SCENE.toml --out DIR` and the round trip of tests/lammps.
+//
+// The mapping (every line of the deck comes from one of these; README section "LAMMPS bridge"):
+//   units si, atom_style sphere, atom_modify map array; one atom type; data file line
+//     "id 1 diameter density x y z" with diameter = 2a, density = rho (LAMMPS: m = 4/3 pi a^3 rho, as ours).
+//   Positions: the engine's initial state (sites + initial displacement, lib/dem/engine.hpp) written with 17
+//     significant digits (a double round-trips); velocities from [initial] in a Velocities section.
+//   Contact law, sec. 4.1.2, f = k delta + gamma0 d(delta)/dt (no clamping), frictionless:
+//     pair_style gran/hooke kn kt gamma_n gamma_t xmu dampflag with kn = k (gran/hooke: force per overlap,
+//     N/m in units si, no Hertz factor; that is gran/hertz/history), gamma_n = gamma0 / m_eff with
+//     m_eff = m m / (m + m) = m/2 (LAMMPS damps with m_eff gamma_n v_n), xmu = 0 (the tangential force is
+//     min(xmu |F_n|, ...) = 0: no friction, so kt and gamma_t do nothing), dampflag 0. LAMMPS does not clamp
+//     F_n >= 0 either.
+//   Walls (boundary "walls"): fix wall/gran hooke with kn = k, gamma_n = gamma0 / m (a wall has infinite
+//     mass: m_eff = m), xmu = 0; a wall moved by a load is fix wall/gran/region on a plane region that
+//     moves by `move v_...` with the eq. 119 law; the box is the walls themselves, boundary f f f.
+//   Periodic loads (eq. 119 on x+/y+/z+): fix deform 1 x variable v_dL v_rate remap x|none, dL(t) = -A sin^2
+//     (omega (t - t0 - start) / 2) for 0 <= omega (t - ...) <= pi, -A afterwards: the same box length as ours.
+//     Difference: LAMMPS changes the box symmetrically about its centre (lo += -dL/2, hi += dL/2), ours keeps
+//     the low corner; with `remap x` the two differ by a rigid translation dL/2 of every sphere, which changes
+//     no stress and no strain. LAMMPS moves the box at the end of a step (forces of step n see the box of
+//     step n-1); ours before the forces: a lag of one dt, A/(T/2 dt) relative in strain.
+//   Background damping gamma_b: fix viscous gamma_b (F = -gamma_b v); gravity: fix gravity.
+//   Time step: the scene's dt (auto = t_c/50 of eq. 117); integrator fix nve/sphere (velocity Verlet, as
+//     ours; LAMMPS damps with the half-step velocity, ours with the predicted v(t+dt), an O(dt) difference in
+//     the dashpot force only). Neighbour skin: the scene's skin (default 0.2 a), checked every step.
+//   [relax]: a first run of relax steps with fix halt (every check_every, on c_ke < kinetic_energy_below,
+//     error continue) = our "ends at a check when E_kin < threshold, or at time_limit"; loads start after it.
+//   Output: dump custom every round(every/dt) steps (LAMMPS writes on multiples of N from step 0, as ours),
+//     columns id type radius x y z vx vy vz (+ fx fy fz with forces), and the final state with write_dump
+//     when the last step is not a multiple of N (ours writes the final state too).
+//   Not mapped: precision quad/mpfr50 (LAMMPS runs in double; the deck says so in a comment).
+#pragma once
+
+#include <string>
+
+#include "lib/io/scene.hpp"
+
+namespace grainproof::io {
+
+struct LammpsExportOptions {
+  bool forces = false;                 // dump fx fy fz too
+  std::string input_name = "in.grainproof";
+  std::string data_name = "grainproof.data";
+  std::string dump_name = "grainproof.dump";
+};
+
+// The numbers the deck is made of, for tests and for the README's table.
+struct LammpsMapping {
+  double kn = 0;            // N/m, = k
+  double gamma_n_pair = 0;  // 1/s, = gamma0 / (m/2)
+  double gamma_n_wall = 0;  // 1/s, = gamma0 / m
+  double mass = 0;          // kg, 4/3 pi a^3 rho
+  double dt = 0;            // s
+  double skin = 0;          // m
+  long dump_every = 0;      // steps (0: final state only)
+  long relax_steps = 0;     // time_limit / dt (0: no relaxation)
+  long relax_check = 0;     // steps between E_kin checks
+  long run_steps = 0;       // duration / dt
+};
+
+struct LammpsDeck {
+  LammpsMapping mapping;
+  std::string input;  // the input deck
+  std::string data;   // the data file
+};
+
+// Throws std::invalid_argument "<scene>: <key> = <value>: <rule>" for what LAMMPS cannot run as ours does.
+LammpsDeck lammps_deck(const Scene& scene, const LammpsExportOptions& options = {});
+
+// Writes DIR/<input_name> and DIR/<data_name> (creating DIR); returns the deck.
+LammpsDeck export_lammps(const Scene& scene, const std::string& dir, const LammpsExportOptions& options = {});
+
+}  // namespace grainproof::io

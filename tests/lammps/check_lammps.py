@@ -1,0 +1,312 @@
+"""LAMMPS round trip (tests/lammps/CMakeLists.txt): export a scene with `grainproof export lammps`, run it with
+`mpirun -np 2 lmp`, import the dump and compare with grainproof's own run and the exact theory.
+Standard library only. Exit 77 (ctest: skipped) with the reason when lmp or mpirun is missing.
+
+  check_lammps.py pair  --grainproof G --work W --scenes DIR      # one pair and one wall contact against k delta + gamma0 d(delta)/dt
+  check_lammps.py round --grainproof G --work W --scene S --theory reports/theory.json [--np 2] [--report JSON]
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+failures = []
+
+
+def check(cond, what):
+    print(("ok:   " if cond else "FAIL: ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def run(cmd, cwd=None, env=None):
+    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, cwd=cwd, env=env)
+    if p.returncode != 0:
+        print(f"command failed ({p.returncode}): {' '.join(map(str, cmd))}\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
+        sys.exit(1)
+    return p
+
+
+def need_lammps(np_):
+    lmp = shutil.which(os.environ.get("LMP", "lmp"))
+    if not lmp:
+        print("SKIP: lmp not found (Debian: apt-get install lammps; script/bootstrap does it with GRAINPROOF_WITH_LAMMPS=1)")
+        sys.exit(77)
+    if np_ > 1 and not shutil.which("mpirun"):
+        print("SKIP: mpirun not found (Debian: apt-get install openmpi-bin; script/bootstrap with GRAINPROOF_WITH_LAMMPS=1)")
+        sys.exit(77)
+    return lmp
+
+
+def mpi_cmd(lmp, np_, deck):
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    if np_ <= 1:
+        return [lmp, "-in", deck, "-log", "log.lammps"], env
+    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    return cmd + [lmp, "-in", deck, "-log", "log.lammps"], env
+
+
+def read_dump(path):
+    """The last snapshot of a dump custom file: {column: [values by id]}."""
+    lines = Path(path).read_text().split("\n")
+    k = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
+    n = int(lines[k + 3])
+    cols = lines[k + 8].split()[2:]
+    rows = sorted((list(map(float, l.split())) for l in lines[k + 9:k + 9 + n]), key=lambda r: r[cols.index("id")])
+    return {c: [r[i] for r in rows] for i, c in enumerate(cols)}
+
+
+# ---------------------------------------------------------------------------------------------------- pair
+def cmd_pair(a):
+    lmp = need_lammps(1)
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    # The mapping under test is the exporter's: take its pair_style and fix wall/gran lines from real scenes.
+    run([a.grainproof, "export", "lammps", Path(a.scenes) / "table23" / "P_1000_x.toml", "--out", work / "P", "-q"])
+    run([a.grainproof, "export", "lammps", Path(a.scenes) / "table23" / "W_900_x.toml", "--out", work / "W", "-q"])
+    deck_p = (work / "P" / "in.grainproof").read_text()
+    deck_w = (work / "W" / "in.grainproof").read_text()
+    pair_line = next(l for l in deck_p.splitlines() if l.startswith("pair_style"))
+    wall_line = next(l for l in deck_w.splitlines() if l.startswith("fix wall_y"))
+    # the scene's material (Table 15): k = 1e5 N/m, gamma0 = 4e-2 kg/s, a = 1.07e-3 m, rho = 2000 kg/m^3
+    k, g0, a, rho = 1e5, 4e-2, 1.07e-3, 2000.0
+    m = rho * 4 / 3 * math.pi * a ** 3
+    # two spheres along a general direction, overlapping by delta and approaching with rate ddot
+    nvec = [0.48, -0.6, 0.64]  # unit: 0.2304 + 0.36 + 0.4096 = 1
+    delta, ddot = 1e-6, 3e-3
+    c = [0.05, 0.05, 0.05]
+    r = 2 * a - delta
+    x1 = [c[i] - r / 2 * nvec[i] for i in range(3)]
+    x2 = [c[i] + r / 2 * nvec[i] for i in range(3)]
+    v1 = [ddot / 2 * nvec[i] for i in range(3)]   # towards 2: d(delta)/dt = (v1 - v2).n = ddot
+    v2 = [-ddot / 2 * nvec[i] for i in range(3)]
+    # one sphere below the y- wall of W_900 (the wall line names its position) at overlap delta, moving into it
+    ywall = float(re.search(r"yplane (\S+) ", wall_line).group(1))
+    x3 = [0.01, ywall + a - delta, 0.01]
+    v3 = [0.0, -ddot, 0.0]
+    data = ["pair check", "", "3 atoms", "1 atom types", "", "-0.1 0.2 xlo xhi", f"{ywall - 0.1} 0.2 ylo yhi", "-0.1 0.2 zlo zhi", "",
+            "Atoms # sphere", ""]
+    for i, x in enumerate([x1, x2, x3]):
+        data.append(f"{i + 1} 1 {2 * a!r} {rho!r} {x[0]!r} {x[1]!r} {x[2]!r}")
+    data += ["", "Velocities", ""]
+    for i, v in enumerate([v1, v2, v3]):
+        data.append(f"{i + 1} {v[0]!r} {v[1]!r} {v[2]!r} 0 0 0")
+    (work / "pair.data").write_text("\n".join(data) + "\n")
+    deck = ["units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes", "read_data pair.data",
+            pair_line, "pair_coeff * *", "neighbor 2e-4 bin", wall_line, "fix nve all nve/sphere", "timestep 1e-9",
+            "dump f all custom 1 pair.dump id x y z vx vy vz fx fy fz", "dump_modify f format float %.17g", "run 0"]
+    (work / "in.pair").write_text("\n".join(deck) + "\n")
+    cmd, env = mpi_cmd(lmp, 1, "in.pair")
+    run(cmd, cwd=work, env=env)
+    d = read_dump(work / "pair.dump")
+    # expected: sphere 1 is pushed along -n by k delta + gamma0 ddot (the pair's m_eff = m/2 cancels in gamma_n m_eff)
+    fp = k * delta + g0 * ddot
+    f1 = [d["fx"][0], d["fy"][0], d["fz"][0]]
+    f2 = [d["fx"][1], d["fy"][1], d["fz"][1]]
+    # 1e-9 relative: the overlap is formed by LAMMPS from positions ~5e-2 m written with 17 digits:
+    # eps 5e-2 / 1e-6 ~ 1e-11 relative in delta, plus the 1e-16 of the arithmetic; 1e-9 leaves margin.
+    tol = 1e-9
+    for i in range(3):
+        check(abs(f1[i] + fp * nvec[i]) <= tol * fp, f"pair force on sphere 1, component {i}: {f1[i]:.12e} vs -(k delta + gamma0 ddot) n = {-fp * nvec[i]:.12e}")
+        check(abs(f1[i] + f2[i]) <= tol * fp, f"pair forces opposite, component {i}")
+    # spring alone, no dashpot term: the elastic part is k delta (kn = k, no Hertz factor) -- the velocity part
+    # is gamma0 ddot = 1.2e-4 N against k delta = 0.1 N, so a wrong m_eff (m instead of m/2) would be off by 6e-5 N >> tol
+    fw = k * delta + g0 * ddot
+    check(abs(d["fy"][2] - fw) <= tol * fw, f"wall force {d['fy'][2]:.12e} vs k delta + gamma0 ddot = {fw:.12e} (m_eff = m)")
+    check(abs(d["fx"][2]) <= 1e-15 and abs(d["fz"][2]) <= 1e-15, "wall force normal to the wall (xmu = 0: no friction)")
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------------- round trip
+def analyze_json(g, ref, cur, *args):
+    return json.loads(run([g, "analyze", "--ref", ref, "--cur", cur, "--json", *args]).stdout)
+
+
+def slope(x, y):
+    n = len(x)
+    xm, ym = sum(x) / n, sum(y) / n
+    sxx = sum((u - xm) ** 2 for u in x)
+    b = sum((u - xm) * (v - ym) for u, v in zip(x, y)) / sxx
+    res = [v - ym - b * (u - xm) for u, v in zip(x, y)]
+    se = math.sqrt(sum(r * r for r in res) / (n - 2) / sxx)
+    return b, se
+
+
+def engine_series(g, source, count, k_stiff, t_of):
+    """Stress (eq. 11, elastic forces k delta: the same formula for both engines) and box strain per snapshot."""
+    eps, sig, times = [], [], []
+    L0 = None
+    for i in range(count):
+        out = analyze_json(g, f"{source}:#{i}", f"{source}:#{i}", "--stress", "--stiffness", str(k_stiff))
+        L = out["cur"]["box_length"]
+        if L0 is None:
+            L0 = L
+        eps.append(L[0] / L0[0] - 1)
+        sig.append(out["stress"])
+        times.append(t_of(out, i))
+    return times, eps, sig
+
+
+def cmd_round(a):
+    lmp = need_lammps(a.np)
+    g = a.grainproof
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    if a.time_scale != 1.0:
+        # the same scene on a shorter clock: period, duration and output interval times time_scale, amplitude
+        # kept (the same strain). Still quasi-static for what is checked: the half period stays >= 200 periods of
+        # the internal (B-against-A) mode (verify/cases/emt_slopes_P1000_x.toml: 2000 at scale 1), so the shift
+        # follows to (1/200)^2 ~ 2.5e-5, and the periodic box is deformed affinely (remap x), exciting no wave.
+        text = Path(a.scene).read_text()
+        for key in ("duration", "period", "every"):
+            text = re.sub(rf"^({key}\s*=\s*)([\d.eE+-]+)", lambda m: f"{m.group(1)}{float(m.group(2)) * a.time_scale!r}", text, flags=re.M)
+        scaled = work / "scene.toml"
+        scaled.write_text(text)
+        a.scene = str(scaled)
+    # 1. grainproof's own run
+    t0 = time.time()
+    load0 = os.getloadavg()[0]
+    run([g, "run", a.scene, "--out", work / "own", "-q"])
+    own_wall = time.time() - t0
+    own = json.loads((work / "own" / "summary.json").read_text())
+    # 2. export, LAMMPS under MPI, import
+    run([g, "export", "lammps", a.scene, "--out", work / "lmp", "-q"])
+    cmd, env = mpi_cmd(lmp, a.np, "in.grainproof")
+    t0 = time.time()
+    run(cmd, cwd=work / "lmp", env=env)
+    lmp_wall = time.time() - t0
+    load1 = os.getloadavg()[0]
+    log = (work / "lmp" / "log.lammps").read_text()
+    loop = sum(float(x) for x in re.findall(r"^Loop time of ([\d.eE+-]+)", log, re.M))
+    dump = work / "lmp" / "grainproof.dump"
+    run([g, "import", "lammps", dump, "--data", work / "lmp" / "grainproof.data", "--dt", repr(own["dt"]), "--out", work / "imp", "-q"])
+    imp = json.loads((work / "imp" / "summary.json").read_text())
+    N = own["N"]
+    check(imp["N"] == N, f"imported N = {imp['N']} (grainproof {N})")
+    n_own = len(own["series"]["time"]) if "series" in own else 0
+    # snapshots: grainproof's .data and the imported one hold the same output times
+    n_imp = imp["source"]["snapshots"]
+    check(n_imp == n_own, f"LAMMPS gave {n_imp} snapshots, grainproof {n_own} (same output times: every = round(every/dt) steps + the final state)")
+
+    th = json.loads(Path(a.theory).read_text())["emt_prestressed"]
+    sc = open(a.scene).read()
+    kk = float(re.search(r"^stiffness\s*=\s*([\d.eE+-]+)", sc, re.M).group(1))
+    rad = float(re.search(r"^radius\s*=\s*([\d.eE+-]+)", sc, re.M).group(1))
+    ovl = float(re.search(r"^overlap\s*=\s*([\d.eE+-]+)", sc, re.M).group(1))
+    period = float(re.search(r"^period\s*=\s*([\d.eE+-]+)", sc, re.M).group(1))
+    l = 2 * rad - ovl
+    unit = kk / l
+    # 3. the final stress (eq. 11 over all contacts, elastic forces, the same analyze code for both)
+    so = analyze_json(g, f"{work / 'own'}:last", f"{work / 'own'}:last", "--stress", "--stiffness", str(kk))["stress"]
+    sl = analyze_json(g, f"{work / 'imp'}:last", f"{work / 'imp'}:last", "--stress", "--stiffness", str(kk))["stress"]
+    sd = analyze_json(g, f"{dump}:last", f"{dump}:last", "--stress", "--stiffness", str(kk))["stress"]
+    check(all(sd[i][j] == sl[i][j] for i in range(3) for j in range(3)), "the dump read directly and the imported run give the same stress")
+    # The engines integrate the same discrete map (velocity Verlet, same dt, same spring) and differ only where
+    # the dashpot reads the velocity (LAMMPS: half step; ours: predicted v(t+dt)) and where the box moves (LAMMPS
+    # at the end of the step, symmetric about the centre: a rigid shift). Both act on the dynamic part of the
+    # state only, the residual oscillation of the internal B-layer mode, itself (T_opt/T_load)^2 ~ 1e-4 (time
+    # scale 1; 2.5e-5 at 0.1) of the static stress; the dashpot force differs by gamma0 dt a/2 against
+    # k delta, ~1e-3 of that oscillation: ~1e-7 at most. Measured (2026-12-13, LAMMPS 29Sep2021, quick variant):
+    # 1.4e-10 (time scale 1: 9e-14). 1e-8 relative to sigma_xx; a wrong kn, dt or eq. 119 law shows at 1e-3 and more.
+    tol_s = 1e-8
+    for i in range(3):
+        check(abs(sl[i][i] - so[i][i]) <= tol_s * abs(so[0][0]), f"final sigma_{'xyz'[i]}{'xyz'[i]}: LAMMPS {sl[i][i]:.8e} Pa, grainproof {so[i][i]:.8e} Pa "
+              f"(rel. diff {abs(sl[i][i] - so[i][i]) / abs(so[0][0]):.2e}, tol {tol_s})")
+    # 4. the EMT column from the stress-strain slopes over the loading half period
+    dt = own["dt"]
+    t_own, e_own, s_own = engine_series(g, work / "own", n_own, kk, lambda o, i: own["series"]["time"][i])
+    t_imp, e_imp, s_imp = engine_series(g, work / "imp", n_imp, kk, lambda o, i: t_own[i] if i < len(t_own) else None)
+    load = [i for i, t in enumerate(t_own) if t <= period / 2 + 1e-12]
+    cols = {}
+    rel = th["stress_strain_relaxed_voigt"]
+    for name, e, s in (("grainproof", e_own, s_own), ("LAMMPS", e_imp, s_imp)):
+        cols[name] = [slope([e[i] for i in load], [s[i][c][c] for i in load]) for c in range(3)]
+    for c in range(3):
+        ref = rel[c][0]["value"]
+        for name in cols:
+            b, se = cols[name][c]
+            # finite amplitude (strain 4.7e-4 bends the curve by O(strain)) and dynamics ((T_opt/T_load)^2 ~ 1e-4):
+            # 2e-3 as verify/cases/emt_slopes_P1000_x.toml
+            check(abs(b / unit / ref - 1) <= 2e-3, f"{name} slope C{c + 1}1 = {b / unit:.6f} k/l, relaxed theory {ref:.6f} k/l "
+                  f"(rel. {b / unit / ref - 1:+.2e}, tol 2e-3)")
+        bo, bl = cols["grainproof"][c][0], cols["LAMMPS"][c][0]
+        # the same samples of the same curve: only the dynamics differ, as for the final stress, now during the
+        # loading, plus LAMMPS' one-step box lag (strain off by dt/(T/2) ~ 1e-4 relative at mid-loading, the same
+        # for every sample up to the sin^2 profile, so the slope sees a fraction of it). Measured 1.3e-7 of C11
+        # (time scale 1, 2026-12-13) and 1e-8 (quick variant); 1e-6 of C11.
+        check(abs(bl - bo) <= 1e-6 * abs(cols["grainproof"][0][0]), f"slope C{c + 1}1: LAMMPS - grainproof = {(bl - bo) / unit:+.2e} k/l (tol 1e-6 C11)")
+    # 5. strains over the whole run (first -> last): Bagi, best-fit, Satake against the imposed box strain
+    strains = {}
+    for name, src in (("grainproof", work / "own"), ("LAMMPS", work / "imp")):
+        out = analyze_json(g, f"{src}:first", f"{src}:last", "--strain", "bagi,bestfit,satake")
+        Lr, Lc = out["ref"]["box_length"], out["cur"]["box_length"]
+        H = [Lc[i] / Lr[i] - 1 for i in range(3)]
+        strains[name] = (H, out["strain"])
+        # exact theory: over the whole periodic system Bagi's and Satake's strain are the box gradient exactly
+        # (the cell vectors close); the round-off of 17-digit positions ~1e-2 m against displacements ~1e-5 m is
+        # ~1e-16 * 1e-2 / 1e-5 = 1e-13 relative: 1e-9 as tests/cli/check_analyze.py. Best-fit sees the non-affine
+        # shift of the B layers in the other components; its e_xx is the box strain within 1e-6 relative.
+        for sname, tol in (("bagi", 1e-9), ("satake", 1e-9), ("bestfit", 1e-6)):
+            e = out["strain"][sname]["gradient"]
+            check(abs(e[0][0] - H[0]) <= tol * abs(H[0]), f"{name} {sname} e_xx = {e[0][0]:.12e}, imposed {H[0]:.12e} (tol {tol} rel.)")
+    Ho, Hl = strains["grainproof"][0][0], strains["LAMMPS"][0][0]
+    # the box lengths: LAMMPS sets lo/hi = start -/+ dL/2, ours L0 - A; the same to round-off of 1e-2 m numbers
+    check(abs(Hl - Ho) <= 1e-9 * abs(Ho), f"imposed strain: LAMMPS {Hl:.15e}, grainproof {Ho:.15e}")
+    for sname in ("bagi", "satake", "bestfit"):
+        eo = strains["grainproof"][1][sname]["gradient"][0][0]
+        el = strains["LAMMPS"][1][sname]["gradient"][0][0]
+        tol = 1e-9 if sname != "bestfit" else 1e-5
+        check(abs(el - eo) <= tol * abs(eo), f"{sname} e_xx: LAMMPS {el:.12e}, grainproof {eo:.12e} (tol {tol} rel.)")
+    if a.report:
+        rep = {"scene": a.scene, "time_scale": a.time_scale, "N": N, "dt": dt, "steps": own["steps"], "np": a.np, "load_before": load0, "load_after": load1,
+               "grainproof": {"wall_s": own_wall, "engine_wall_s": own["wall_seconds"], "stress": so, "slopes_kl": [b / unit for b, _ in cols["grainproof"]],
+                              "slopes_se_kl": [se / unit for _, se in cols["grainproof"]],
+                              "strain_xx": {s: strains["grainproof"][1][s]["gradient"][0][0] for s in ("bagi", "bestfit", "satake")},
+                              "imposed_xx": Ho},
+               "lammps": {"wall_s": lmp_wall, "loop_s": loop, "stress": sl, "slopes_kl": [b / unit for b, _ in cols["LAMMPS"]],
+                          "slopes_se_kl": [se / unit for _, se in cols["LAMMPS"]],
+                          "strain_xx": {s: strains["LAMMPS"][1][s]["gradient"][0][0] for s in ("bagi", "bestfit", "satake")},
+                          "imposed_xx": Hl, "version": (re.search(r"LAMMPS \(([^)]*)\)", log) or re.search("(.*)", "?")).group(1)},
+               "theory_relaxed_kl": [rel[c][0]["value"] for c in range(3)],
+               "theory_affine_kl": [th["stress_strain_affine_voigt"][c][0]["value"] for c in range(3)]}
+        Path(a.report).write_text(json.dumps(rep, indent=1))
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    sp = ap.add_subparsers(dest="cmd", required=True)
+    p = sp.add_parser("pair")
+    p.add_argument("--grainproof", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--scenes", required=True)
+    r = sp.add_parser("round")
+    r.add_argument("--grainproof", required=True)
+    r.add_argument("--work", required=True)
+    r.add_argument("--scene", required=True)
+    r.add_argument("--theory", required=True)
+    r.add_argument("--np", type=int, default=2)
+    r.add_argument("--report")
+    r.add_argument("--time-scale", type=float, default=1.0, help="run the scene on a clock this much faster (quick variant)")
+    a = ap.parse_args()
+    (cmd_pair if a.cmd == "pair" else cmd_round)(a)
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        return 1
+    print("all LAMMPS checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
