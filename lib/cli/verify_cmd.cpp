@@ -1,7 +1,7 @@
 // grainproof verify [--label quick|full] [--case NAME] [--json]: the physics validation suite outside
-// ctest (verify/cases/*.toml, format in verify/cases/README.md). A progress line per case on stderr, then the
-// summary table (Markdown) or the JSON of every case on stdout. Exit 0 all passed, 1 a case failed,
-// 2 bad usage or a bad case file.
+// ctest (verify/cases/*.toml, format in verify/cases/README.md). A line per case on stderr (none with --quiet)
+// and, on a terminal, a progress bar with ETA over the cases; then the summary table (Markdown) or the JSON of
+// every case on stdout. Exit 0 all passed, 1 a case failed, 2 bad usage or a bad case file.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/cli/commands.hpp"
+#include "lib/cli/progress.hpp"
 #include "lib/validation/case.hpp"
 #include "lib/validation/runner.hpp"
 
@@ -18,7 +19,7 @@ namespace grainproof::cli {
 namespace {
 struct VerifyOptions {
   std::string label, name, cases = "verify/cases", root;
-  bool json = false;
+  bool json = false, quiet = false;
 };
 }  // namespace
 
@@ -30,6 +31,7 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--cases", o->cases, "the case directory (default verify/cases)");
   cmd->add_option("--root", o->root, "repository root the scene paths are relative to (default: two levels above --cases)");
   cmd->add_flag("--json", o->json, "print the results as JSON instead of the table");
+  cmd->add_flag("-q,--quiet", o->quiet, "no per-case lines and no progress bar on stderr");
   cmd->callback([o] {
     try {
       auto all = validation::load_cases(o->cases);
@@ -49,11 +51,16 @@ void register_verify(CLI::App& app) {
         ro.root = o->root;
       }
       std::vector<validation::CaseResult> results;
+      ProgressBar bar("grainproof verify", "cases", !o->quiet && stderr_is_terminal());
+      const auto n = static_cast<std::int64_t>(todo.size());
       for (std::size_t i = 0; i < todo.size(); ++i) {
-        std::cerr << "[" << i + 1 << "/" << todo.size() << "] " << todo[i].name << " ... " << std::flush;
+        bar.update(static_cast<std::int64_t>(i), n);
         results.push_back(validation::run_case(todo[i], ro));
         const auto& r = results.back();
-        std::cerr << (r.pass ? "PASS" : "FAIL") << " (" << r.seconds << " s)" << (r.failure.empty() ? "" : ": " + r.failure) << "\n";
+        bar.finish();
+        if (!o->quiet)
+          std::cerr << "[" << i + 1 << "/" << todo.size() << "] " << todo[i].name << " ... " << (r.pass ? "PASS" : "FAIL") << " ("
+                    << r.seconds << " s)" << (r.failure.empty() ? "" : ": " + r.failure) << "\n";
       }
       if (o->json) {
         nlohmann::json j = nlohmann::json::array();

@@ -9,9 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "lib/dem/engine.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/mercury.hpp"
+#include "lib/io/vtk.hpp"
 
 namespace grainproof::io {
 
@@ -20,7 +23,7 @@ namespace {
 using nlohmann::json;
 using dem::to_double;
 
-constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '1'};
+constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '2'};  // 002: + the VTK file list
 
 std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
 
@@ -68,6 +71,8 @@ class Runner {
       if (phase_run_ && s >= relax_end_ + run_steps_) break;
       engine_->step();
       const std::int64_t n = engine_->steps();
+      if (opt_.progress && n % std::max<std::int64_t>(1, opt_.progress_every) == 0)
+        opt_.progress(n, (phase_run_ ? relax_end_ : std::max(s, relax_limit_)) + run_steps_);
       if (every_ && n % every_ == 0) output();
       if (ckpt_ && n % ckpt_ == 0) checkpoint();
       if (opt_.stop_after_steps >= 0 && n >= opt_.stop_after_steps) {
@@ -80,6 +85,7 @@ class Runner {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.summary = summary(wall);
     for (auto& [k, f] : files_) f.commit();
+    if (sc_.output.writes("vtk")) write_pvd();
     write_file_atomically(summary_path(), res.summary.dump(1) + "\n");
     std::filesystem::remove(checkpoint_path());
     res.completed = true;
@@ -191,6 +197,59 @@ class Runner {
       }
       write_fstat(files_.at("fstat").stream(), s, dg);
     }
+    if (sc_.output.writes("vtk")) write_vtk(t);
+  }
+
+  // VTK for ParaView (lib/io/vtk.hpp): DIR/<name>_particles_<k>.vtu and DIR/<name>_contacts_<k>.vtp per output
+  // time k; the .pvd series that lists them is written with the summary.
+  void write_vtk(double t) {
+    const std::size_t k = vtk_.size();
+    const std::string index = fmt::format("_{:06d}", k);
+    VtkParticles p;
+    VtkField radius{"radius", 1, {}, false}, velocity{"velocity", 3, {}, false}, disp{"displacement", 3, {}, false}, id{"id", 1, {}, true};
+    for (std::size_t i = 0; i < engine_->size(); ++i) {
+      const auto x = engine_->wrapped_position(i), v = engine_->velocity(i), d = engine_->displacement(i);
+      p.points.push_back({to_double(x[0]), to_double(x[1]), to_double(x[2])});
+      radius.values.push_back(to_double(engine_->radius()));
+      id.values.push_back(static_cast<double>(i));
+      for (std::size_t c = 0; c < 3; ++c) velocity.values.push_back(to_double(v[c])), disp.values.push_back(to_double(d[c]));
+    }
+    p.point_data = {radius, velocity, disp, id};
+    VtkLines l;
+    VtkField overlap{"overlap", 1, {}, false}, force{"normal_force", 1, {}, false}, normal{"normal", 3, {}, false}, ci{"i", 1, {}, true}, cj{"j", 1, {}, true};
+    for (const auto& c : engine_->contacts()) {
+      // from the centre of i along the normal by the branch length: the partner's image across a periodic face
+      const auto x = engine_->wrapped_position(c.i);
+      const auto e = l.points.size();
+      l.points.push_back({to_double(x[0]), to_double(x[1]), to_double(x[2])});
+      l.points.push_back({to_double(x[0] + c.branch_length * c.normal[0]), to_double(x[1] + c.branch_length * c.normal[1]),
+                          to_double(x[2] + c.branch_length * c.normal[2])});
+      l.lines.push_back({static_cast<std::int64_t>(e), static_cast<std::int64_t>(e + 1)});
+      overlap.values.push_back(to_double(c.overlap));
+      force.values.push_back(to_double(c.force));
+      for (std::size_t q = 0; q < 3; ++q) normal.values.push_back(to_double(c.normal[q]));
+      ci.values.push_back(static_cast<double>(c.i));
+      cj.values.push_back(static_cast<double>(c.j));
+    }
+    l.cell_data = {overlap, force, normal, ci, cj};
+    const auto dir = std::filesystem::path(opt_.out_dir);
+    std::ostringstream pv, cv;
+    write_vtu(pv, p);
+    write_vtp(cv, l);
+    const std::string pf = sc_.output.name + "_particles" + index + ".vtu", cf = sc_.output.name + "_contacts" + index + ".vtp";
+    write_file_atomically((dir / pf).string(), pv.str());
+    write_file_atomically((dir / cf).string(), cv.str());
+    vtk_.push_back({{"time", t}, {"particles", pf}, {"contacts", cf}});
+  }
+  void write_pvd() const {
+    std::vector<PvdEntry> e;
+    for (const auto& v : vtk_) {
+      e.push_back({v["time"].get<double>(), 0, v["particles"].get<std::string>()});
+      e.push_back({v["time"].get<double>(), 1, v["contacts"].get<std::string>()});
+    }
+    std::ostringstream os;
+    io::write_pvd(os, e);
+    write_file_atomically((std::filesystem::path(opt_.out_dir) / (sc_.output.name + ".pvd")).string(), os.str());
   }
 
   json summary(double wall_seconds) const {
@@ -222,6 +281,7 @@ class Runner {
     j["wall_seconds"] = wall_seconds;
     j["precision"] = dem::precision_name(sc_.precision);
     if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at_;
+    if (sc_.output.writes("vtk")) j["vtk"] = {{"pvd", sc_.output.name + ".pvd"}, {"outputs", vtk_.size()}};
     if (!series_.empty()) j["series"] = series_;
     if (sc_.output.wants("contacts")) j["contact_count"] = engine_->contact_count();
     if (sc_.output.wants("positions")) {
@@ -246,6 +306,9 @@ class Runner {
     const std::string s = series_.dump();
     pod(static_cast<std::uint64_t>(s.size()));
     os.write(s.data(), static_cast<std::streamsize>(s.size()));
+    const std::string v = vtk_.dump();  // the VTK files written so far (for the .pvd)
+    pod(static_cast<std::uint64_t>(v.size()));
+    os.write(v.data(), static_cast<std::streamsize>(v.size()));
     engine_->save(os);
     write_file_atomically(checkpoint_path(), os.str());
   }
@@ -272,6 +335,10 @@ class Runner {
     std::string s(len, '\0');
     in.read(s.data(), static_cast<std::streamsize>(len));
     series_ = len ? json::parse(s) : json();
+    pod(len);
+    std::string v(len, '\0');
+    in.read(v.data(), static_cast<std::streamsize>(len));
+    vtk_ = json::parse(v);
     engine_->load(in);
     if (phase_run_) apply_loads();
   }
@@ -285,6 +352,7 @@ class Runner {
   double relaxed_at_ = 0.0;
   bool phase_run_ = true;
   json series_;
+  json vtk_ = json::array();  // per VTK output time: {time, particles, contacts}
   std::map<std::string, GrowingFile> files_;
 };
 

@@ -1,5 +1,6 @@
 #include "lib/io/scene.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -33,7 +34,8 @@ const std::map<std::string, std::vector<std::string>>& schema() {
 }
 
 const std::vector<std::string> kObservables = {"energy", "stress", "contacts", "positions", "wall_forces", "box"};
-const std::vector<std::string> kFiles = {"ene", "fstat", "data"};
+const std::vector<std::string> kFiles = {"ene", "fstat", "data", "vtk"};
+constexpr double kMaxSpheres = 2e7;  // ~1 GB of packing alone; beyond that use LAMMPS (grainproof export lammps)
 
 std::string show(const toml::node& n) {
   std::ostringstream os;
@@ -242,6 +244,10 @@ Scene parse_scene(std::string_view text, const std::string& name) {
              q = get_int(cx, pk, "packing", "q", true, 0);
   for (auto [key, val] : {std::pair{"n", n}, std::pair{"p", p}, std::pair{"q", q}})
     if (val < 1 || val > 100000) cx.fail(std::string("packing.") + key, *pk.get(key), "must be an integer in 1..100000");
+  // 4 n p q spheres (periodic; walls fewer): bounded before the packing is allocated (found by tests/fuzz)
+  if (4.0 * double(n) * double(p) * double(q) > kMaxSpheres)
+    cx.fail("packing.n", *pk.get("n"),
+            fmt::format("4 n p q = {:.3g} spheres (n = {}, p = {}, q = {}): must be <= {:.0e} on one machine", 4.0 * n * p * q, n, p, q, kMaxSpheres));
   sc.system.radius = positive(cx, pk, "packing", "radius", true, 0, false);
   sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
   if (!(sc.system.overlap < sc.system.radius))

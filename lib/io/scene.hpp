@@ -22,7 +22,7 @@ struct RelaxSpec {
 struct OutputSpec {
   double every = 0.0;                     // s between snapshots; 0 = the final state only
   std::vector<std::string> observables;   // energy, stress, contacts, positions, wall_forces, box
-  std::vector<std::string> files;         // ene, fstat, data (MercuryDPM formats)
+  std::vector<std::string> files;         // ene, fstat, data (MercuryDPM formats), vtk (ParaView, lib/io/vtk.hpp)
   int digits = 17;                        // significant digits in the MercuryDPM files
   std::string name = "grainproof";        // file stem: DIR/<name>.ene, ...
   bool wants(std::string_view observable) const;

@@ -5,3 +5,9 @@ add_test(NAME cli.analyze_end_to_end
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_work)
 set_tests_properties(cli.analyze_end_to_end PROPERTIES LABELS quick TIMEOUT 120)
+# The CLI's behaviour: progress bar on a terminal only (a pty), never in a pipe or with --quiet; --json; exit codes.
+add_test(NAME cli.behaviour
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.py --grainproof $<TARGET_FILE:grainproof>
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/behaviour_work)
+set_tests_properties(cli.behaviour PROPERTIES LABELS quick TIMEOUT 120)
