@@ -131,7 +131,7 @@ Case load_case(const std::string& path) {
   if (const toml::node* sn = root.get("setup")) {
     const toml::table* s = sn->as_table();
     if (!s) cx.fail("setup", show(*sn), "must be a table");
-    check_keys(cx, *s, "setup.", {"override", "sweep", "dynamics", "measure_saving", "dt_factor", "dt_limit", "samples", "expect_error"});
+    check_keys(cx, *s, "setup.", {"override", "sweep", "dynamics", "measure_saving", "measure_tessellation_saving", "dt_factor", "dt_limit", "samples", "expect_error"});
     if (const toml::node* o = s->get("override")) {
       if (!o->as_table()) cx.fail("setup.override", show(*o), "must be a table of \"table.key\" = value");
       for (const auto& [k, v] : *o->as_table()) {
@@ -162,6 +162,9 @@ Case load_case(const std::string& path) {
     c.dynamics = flag(cx, *s, "setup.", "dynamics", true);
     c.measure_saving = flag(cx, *s, "setup.", "measure_saving", false);
     if (c.measure_saving && c.dynamics) cx.fail("setup.measure_saving", "true", "needs setup.dynamics = false");
+    c.measure_tessellation_saving = flag(cx, *s, "setup.", "measure_tessellation_saving", false);
+    if (c.measure_tessellation_saving && !c.dynamics)
+      cx.fail("setup.measure_tessellation_saving", "true", "needs setup.dynamics = true (it times the tessellations of a strain between two states)");
     c.dt_factor = num(cx, *s, "setup.", "dt_factor", 0.0, true);
     c.dt_limit = str(cx, *s, "setup.", "dt_limit", false, "engine");
     if (c.dt_limit != "engine" && c.dt_limit != "two_body")

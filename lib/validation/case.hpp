@@ -43,6 +43,7 @@ struct Case {
   bool time_scale_with_stiffness = false;  // sweep: scale every time (and the dashpot) to keep k t^2/m
   bool dynamics = true;                 // false: build the packing and the engine only (no time step)
   bool measure_saving = false;          // with dynamics = false: also time the scene's dynamics
+  bool measure_tessellation_saving = false;  // strain without Bagi/Satake: also time their tessellations
   double dt_factor = 0.0;               // > 0: dt = dt_factor * the limit named by dt_limit
   std::string dt_limit = "engine";      // "engine" (Engine::stability_limit) | "two_body" (2/omega0 of one contact)
   int samples = 101;                    // state samples over the run (stress-strain slopes, energies)

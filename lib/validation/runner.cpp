@@ -21,6 +21,9 @@
 #include "lib/dem/engine.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/validation/expression.hpp"
+#include "lib/validation/observables_walls.hpp"
+#include "lib/validation/observables_static.hpp"
+#include "lib/validation/observables_extreme.hpp"
 #include "theory/exact/expr.hpp"
 #include "theory/output/document.hpp"
 #include "theory/output/thesis_checks.hpp"
@@ -57,9 +60,30 @@ std::string theory_decimal(const nlohmann::json& doc, const std::string& path) {
 
 // The thesis' printed value: the last entry with this quantity printed as a plain decimal (e.g. "43.35"
 // rather than the quotient "6.48e-5/1.49e-6"), else the last one that evaluates.
+// A printed matrix or vector is indexed by trailing path components: printed('sim/eq156/0/0').
 std::string printed_decimal(const std::string& path) {
-  const auto entries = theory::thesis_printed(path);
+  std::string quantity = path;
+  std::vector<std::size_t> index;  // trailing integer components, outermost first
+  while (true) {
+    const std::size_t slash = quantity.rfind('/');
+    if (slash == std::string::npos || slash + 1 == quantity.size() ||
+        quantity.find_first_not_of("0123456789", slash + 1) != std::string::npos || !theory::thesis_printed(quantity).empty())
+      break;
+    index.insert(index.begin(), static_cast<std::size_t>(std::stoul(quantity.substr(slash + 1))));
+    quantity.erase(slash);
+  }
+  auto entries = theory::thesis_printed(quantity);
   if (entries.empty()) throw std::invalid_argument("printed('" + path + "'): verify/thesis-printed.json has no entry with this quantity");
+  if (!index.empty()) {
+    for (auto& e : entries) {
+      for (const std::size_t i : index) {
+        if (!e.is_array() || i >= e.size())
+          throw std::invalid_argument("printed('" + path + "'): the printed value of '" + quantity + "' has no element " + std::to_string(i) + " there");
+        nlohmann::json sub = e[i];
+        e = std::move(sub);
+      }
+    }
+  }
   for (auto it = entries.rbegin(); it != entries.rend(); ++it)
     if (it->is_string() && exact::is_decimal_literal(it->get<std::string>())) return it->get<std::string>();
   for (auto it = entries.rbegin(); it != entries.rend(); ++it)
@@ -117,6 +141,15 @@ struct Measured {
   std::map<std::string, T> values;  // observables and run variables
 };
 
+// At most `keep` rows of a series, evenly spaced, the first and the last kept (a report plots them).
+Series thinned(Series s, std::size_t keep = 201) {
+  if (s.rows.size() <= keep) return s;
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < keep; ++i) out.push_back(s.rows[i * (s.rows.size() - 1) / (keep - 1)]);
+  s.rows = std::move(out);
+  return s;
+}
+
 // Least-squares slope of y against x.
 template <class T>
 T slope(const std::vector<T>& x, const std::vector<T>& y) {
@@ -142,7 +175,7 @@ StrainWants strain_wants(const Case& c) {
   for (const auto& ck : c.checks)
     for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis}) {
       w.bagi = w.bagi || f->find("strain_bagi_") != std::string::npos;
-      w.satake = w.satake || f->find("strain_satake_") != std::string::npos;
+      w.satake = w.satake || f->find("strain_satake_") != std::string::npos || f->find("satake_identity_") != std::string::npos;
       w.bestfit = w.bestfit || f->find("strain_bestfit_") != std::string::npos || f->find("bestfit_lever_") != std::string::npos;
       w.any = w.any || f->find("strain_imposed") != std::string::npos;
     }
@@ -180,8 +213,9 @@ std::vector<char> b_sublattice(const analysis::PointSet<T>& ps, double l) {
     const double y = static_cast<double>(d[1]) / l, x = static_cast<double>(d[0]) / l;
     const double beta = 2 * y / s3, alpha = x - beta / 2;
     const double c3 = 3 * alpha;
-    if (std::abs(c3 - std::round(c3)) > 1e-3 || std::abs(3 * beta - std::round(3 * beta)) > 1e-3)
-      throw std::invalid_argument("strain observables: sphere " + std::to_string(p + 1) + " is not on an HCP site of the reference (best-fit lever needs the perfect crystal)");
+    // the classes are 1 apart in 3 alpha: 0.1 accepts a relaxed packing (a wall HCP: displacements < 1e-3 l)
+    if (std::abs(c3 - std::round(c3)) > 0.1 || std::abs(3 * beta - std::round(3 * beta)) > 0.1)
+      throw std::invalid_argument("strain observables: sphere " + std::to_string(p + 1) + " is not within 0.03 l of an HCP site of the reference (the best-fit lever needs the crystal)");
     cls[p] = ((static_cast<long>(std::llround(c3)) % 3) + 3) % 3;
     seen[cls[p]] = true;
   }
@@ -213,6 +247,9 @@ void strain_observables(const StrainWants& w, const analysis::PointSet<T>& ref, 
     auto t = Clock::now();
     const analysis::SatakeSystem<T> satake(ref, sel);  // eq. (56)
     put("satake", satake.strain(satake.displacement_to(cur)).symmetric);
+    // (sum l (x) h)_kk / V: 1 for the whole periodic box; below 1 where faces are dropped (hull, selection edge)
+    const math::Mat3<T> lh = satake.branch_dual_sum();
+    for (std::size_t k = 0; k < 3; ++k) vars["satake_identity_" + std::string(kk[k]) + suffix] = lh(k, k) / satake.volume();
     rec.stages.push_back({"strain satake" + suffix + " (power diagram, eq. 56)", since(t), 0});
   }
   if (w.bestfit) {
@@ -378,7 +415,9 @@ template <class T>
 void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, RunRecord& rec, std::map<std::string, T>& vars) {
   using std::sqrt;
   auto t0 = Clock::now();
-  dem::Engine<T> engine(spec);
+  dem::SystemSpec unloaded = spec;  // a [relax] phase runs without the loads; they start after it (as io::run_scene)
+  if (sc.relax.enabled) unloaded.loads.clear();
+  dem::Engine<T> engine(unloaded);
   rec.stages.push_back({"engine setup (packing, neighbour list, initial forces)", since(t0), 0});
   rec.N = static_cast<long long>(engine.size());
   rec.dt = dem::to_double(engine.dt());
@@ -390,6 +429,7 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   vars["volume_fraction"] = T(static_cast<double>(engine.size())) * T(4) / T(3) * dem::pi<T>() * a * a * a / V0;
   const long long steps = std::llround(sc.duration / rec.dt);
   if (!c.dynamics) {
+    static_observables(c, engine, vars, rec);  // the initial state (volume fraction, static EMT)
     if (c.measure_saving) {
       auto t1 = Clock::now();
       engine.advance(steps);
@@ -402,7 +442,6 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   if (sc.relax.enabled) {
     // sec. 5.2.2, Figs. 29-30: relax (the dashpot of eq. 117 damps the initial overlaps' imbalance at the
     // walls) until E_kin < relax.kinetic_energy_below, checked every relax.check_every, or relax.time_limit.
-    if (!spec.loads.empty()) throw std::invalid_argument(c.path + ": " + rec.scene + ": [relax] with [[load]]: the validation runner relaxes unloaded scenes only");
     auto tr = Clock::now();
     const long long every = sc.relax.check_every > 0 ? std::max<long long>(1, std::llround(sc.relax.check_every / rec.dt)) : 100;
     const long long limit = std::llround(sc.relax.time_limit / rec.dt);
@@ -410,12 +449,16 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
     T ke_max = engine.kinetic_energy();
     long long done = 0;
     bool calm = false;
+    Series energies{{"t", "E_kin", "E_pot"}, {}};
+    auto record = [&] { energies.rows.push_back({dem::to_double(engine.time()), dem::to_double(engine.kinetic_energy()), dem::to_double(engine.potential_energy())}); };
+    record();
     while (done < limit) {
       const long long n = std::min(every, limit - done);
       engine.advance(n);
       done += n;
       const T ke = engine.kinetic_energy();
       if (ke > ke_max) ke_max = ke;
+      record();
       if (dem::to_double(ke) < sc.relax.kinetic_energy_below) {
         calm = true;
         break;
@@ -426,19 +469,28 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
     vars["relax_kinetic_energy_below"] = T(sc.relax.kinetic_energy_below);
     vars["kinetic_energy_max"] = ke_max;
     rec.stages.push_back({"relaxation", since(tr), done});
+    rec.series.emplace_back("relaxation", thinned(std::move(energies)));
+    if (!spec.loads.empty()) {  // eq. 119 from the end of the relaxation: load.start counts from there
+      std::vector<dem::Load> loads = spec.loads;
+      for (auto& ld : loads) ld.start += dem::to_double(engine.time());
+      engine.set_loads(std::move(loads));
+    }
   }
+  const double t_run0 = dem::to_double(engine.time());  // start of the run phase (0 without [relax])
   const int ns = c.samples;
   std::vector<T> eps, sxx, syy, szz;
   T ke_over_pe(0);
   int load_axis = spec.loads.size() == 1 ? spec.loads[0].axis : -1;
   const T L0 = load_axis >= 0 ? V0 * T(0) + T(engine.box_high()[load_axis] - engine.box_low()[load_axis]) : T(0);
-  const double load_end = load_axis >= 0 ? spec.loads[0].start + spec.loads[0].period / 2 : 0.0;
+  const double load_end = load_axis >= 0 ? t_run0 + spec.loads[0].start + spec.loads[0].period / 2 : 0.0;
+  Series energies{{"t", "E_kin", "E_pot"}, {}};
   auto sample = [&] {
     const T ep = engine.potential_energy(), ek = engine.kinetic_energy();
+    if (ns > 1) energies.rows.push_back({dem::to_double(engine.time()), dem::to_double(ek), dem::to_double(ep)});
     if (ep > T(0) && ek / ep > ke_over_pe) ke_over_pe = ek / ep;
     if (load_axis >= 0) {
       const double t = dem::to_double(engine.time());
-      if (t >= spec.loads[0].start - 1e-15 && t <= load_end * (1 + 1e-12)) {
+      if (t >= t_run0 + spec.loads[0].start - 1e-15 && t <= load_end * (1 + 1e-12)) {
         const T L = engine.box_high()[load_axis] - engine.box_low()[load_axis];
         const auto s = engine.stress();
         eps.push_back((L - L0) / L0);  // imposed strain: -(amplitude displacement)/L, tension positive
@@ -448,7 +500,7 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   };
   const StrainWants sw = strain_wants(c);
   std::optional<analysis::PointSet<T>> strain_ref;
-  if (sw.any) strain_ref = engine_points(engine);  // the reference: the state before the first step
+  if (sw.any || wants_wall_observables(c)) strain_ref = engine_points(engine);  // the reference: the state before the first step
   auto t1 = Clock::now();
   sample();
   long long done = 0;
@@ -459,6 +511,13 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
     sample();
   }
   rec.stages.push_back({"dynamics", since(t1), steps});
+  if (ns > 1) rec.series.emplace_back("samples", thinned(std::move(energies)));
+  if (!eps.empty()) {
+    Series ss{{"strain", "sigma_11", "sigma_22", "sigma_33"}, {}};
+    for (std::size_t i = 0; i < eps.size(); ++i)
+      ss.rows.push_back({dem::to_double(eps[i]), dem::to_double(sxx[i]), dem::to_double(syy[i]), dem::to_double(szz[i])});
+    rec.series.emplace_back("stress_strain", thinned(std::move(ss)));
+  }
   rec.steps = static_cast<long long>(engine.steps());  // the relaxation included
   const T V = engine.volume();
   vars["potential_energy"] = engine.potential_energy();
@@ -467,6 +526,8 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   vars["kinetic_over_potential"] = ke_over_pe;
   if (wants_contacts(c)) contact_observables(c, engine, vars, rec);
   // extension point: observables computed in their own files (lib/validation/observables_*.hpp), one call each
+  wall_observables(c, strain_ref ? &*strain_ref : nullptr, engine, vars, rec);
+  static_observables(c, engine, vars, rec);  // Table 7, Table 14, eqs. 148-151, 156-158, Tables 9-12 rows
   if (load_axis >= 0) {
     if (eps.size() < 3) throw std::invalid_argument(c.path + ": setup.samples: fewer than 3 samples during the loading half period");
     vars["L0"] = L0;
@@ -474,11 +535,12 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
   }
   if (sw.any) {
     if (load_axis < 0) throw std::invalid_argument(c.path + ": strain observables need a scene with exactly one [[load]] (the imposed strain)");
-    // the imposed strain of eq. 119 after its half period: the boundary moved inward by the amplitude
-    vars["strain_imposed"] = -T(spec.loads[0].amplitude) / L0;
-    if (sc.duration < load_end * (1 - 1e-12))
+    // the imposed strain of eq. 119 after its half period, from the boundary's actual final position (the last
+    // step may fall up to dt/2 short of the half period: -amplitude/L0 would then be off by (pi dt/period)^2)
+    vars["strain_imposed"] = (T(engine.box_high()[load_axis] - engine.box_low()[load_axis]) - L0) / L0;
+    if (t_run0 + sc.duration < load_end * (1 - 1e-12))
       throw std::invalid_argument(c.path + ": strain observables: run.duration = " + digits_of(sc.duration) +
-                                  " ends before the load's half period (" + digits_of(load_end) + " s): the imposed strain is not reached");
+                                  " ends before the load's half period (" + digits_of(load_end - t_run0) + " s): the imposed strain is not reached");
     const analysis::PointSet<T> cur = engine_points(engine);
     strain_observables(sw, *strain_ref, cur, analysis::Selection{}, "", l, vars, rec);
     const auto centre = vars.find("center");  // run variable center = N: also the N spheres nearest the box centre
@@ -491,6 +553,8 @@ void run_in(const Case& c, const io::Scene& sc, const dem::SystemSpec& spec, Run
       strain_observables(sw, *strain_ref, cur, sel, "_center", l, vars, rec);
     }
   }
+  // extension point, last (peak RSS after every measurement; tessellation saving): observables_extreme.hpp
+  extreme_observables(c, strain_ref ? &*strain_ref : nullptr, [&] { return engine_points(engine); }, vars, rec);
 }
 
 template <class T>
@@ -506,6 +570,7 @@ void judge(const Case& c, const std::map<std::string, T>& vars, const std::strin
     const Check& ck = c.checks[i];
     CheckResult r;
     r.run = label;
+    r.run_index = res.runs.size();  // the run is appended after it is judged
     r.check = &ck;
     const T sim = Formula<T>(ck.observable, vars, lookup).evaluate();
     const T ref = Formula<T>(ck.reference, vars, lookup).evaluate();
@@ -675,6 +740,7 @@ nlohmann::json to_json(const CaseResult& r) {
     for (const auto& s : run.stages) rj["stages"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"steps", s.steps}});
     if (run.saving_seconds >= 0) rj["saving_seconds"] = run.saving_seconds, rj["saving_steps"] = run.saving_steps;
     if (!run.error.empty()) rj["error"] = run.error;
+    for (const auto& [name, s] : run.series) rj["series"][name] = {{"columns", s.columns}, {"rows", s.rows}};
     j["runs"].push_back(rj);
   }
   for (const auto& c : r.checks) {
@@ -682,7 +748,7 @@ nlohmann::json to_json(const CaseResult& r) {
     nlohmann::json cj{{"run", c.run}, {"observable", ck.observable}, {"reference", ck.reference}, {"expect", ck.expect},
                       {"simulated", c.simulated_decimal}, {"exact_theory", c.reference_decimal}, {"deviation", c.deviation},
                       {"tolerance", ck.tolerance}, {"tolerance_kind", ck.relative ? "relative" : "absolute"},
-                      {"reason", ck.reason}, {"pass", c.pass}};
+                      {"reason", ck.reason}, {"pass", c.pass}, {"run_index", c.run_index}};
     if (c.has_thesis) {
       cj["thesis"] = c.thesis;
       cj["thesis_formula"] = ck.thesis;

@@ -28,6 +28,13 @@ struct CheckResult {
   bool has_thesis = false;
   double thesis = 0, thesis_vs_simulated = 0, thesis_vs_reference = 0;  // relative (or percentage points)
   std::string note;
+  std::size_t run_index = 0;  // the run (CaseResult::runs) it was measured in
+};
+
+// A small table of samples of one run (the reports plot it): columns and rows, thinned to <= 201 rows.
+struct Series {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
 };
 
 struct RunRecord {
@@ -37,6 +44,9 @@ struct RunRecord {
   long long saving_steps = 0;  // saving: time of the dynamics left out (measure_saving)
   std::vector<Stage> stages;
   std::string error;  // the engine's message when the run was refused or stopped
+  // "relaxation" (t, E_kin, E_pot at each relax check), "samples" (t, E_kin, E_pot when samples > 1),
+  // "stress_strain" (imposed strain, sigma_11, sigma_22, sigma_33 over the loading half period)
+  std::vector<std::pair<std::string, Series>> series;
 };
 
 struct CaseResult {

@@ -1,0 +1,269 @@
+// Static-snapshot observables of the validation runner (verify/cases/README.md): the moving average of the
+// volume fraction (sec. 4.4.2, Table 7), the EMT of a static snapshot of the whole packing and of the centre
+// sub-cells of Table 14 (eqs. 74, 147-151, 156-158), and the contact listing of one sphere in the thesis' row
+// order (Tables 9-12). Each family is computed only when a check's formula names one of its variables.
+//
+// Names (T is the run's precision; Voigt indices I, J = 1..6 in the order 11, 22, 33, 23, 13, 12):
+//   moving_average_D, moving_average_D_S, moving_average_D_independent, moving_average_D_slices_error
+//                                                                        D = x, y, z, diagonal; S = 1..K
+//     the mean over the K = 11 shifts (run variable shifts = K) of the centre cell of 3 x 3 x 3
+//     (volume_fraction.hpp), sample S, and the same mean from an independent integration of every cut
+//     sphere (slices of two hemispheres by Gauss-Kronrod, not the closed form), and the largest difference
+//     of a cell's fraction between the two;
+//   cell_volume_dD, cell_fraction_dD, cell_spheres_dD, cell_wall_spheres_dD         D = 0..8 (divisions)
+//     the centre sub-cell of D cuts per axis (D = 0: the whole box; odd D: the grid piece above the centre,
+//     selection.hpp's division_cell), sum |B_p n cell| / |cell|, sum w_p with w_p = |B_p n cell| / |B_p|
+//     (Table 14's N; 1 for every sphere when D = 0), and sum w_p over spheres with fewer than 12 contacts;
+//   emt_IJ_dD, emt_corrected_IJ_dD, emt_deviation_dD, emt_corrected_deviation_dD
+//     eq. (74) with the sphere weights: C = (1/V_cell) sum_p w_p sum_{c of p} k l_c^2 / 2 n n n n; the
+//     density correction (sec. 5.2.4) C phi_lattice / cell_fraction; the largest signed relative deviation
+//     of each from the affine theory (eq. 74 over the perfect lattice, normals of theory/hcp/contacts.hpp)
+//     over its non-zero entries (Table 14's last column);
+//   time_steps: the engine's steps when these were measured (0 asserts that a dynamics = false case ran none);
+//   phi_lattice: |B| / V_p with V_p = sqrt2 l^3 / 2, the volume fraction of the perfect lattice (with overlap);
+//   sphere_row_R_other, sphere_row_R_nK, sphere_row_R_overlap, sphere_row_error, sphere_row_layer_B
+//     (run variable sphere = ID): row R = 1..12 of the thesis' listing = the contact nearest in direction to
+//     the theory's normal R (normals_A or normals_B, whichever layer fits better; the theory lists them in
+//     the thesis' row order), its neighbour's number, normal component K = 1..3 and overlap, the largest
+//     |n_R - n_R(theory)|, and 1 when the sphere's layer is B.
+#pragma once
+
+#include <array>
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "lib/analysis/contact_listing.hpp"
+#include "lib/analysis/contacts.hpp"
+#include "lib/analysis/emt.hpp"
+#include "lib/analysis/volume_fraction.hpp"
+#include "lib/dem/engine.hpp"
+#include "lib/validation/case.hpp"
+#include "lib/validation/runner.hpp"
+#include "theory/hcp/contacts.hpp"
+
+namespace grainproof::validation {
+
+namespace static_detail {
+
+// Whether a check formula names a variable starting with one of the prefixes: as a variable, i.e. not
+// inside a quoted theory('...') / printed('...') path and not in the middle of another identifier.
+inline bool names(const Case& c, std::initializer_list<const char*> prefixes) {
+  const auto ident = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  for (const auto& ck : c.checks)
+    for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis}) {
+      std::string bare = *f;  // quoted paths blanked out
+      for (std::size_t q = bare.find('\''); q != std::string::npos; q = bare.find('\'', q + 1)) {
+        const std::size_t e = bare.find('\'', q + 1);
+        if (e == std::string::npos) break;
+        std::fill(bare.begin() + static_cast<long>(q), bare.begin() + static_cast<long>(e) + 1, ' ');
+        q = e;
+      }
+      for (const char* n : prefixes)
+        for (std::size_t at = bare.find(n); at != std::string::npos; at = bare.find(n, at + 1))
+          if (at == 0 || !ident(bare[at - 1])) return true;
+    }
+  return false;
+}
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <class T>
+T from_decimal(const std::string& s) {
+  if constexpr (std::is_same_v<T, double>) return std::stod(s);
+  else return T(s);
+}
+
+// The twelve exact normals of a layer in the thesis' row order (theory/hcp/contacts.hpp), in T.
+template <class T>
+std::array<math::Vec3<T>, 12> exact_normals(theory::Layer layer) {
+  std::array<math::Vec3<T>, 12> out;
+  const auto ns = theory::contact_normals(layer);
+  for (std::size_t r = 0; r < 12; ++r)
+    for (std::size_t k = 0; k < 3; ++k) out[r][k] = from_decimal<T>(ns[r][k].decimal(40));
+  return out;
+}
+
+template <class T>
+analysis::PointSet<T> points_of(const dem::Engine<T>& engine) {
+  analysis::PointSet<T> ps;
+  const auto kind = engine.spec().packing.boundary;
+  ps.boundary = kind == packing::BoundaryKind::periodic ? analysis::Boundary::periodic
+                : kind == packing::BoundaryKind::walls  ? analysis::Boundary::walls
+                                                        : analysis::Boundary::open;
+  const auto lo = engine.box_low(), hi = engine.box_high();
+  for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
+  for (std::size_t i = 0; i < engine.size(); ++i) ps.position.push_back(engine.wrapped_position(i));
+  ps.radius.assign(engine.size(), engine.radius());
+  return ps;
+}
+
+// |B n box| by slices: two hemispheres (directions +m and -m, m off every axis) integrated by adaptive
+// Gauss-Kronrod over the areas of their disk sections in the box -- independent of the closed form.
+template <class T>
+T sphere_box_by_slices(const math::Vec3<T>& c, const T& r, const analysis::AlignedBox<T>& box, const T& tol) {
+  using std::sqrt;
+  math::Vec3<T> m{T(1), T(2), T(3)};
+  m /= sqrt(math::dot(m, m));
+  const auto up = analysis::detail::cap_box_volume(c, r, m, r, box, tol / T(2));
+  const auto down = analysis::detail::cap_box_volume(c, r, math::Vec3<T>(-m), r, box, tol / T(2));
+  return up.volume + down.volume;
+}
+
+}  // namespace static_detail
+
+// The static-snapshot observables of the final state (see the header comment); records one stage per family.
+template <class T>
+void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<std::string, T>& vars, RunRecord& rec) {
+  using std::abs;
+  using std::sqrt;
+  namespace sd = static_detail;
+  const bool want_ma = sd::names(c, {"moving_average_"});
+  const bool want_emt = sd::names(c, {"emt_", "cell_", "phi_lattice"});
+  const bool want_rows = sd::names(c, {"sphere_row_"});
+  if (!want_ma && !want_emt && !want_rows) return;
+  vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
+  const analysis::PointSet<T> ps = sd::points_of(engine);
+  const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
+  const T ball = T(4) / T(3) * dem::pi<T>() * a * a * a;
+  const analysis::AlignedBox<T> whole = analysis::packing_box(ps);
+
+  if (want_ma) {  // sec. 4.4.2, Fig. 25, Table 7
+    auto t = std::chrono::steady_clock::now();
+    const auto sh = vars.find("shifts");
+    const int K = sh == vars.end() ? 11 : static_cast<int>(std::llround(static_cast<double>(sh->second)));
+    if (K < 1) throw std::invalid_argument(c.path + ": run variable shifts = " + std::to_string(K) + ": must be >= 1");
+    for (const char* dir : {"x", "y", "z", "diagonal"}) {
+      analysis::MovingAverageOptions opt;
+      opt.direction = analysis::parse_shift_direction(dir);
+      opt.samples = K;
+      opt.divisions = 2;  // 3 x 3 x 3 (sec. 5.2.1)
+      const auto ma = analysis::moving_average(ps, whole, opt);
+      const std::string base = std::string("moving_average_") + dir;
+      vars[base] = ma.average;
+      T independent(0), worst(0);
+      for (int s = 0; s < K; ++s) {
+        const auto& sample = ma.samples[static_cast<std::size_t>(s)];
+        vars[base + "_" + std::to_string(s + 1)] = sample.fraction;
+        T solid(0);
+        for (std::size_t p = 0; p < ps.size(); ++p) solid += sd::sphere_box_by_slices(ps.position[p], a, sample.box, T(1e-13) * ball);
+        const T f = solid / sample.box.volume();
+        independent += f;
+        if (abs(T(f - sample.fraction)) > worst) worst = abs(T(f - sample.fraction));
+      }
+      vars[base + "_independent"] = independent / T(K);
+      vars[base + "_slices_error"] = worst;  // largest |closed form - slices| over the K cells
+    }
+    rec.stages.push_back({"moving average (4 directions x " + std::to_string(K) + " cells, closed form and slices)", sd::seconds_since(t), 0});
+  }
+
+  if (!want_emt && !want_rows) return;
+  auto tc = std::chrono::steady_clock::now();
+  const analysis::ContactNetwork<T> net = analysis::find_contacts(ps, k);
+  rec.stages.push_back({"contact network (" + std::to_string(net.contacts.size()) + " sphere contacts)", sd::seconds_since(tc), 0});
+
+  if (want_emt) {  // eqs. (74), (147)-(151), Table 14; eqs. (156)-(158)
+    auto t = std::chrono::steady_clock::now();
+    const T Vp = sqrt(T(2)) * l * l * l / T(2);  // eq. (88): unit cell sqrt2 l^3 holds 2 spheres
+    const T phi_lattice = ball / Vp;
+    vars["phi_lattice"] = phi_lattice;
+    // the affine theory: eq. (74) over the perfect lattice, (1/V_p) (k l^2 / 2) sum of the 12 exact nnnn
+    analysis::Voigt<T> affine;
+    for (const auto& n : sd::exact_normals<T>(theory::Layer::A)) affine += math::nnnn_voigt(n);
+    affine *= k * l * l / (T(2) * Vp);
+    for (int d = 0; d <= 8; ++d) {
+      const std::string sfx = "_d" + std::to_string(d);
+      const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::centre_cell(whole, d, analysis::EvenCentre::upper);
+      const T V = cell.volume();
+      std::vector<T> w(ps.size(), T(1));
+      T spheres(0), wall_spheres(0);
+      for (std::size_t p = 0; p < ps.size(); ++p) {
+        if (d > 0) w[p] = analysis::sphere_box_volume(ps.position[p], a, cell).volume / ball;
+        spheres += w[p];
+        if (net.of_sphere[p].size() < 12) wall_spheres += w[p];
+      }
+      // eq. (74), each sphere's contacts with the sphere's weight and l^2 / 2
+      analysis::Voigt<T> C;
+      for (const auto& ct : net.contacts) {
+        const T share = w[ct.i] + w[ct.j];
+        if (!(share > T(0))) continue;
+        C += math::nnnn_voigt(ct.normal) * (share * k * ct.length * ct.length / T(2));
+      }
+      C *= T(1) / V;
+      const T fraction = spheres * ball / V;
+      vars["cell_volume" + sfx] = V;
+      vars["cell_spheres" + sfx] = spheres;
+      vars["cell_fraction" + sfx] = fraction;
+      vars["cell_wall_spheres" + sfx] = wall_spheres;
+      if (!(spheres > T(0))) throw std::invalid_argument(c.path + ": divisions " + std::to_string(d) + ": the centre cell holds no sphere");
+      const analysis::Voigt<T> Cc = analysis::density_corrected(C, fraction, phi_lattice);  // sec. 5.2.4
+      for (std::size_t I = 0; I < 6; ++I)
+        for (std::size_t J = 0; J < 6; ++J) {
+          const std::string ij = std::to_string(I + 1) + std::to_string(J + 1);
+          vars["emt_" + ij + sfx] = C(I, J);
+          vars["emt_corrected_" + ij + sfx] = Cc(I, J);
+        }
+      vars["emt_deviation" + sfx] = analysis::max_deviation(C, affine).relative;
+      vars["emt_corrected_deviation" + sfx] = analysis::max_deviation(Cc, affine).relative;
+    }
+    rec.stages.push_back({"static EMT (eq. 74) of the whole box and the centre cells of 1..8 divisions", sd::seconds_since(t), 0});
+  }
+
+  if (want_rows) {  // Tables 9-12
+    const auto s = vars.find("sphere");
+    if (s == vars.end()) throw std::invalid_argument(c.path + ": sphere_row_ observables need the run variable sphere = ID");
+    const double id = static_cast<double>(s->second);
+    if (!(id >= 1 && id <= static_cast<double>(ps.size())) || id != std::floor(id))
+      throw std::invalid_argument(c.path + ": run variable sphere = " + std::to_string(id) + ": must be a sphere number 1.." + std::to_string(ps.size()));
+    // Row R is the contact whose normal is nearest to the theory's normal R of the sphere's layer (each used
+    // once; the layer whose largest distance is smaller): the theory lists normals_A / normals_B in the
+    // thesis' row order, and matching by direction keeps a relaxed normal whose n_1 of a few 1e-6 in its row.
+    const std::size_t p = static_cast<std::size_t>(id) - 1;
+    const auto& mine = net.of_sphere[p];
+    if (mine.size() != 12)
+      throw std::invalid_argument(c.path + ": sphere " + std::to_string(p + 1) + " has " + std::to_string(mine.size()) + " sphere contacts, not the 12 rows of Tables 9-12");
+    const std::array<math::Vec3<T>, 12> exact[2] = {sd::exact_normals<T>(theory::Layer::A), sd::exact_normals<T>(theory::Layer::B)};
+    std::array<std::size_t, 12> row_of[2];
+    T err[2] = {T(0), T(0)};
+    for (int L = 0; L < 2; ++L) {
+      std::array<char, 12> used{};
+      for (std::size_t r = 0; r < 12; ++r) {
+        std::size_t best = 0;
+        T bd(-1);
+        for (std::size_t q = 0; q < 12; ++q) {
+          if (used[q]) continue;
+          const auto& ct = net.contacts[mine[q]];
+          const math::Vec3<T> d = (ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal)) - exact[L][r];
+          const T e = sqrt(math::dot(d, d));
+          if (bd < T(0) || e < bd) bd = e, best = q;
+        }
+        used[best] = 1;
+        row_of[L][r] = best;
+        if (bd > err[L]) err[L] = bd;
+      }
+    }
+    const int layer = err[1] < err[0] ? 1 : 0;
+    for (std::size_t r = 0; r < 12; ++r) {
+      const auto& ct = net.contacts[mine[row_of[layer][r]]];
+      const std::string base = "sphere_row_" + std::to_string(r + 1) + "_";
+      vars[base + "other"] = T(static_cast<double>(analysis::sphere_id(ps, ct.i == p ? ct.j : ct.i)));
+      const math::Vec3<T> n = ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal);
+      for (std::size_t q = 0; q < 3; ++q) vars[base + "n" + std::to_string(q + 1)] = n[q];
+      vars[base + "overlap"] = ct.overlap;
+    }
+    vars["sphere_row_layer_B"] = T(static_cast<double>(layer));
+    vars["sphere_row_error"] = err[layer];
+  }
+}
+
+}  // namespace grainproof::validation
