@@ -17,5 +17,8 @@ void register_theory(CLI::App& app);
 void register_run(CLI::App&);
 void register_verify(CLI::App& app);
 void register_analyze(CLI::App& app);
+void register_report(CLI::App& app);
+void register_export(CLI::App& app);  // export_cmd.cpp: export lammps
+void register_import(CLI::App& app);  // import_cmd.cpp: import lammps
 
 }  // namespace grainproof::cli

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   grainproof::cli::register_run(app);
   grainproof::cli::register_verify(app);
   grainproof::cli::register_analyze(app);
+  grainproof::cli::register_report(app);
+  grainproof::cli::register_export(app);
+  grainproof::cli::register_import(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 #include "lib/report/builder.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace grainproof::report {
@@ -127,7 +128,16 @@ std::string ReportBuilder::latex() const {
         o << "\\end{itemize}\n";
         break;
       case Kind::table: {
-        o << "{\\small\\begin{longtable}{" << std::string(b.cells.size(), 'l') << "}\n\\toprule\n";
+        // a table wider than the landscape page at \small (about 150 characters of its widest cells) is set smaller,
+        // one wider than about 185 characters at \scriptsize smaller still
+        std::vector<std::size_t> width(b.cells.size(), 0);
+        for (std::size_t i = 0; i < b.cells.size(); ++i) width[i] = b.cells[i].size();
+        for (const auto& r : b.rows)
+          for (std::size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], r[i].size());
+        std::size_t total = 0;
+        for (std::size_t w : width) total += w + 2;
+        o << (total > 185 ? "{\\tiny\\setlength{\\tabcolsep}{2pt}" : total > 150 ? "{\\scriptsize\\setlength{\\tabcolsep}{3pt}" : "{\\small")
+          << "\\begin{longtable}{" << std::string(b.cells.size(), 'l') << "}\n\\toprule\n";
         for (std::size_t i = 0; i < b.cells.size(); ++i) o << (i ? " & " : "") << latex_text(b.cells[i]);
         o << " \\\\\n\\midrule\n\\endhead\n";
         for (const auto& r : b.rows) {

@@ -6,3 +6,14 @@ add_test(NAME report.theory_latex_compiles
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/latex_compiles.sh $<TARGET_FILE:grainproof> ${CMAKE_CURRENT_BINARY_DIR}/latex)
 set_tests_properties(report.theory_deterministic PROPERTIES LABELS quick TIMEOUT 300)
 set_tests_properties(report.theory_latex_compiles PROPERTIES LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The validation pages (grainproof report) from a fixed results document: deterministic bytes (pages, data,
+# figures) and LaTeX that compiles. The page contents are unit-tested in results_report_test.cpp.
+add_test(NAME report.results_deterministic
+  COMMAND ${CMAKE_COMMAND} -DGRAINPROOF=$<TARGET_FILE:grainproof> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/results_deterministic
+          -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/fixture_verify.json -DPLOT=${PROJECT_SOURCE_DIR}/reports/plot.py
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/results_deterministic.cmake)
+add_test(NAME report.results_latex_compiles
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/results_latex_compiles.sh $<TARGET_FILE:grainproof> ${CMAKE_CURRENT_SOURCE_DIR}/fixture_verify.json
+          ${PROJECT_SOURCE_DIR}/reports/plot.py ${CMAKE_CURRENT_BINARY_DIR}/results_latex)
+set_tests_properties(report.results_deterministic PROPERTIES LABELS quick TIMEOUT 300)
+set_tests_properties(report.results_latex_compiles PROPERTIES LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)

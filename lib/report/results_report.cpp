@@ -1,0 +1,599 @@
+#include "lib/report/results_report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <map>
+#include <regex>
+#include <set>
+#include <stdexcept>
+
+#include "lib/report/builder.hpp"
+#include "theory/output/thesis_checks.hpp"
+
+namespace grainproof::report {
+
+using nlohmann::json;
+
+namespace {
+
+std::string g(double x, int digits = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+}  // namespace
+
+std::string round_significant(const std::string& text, std::size_t digits) {
+  std::size_t i = 0;
+  std::string sign, mant;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) sign = text[i] == '-' ? "-" : "", ++i;
+  long point = -1, exp10 = 0;
+  for (; i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.'); ++i) {
+    if (text[i] == '.') {
+      if (point >= 0) return text;
+      point = static_cast<long>(mant.size());
+    } else {
+      mant += text[i];
+    }
+  }
+  if (mant.empty()) return text;
+  if (i < text.size()) {
+    if (text[i] != 'e' && text[i] != 'E') return text;
+    try {
+      std::size_t used = 0;
+      exp10 = std::stol(text.substr(i + 1), &used);
+      if (i + 1 + used != text.size()) return text;
+    } catch (const std::exception&) {
+      return text;
+    }
+  }
+  if (point < 0) point = static_cast<long>(mant.size());
+  const std::size_t lead = mant.find_first_not_of('0');
+  if (lead == std::string::npos) return sign + "0";
+  long e = point - static_cast<long>(lead) - 1 + exp10;  // value = d.ddd x 10^e
+  std::string d = mant.substr(lead);
+  if (d.size() > digits) {
+    const bool up = d[digits] >= '5';
+    d.resize(digits);
+    if (up) {
+      std::size_t k = digits;
+      while (k > 0 && d[k - 1] == '9') d[--k] = '0';
+      if (k == 0) d.insert(d.begin(), '1'), d.pop_back(), ++e;
+      else ++d[k - 1];
+    }
+  }
+  while (d.size() > 1 && d.back() == '0') d.pop_back();
+  std::string out;
+  if (e < -5 || e >= static_cast<long>(digits)) {
+    out = d.substr(0, 1) + (d.size() > 1 ? "." + d.substr(1) : "");
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "e%c%02ld", e < 0 ? '-' : '+', std::labs(e));
+    out += buf;
+  } else if (e < 0) {
+    out = "0." + std::string(static_cast<std::size_t>(-e - 1), '0') + d;
+  } else {
+    const auto ip = static_cast<std::size_t>(e + 1);
+    if (d.size() <= ip) out = d + std::string(ip - d.size(), '0');
+    else out = d.substr(0, ip) + "." + d.substr(ip);
+  }
+  return sign + out;
+}
+
+namespace {
+
+const json& field(const json& j, const char* key) {
+  static const json null;
+  return j.is_object() && j.contains(key) ? j[key] : null;
+}
+std::string str(const json& j, const char* key) {
+  const json& v = field(j, key);
+  return v.is_string() ? v.get<std::string>() : "";
+}
+double num(const json& j, const char* key, double fallback = std::nan("")) {
+  const json& v = field(j, key);
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string()) {
+    try {
+      return std::stod(v.get<std::string>());
+    } catch (const std::exception&) {
+    }
+  }
+  return fallback;
+}
+
+// Page titles and what each page is about; a page not listed here gets a generic title.
+struct PageInfo {
+  const char* page;
+  const char* title;
+  const char* intro;
+};
+const PageInfo page_info[] = {
+    {"table6", "Table 6, Figs. 26-27: wall-packing volume fraction against N",
+     "The volume fraction of the wall-bounded HCP for every packing size of Table 6 against the exact counting of "
+     "eqs. 138-141, beside the thesis' trend line (eq. 142) and the large-N limit (sec. 5.2.1)."},
+    {"table8", "Table 8, Fig. 28: periodic volume fraction",
+     "The volume fraction of the periodic HCP for every size of Table 8: independent of N, equal to the exact "
+     "sphere volume over box volume; the thesis' 0.7451 is marked where the theory shows it is an erratum."},
+    {"table23", "Table 23: strain definitions against the imposed strain",
+     "Bagi (eq. 21), best-fit (eqs. 30-33) and Satake (eq. 56) strains of the compressed packings, over all spheres "
+     "and over the thesis' centre selection, against the imposed strain."},
+    {"emt-slopes", "Elastic moduli from stress-strain slopes (eqs. 156-158)",
+     "The slope of each stress component against the imposed strain of a periodic compression, against the "
+     "exact relaxed and affine moduli of the prestressed HCP. The study of error against run time is on its own "
+     "page (error-vs-runtime)."},
+    {"relaxation", "Relaxation of the wall packings (Figs. 29-30, Table 10)",
+     "Kinetic-energy decay and potential-energy drop while the wall packing relaxes, force balance, the virial "
+     "of the wall forces and the overlaps after relaxation."},
+    {"energy-density", "Static periodic packing: energies (Figs. 31-32, eqs. 144-146)",
+     "The potential energy density of the static periodic HCP against the exact coefficient, and its kinetic "
+     "energy at round-off level."},
+    {"contact-networks", "Contact networks (Tables 9-12)",
+     "Contacts, normals and overlaps of single spheres after relaxation or in the static periodic packing, "
+     "against the exact normals of eqs. 66-67."},
+    {"stability", "Time-step stability limit",
+     "Runs just below and just above the Velocity Verlet stability limit: the first runs, the second is refused "
+     "or stopped with a clear error."},
+    {"table7", "Table 7: moving average of the volume fraction",
+     "The volume fraction of a centre cell shifted 11 times along x, y, z and the diagonal of the wall packing, "
+     "against the exact sphere volume inside each cell."},
+    {"table14", "Table 14, eqs. 148-151: EMT from a static snapshot of the wall packing",
+     "The elastic modulus tensor of the relaxed wall packing from one snapshot, the whole box and centre "
+     "sub-cells, with and without the density correction, against the affine theory."},
+    {"emt-static", "Eqs. 156-158: EMT from a static snapshot of the periodic packing",
+     "The elastic modulus tensor of the static periodic HCP from one snapshot (eq. 74 and the TAV form of eq. "
+     "147) against the affine theory."},
+    {"leave-out", "Leave out what a scene does not need",
+     "Cases that ask for one observable only run only the stages it needs; the stages they left out are timed "
+     "once, so the saving is reported."},
+    {"stiff-extreme", "Stiff and extreme cases",
+     "Stiffness, overlap and precision at the extremes: results in scaled units unchanged where the physics says "
+     "so."},
+};
+const PageInfo* info_of(const std::string& page) {
+  for (const auto& p : page_info)
+    if (page == p.page) return &p;
+  return nullptr;
+}
+std::string page_title(const std::string& page) {
+  const PageInfo* p = info_of(page);
+  return p ? p->title : "Validation results: " + page;
+}
+
+// The quantities a thesis formula reads from verify/thesis-printed.json: printed('...').
+std::vector<std::string> printed_quantities(const std::string& formula) {
+  static const std::regex re(R"(printed\('([^']*)'\))");
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(formula.begin(), formula.end(), re), end; it != end; ++it) out.push_back((*it)[1].str());
+  return out;
+}
+
+// The errata among these quantities, from the theory document's thesis_checks: "where: reason" each.
+std::vector<std::string> errata_of(const json& theory, const std::string& formula) {
+  std::vector<std::string> out;
+  const json& checks = field(theory, "thesis_checks");
+  if (!checks.is_array()) return out;
+  for (const auto& q : printed_quantities(formula))
+    for (const auto& c : checks)
+      if (str(c, "quantity") == q && str(c, "status") == "erratum") {
+        const std::string s = str(c, "where") + " (" + q + "): " + str(c, "reason");
+        if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+      }
+  return out;
+}
+// Whether the theory checks one of these quantities and confirms it.
+bool confirmed_by_theory(const json& theory, const std::string& formula) {
+  const json& checks = field(theory, "thesis_checks");
+  if (!checks.is_array()) return false;
+  for (const auto& q : printed_quantities(formula))
+    for (const auto& c : checks)
+      if (str(c, "quantity") == q && str(c, "status") == "confirmed") return true;
+  return false;
+}
+
+std::vector<const json*> cases_of(const json& results, const std::string& page) {
+  std::vector<const json*> out;
+  for (const auto& c : results)
+    if (str(c, "report") == page) out.push_back(&c);
+  return out;
+}
+
+const json& run_of(const json& caze, const json& check) {
+  static const json null;
+  const json& runs = field(caze, "runs");
+  const double i = num(check, "run_index", 0);
+  if (!runs.is_array() || i < 0 || i >= static_cast<double>(runs.size())) return null;
+  return runs[static_cast<std::size_t>(i)];
+}
+std::string precision_of(const json& caze, const json& check) {
+  const std::string p = str(run_of(caze, check), "precision");
+  return p.empty() ? "double" : p;
+}
+
+// A check definition of a case: the same observable, reference, tolerance and thesis formula over its runs.
+std::string definition_key(const json& ck) {
+  return str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "expect") + "\x1f" + g(num(ck, "tolerance"), 17) +
+         "\x1f" + str(ck, "thesis_formula");
+}
+// Numbering "C<case>.<definition>" of the checks of the cases of a page.
+struct Numbering {
+  std::vector<std::vector<std::string>> keys;  // per case: its definition keys in order
+  std::string operator()(std::size_t ci, const json& ck) {
+    auto& k = keys[ci];
+    const std::string key = definition_key(ck);
+    auto it = std::find(k.begin(), k.end(), key);
+    if (it == k.end()) k.push_back(key), it = k.end() - 1;
+    return "C" + std::to_string(ci + 1) + "." + std::to_string(it - k.begin() + 1);
+  }
+};
+
+std::string tolerance_text(const json& ck) {
+  return std::string(str(ck, "expect") == "differ" ? "> " : "<= ") + g(num(ck, "tolerance"), 3) +
+         (str(ck, "tolerance_kind") == "absolute" ? " abs" : " rel");
+}
+
+std::string stages_text(const json& run) {
+  std::string s;
+  for (const auto& st : field(run, "stages")) {
+    if (!s.empty()) s += "; ";
+    s += str(st, "name") + " " + g(num(st, "seconds"), 3) + " s";
+    const double steps = num(st, "steps", 0);
+    if (steps > 0) s += " (" + g(steps, 12) + " steps)";
+  }
+  return s;
+}
+
+// Least-squares line y = slope x + intercept.
+std::pair<double, double> fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sx += x[i], sy += y[i];
+  const double mx = sx / n, my = sy / n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  const double s = sxx > 0 ? sxy / sxx : 0;
+  return {s, my - s * mx};
+}
+
+std::vector<double> column(const json& series, const std::string& name) {
+  std::vector<double> out;
+  const json& cols = field(series, "columns");
+  std::size_t k = 0;
+  while (k < cols.size() && cols[k] != name) ++k;
+  if (k == cols.size()) return out;
+  for (const auto& row : field(series, "rows")) out.push_back(row.size() > k && row[k].is_number() ? row[k].get<double>() : std::nan(""));
+  return out;
+}
+
+// The first printed value of a quantity as a double (NaN if none parses): for the thesis' trend line.
+double printed_number(const std::string& quantity) {
+  for (const auto& p : theory::thesis_printed(quantity)) {
+    if (!p.is_string()) continue;
+    try {
+      std::size_t used = 0;
+      const std::string s = p.get<std::string>();
+      const double v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+  }
+  return std::nan("");
+}
+
+double theory_value(const json& theory, const std::string& path) {
+  const json* node = theory::resolve_path(theory, path);
+  if (node && node->is_object() && node->contains("value") && (*node)["value"].is_number()) return (*node)["value"].get<double>();
+  return std::nan("");
+}
+
+constexpr std::size_t max_runs_per_figure = 6, max_stress_strain_figures = 12;
+// significant digits of the numbers in a results table: all of a double (17), a quad run's 36 cut to 21 --
+// enough to show its agreement beyond double; the deviation column carries the rest
+constexpr std::size_t table_digits = 21;
+
+}  // namespace
+
+std::vector<std::string> result_pages(const json& results) {
+  if (!results.is_array()) throw std::invalid_argument("results: expected the JSON array of `grainproof verify --json`, got a " + std::string(results.type_name()));
+  std::set<std::string> pages;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const json& c = results[i];
+    if (!c.is_object() || !c.contains("name") || !c.contains("report") || !c["report"].is_string())
+      throw std::invalid_argument("results[" + std::to_string(i) + "]: a case result needs the fields name and report (string)");
+    const std::string p = c["report"].get<std::string>();
+    if (p.empty() || p.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") != std::string::npos)
+      throw std::invalid_argument("results[" + std::to_string(i) + "].report = '" + p + "': a page name is lower-case letters, digits, '-' and '_'");
+    pages.insert(p);
+  }
+  return {pages.begin(), pages.end()};
+}
+
+json page_data(const json& results, const std::string& page, const json& theory) {
+  json data{{"page", page}, {"figures", json::array()}};
+  const auto cases = cases_of(results, page);
+  // volume fraction against N (Table 6 / Figs. 26-27, Table 8 / Fig. 28)
+  {
+    json pts = json::array();
+    bool eq142 = false, walls = false;
+    for (const json* c : cases)
+      for (const auto& ck : field(*c, "checks")) {
+        if (str(ck, "observable") != "volume_fraction") continue;
+        const json& run = run_of(*c, ck);
+        json p{{"N", num(run, "N")}, {"simulated", num(ck, "simulated")}, {"exact", num(ck, "exact_theory")}, {"precision", precision_of(*c, ck)}};
+        if (ck.contains("thesis")) p["thesis"] = num(ck, "thesis");
+        pts.push_back(p);
+        eq142 = eq142 || str(ck, "thesis_formula").find("wall_fit_eq142") != std::string::npos;
+        walls = walls || str(ck, "reference").find("wall_counts") != std::string::npos;
+      }
+    if (!pts.empty()) {
+      json f{{"id", page + "-volume-fraction"}, {"kind", "volume_fraction_vs_N"}, {"title", "Volume fraction against N"}, {"points", pts},
+             {"lines", json::array()}, {"hlines", json::array()}};
+      if (eq142) {  // eq. 142: eta N = slope N + intercept, as printed and as fitted to the exact points
+        f["lines"].push_back({{"label", "thesis eq. 142 (printed)"}, {"slope", printed_number("wall_fit_eq142/slope")},
+                              {"intercept", printed_number("wall_fit_eq142/intercept")}});
+        f["lines"].push_back({{"label", "eq. 142 fitted to the exact points"}, {"slope", theory_value(theory, "wall_fit_eq142/slope")},
+                              {"intercept", theory_value(theory, "wall_fit_eq142/intercept")}});
+      }
+      if (walls) {
+        json curve = json::array();
+        for (const auto& w : field(theory, "wall_counts")) curve.push_back({{"N", num(w, "N")}, {"value", num(field(w, "volume_fraction"), "value")}});
+        f["exact_curve"] = curve;
+        f["hlines"].push_back({{"label", "exact large-N limit (sec. 5.2.1)"}, {"value", theory_value(theory, "wall_volume_fraction_limit")}});
+      }
+      data["figures"].push_back(f);
+    }
+  }
+  // energies: the relaxation (Figs. 29-30) and the samples of the run (Figs. 31-32)
+  bool relaxation = false;
+  for (const std::string which : {"relaxation", "samples"}) {
+    json runs = json::array();
+    bool has_stress_strain = false;
+    for (const json* c : cases)
+      for (const auto& run : field(*c, "runs")) {
+        const json& s = field(field(run, "series"), which.c_str());
+        has_stress_strain = has_stress_strain || field(field(run, "series"), "stress_strain").is_object();
+        if (!s.is_object() || runs.size() >= max_runs_per_figure) continue;
+        runs.push_back({{"label", str(*c, "name") + ": " + str(run, "label")}, {"t", column(s, "t")}, {"E_kin", column(s, "E_kin")},
+                        {"E_pot", column(s, "E_pot")}});
+      }
+    if (runs.empty() || (which == "samples" && (has_stress_strain || relaxation))) continue;
+    relaxation = relaxation || which == "relaxation";
+    data["figures"].push_back({{"id", page + (which == "relaxation" ? "-energy-decay" : "-energies")},
+                               {"kind", "energies"},
+                               {"title", which == "relaxation" ? "Energy decay during relaxation" : "Energies during the run"},
+                               {"runs", runs}});
+  }
+  // stress-strain curves with the fitted and the exact slopes
+  std::size_t n_ss = 0;
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    bool slopes = false;  // only where the case judges a slope (a strain case loads the box too)
+    for (const auto& ck : field(*cases[ci], "checks")) slopes = slopes || str(ck, "observable").find("slope_") != std::string::npos;
+    if (!slopes) continue;
+    const json& runs = field(*cases[ci], "runs");
+    for (std::size_t ri = 0; ri < runs.size() && n_ss < max_stress_strain_figures; ++ri) {
+      const json& s = field(field(runs[ri], "series"), "stress_strain");
+      if (!s.is_object()) continue;
+      const auto eps = column(s, "strain");
+      if (eps.size() < 2) continue;
+      json f{{"id", page + "-stress-strain-" + std::to_string(ci + 1) + "-" + std::to_string(ri + 1)},
+             {"kind", "stress_strain"},
+             {"title", "Stress against imposed strain: " + str(*cases[ci], "name") + ", " + str(runs[ri], "label")},
+             {"strain", eps},
+             {"components", json::array()}};
+      static const char* kk[3] = {"11", "22", "33"};
+      for (const char* k : kk) {
+        const auto sig = column(s, std::string("sigma_") + k);
+        const auto [slope, intercept] = fit_line(eps, sig);
+        json comp{{"name", std::string("sigma_") + k}, {"stress", sig}, {"fit_slope", slope}, {"fit_intercept", intercept}, {"theory", json::array()}};
+        for (const auto& ck : field(*cases[ci], "checks")) {
+          if (num(ck, "run_index", -1) != static_cast<double>(ri) || str(ck, "observable") != std::string("slope_") + k) continue;
+          const std::string ref = str(ck, "reference");
+          const std::string label = ref.find("relaxed") != std::string::npos ? "relaxed theory"
+                                    : ref.find("affine") != std::string::npos ? "affine theory"
+                                                                              : ref;
+          comp["theory"].push_back({{"label", label}, {"slope", num(ck, "exact_theory")}});
+        }
+        f["components"].push_back(comp);
+      }
+      data["figures"].push_back(f);
+      ++n_ss;
+    }
+  }
+  return data;
+}
+
+Page results_page(const json& results, const std::string& page, const json& theory, const json& figures) {
+  Page out;
+  out.title = page_title(page);
+  ReportBuilder r(out.title);
+  const auto cases = cases_of(results, page);
+  const PageInfo* info = info_of(page);
+  int passed = 0;
+  for (const json* c : cases) passed += field(*c, "pass").is_boolean() && (*c)["pass"].get<bool>();
+  r.paragraph(std::string(info ? info->intro : "Results of the validation cases that name this page.") + " " + std::to_string(passed) + " of " +
+              std::to_string(cases.size()) + " cases passed.");
+  r.paragraph(
+      "Generated by `grainproof report` from the results of `grainproof verify --json`. A check fails only when "
+      "grainproof and the exact theory disagree beyond the tolerance; the thesis' printed value is shown beside it and "
+      "never judged. A printed value the exact theory shows to be wrong is marked erratum, with the reason "
+      "(theory/thesis-errata.json). Deviations are (grainproof - theory)/|theory| (rel) or grainproof - theory (abs), "
+      "evaluated in the run's precision.");
+
+  // figures
+  const json data = page_data(results, page, theory);
+  if (!data["figures"].empty()) {
+    r.heading(1, "Figures");
+    for (const auto& f : data["figures"]) {
+      const std::string id = f["id"].get<std::string>(), title = f["title"].get<std::string>();
+      const json& st = field(figures, id.c_str());
+      if (st.is_string() && st.get<std::string>() == "drawn") r.figure("figures/" + id + ".png", title);
+      else r.paragraph("Figure not drawn (" + title + "): " + (st.is_string() ? st.get<std::string>() : std::string("reports/plot.py was not run")) + ".");
+    }
+  }
+
+  // the results table: one row per observable, reference, run and N, with the double and quad runs side by side
+  struct Row {
+    std::string key;
+    std::vector<std::string> refs;
+    std::map<std::string, std::pair<const json*, const json*>> by_precision;  // precision -> (case, check)
+  };
+  std::vector<Row> rows;
+  Numbering number{std::vector<std::vector<std::string>>(cases.size())};
+  bool has_quad = false, has_mpfr = false;
+  for (std::size_t ci = 0; ci < cases.size(); ++ci)
+    for (const auto& ck : field(*cases[ci], "checks")) {
+      const json& run = run_of(*cases[ci], ck);
+      const std::string prec = precision_of(*cases[ci], ck);
+      has_quad = has_quad || prec == "quad", has_mpfr = has_mpfr || prec == "mpfr50";
+      const std::string key = str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "run") + "\x1f" + g(num(run, "N"), 12);
+      auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& w) { return w.key == key && !w.by_precision.count(prec); });
+      if (it == rows.end()) rows.push_back({key, {}, {}}), it = rows.end() - 1;
+      it->refs.push_back(number(ci, ck));
+      it->by_precision[prec] = {cases[ci], &ck};
+    }
+  if (!rows.empty()) {
+    r.heading(1, "Results");
+    std::vector<std::string> header{"#", "run", "N", "observable", "thesis (printed)", "grainproof (double)"};
+    if (has_quad) header.push_back("grainproof (quad)");
+    if (has_mpfr) header.push_back("grainproof (mpfr50)");
+    for (const char* h : {"exact theory", "deviation from theory", "tolerance", "status"}) header.push_back(h);
+    std::vector<std::vector<std::string>> table;
+    const std::vector<std::string> precisions{"double", "quad", "mpfr50"};
+    for (const Row& w : rows) {
+      const json* first = nullptr;  // the highest precision present gives the reference's digits
+      const json* firstcase = nullptr;
+      std::string thesis, dev, status, tol;
+      bool all_pass = true;
+      std::set<std::string> tolerances;
+      for (const auto& p : precisions) {
+        auto it = w.by_precision.find(p);
+        if (it == w.by_precision.end()) continue;
+        const json& ck = *it->second.second;
+        first = &ck, firstcase = it->second.first;
+        const std::string tag = w.by_precision.size() > 1 ? p.substr(0, 1) + " " : "";  // d, q, m
+        const bool ok = field(ck, "pass").is_boolean() && ck["pass"].get<bool>();
+        dev += (dev.empty() ? "" : ", ") + tag + g(num(ck, "deviation"), 3);
+        tol += (tol.empty() ? "" : ", ") + tag + g(num(ck, "tolerance"), 3);
+        tolerances.insert(tolerance_text(ck));
+        status += (status.empty() ? "" : ", ") + tag + (ok ? "pass" : "FAIL");
+        all_pass = all_pass && ok;
+        if (thesis.empty() && ck.contains("thesis")) {
+          thesis = g(num(ck, "thesis"), 6) + (ck.contains("thesis_minus_simulated_pp") ? " %" : "");
+          const auto errata = errata_of(theory, str(ck, "thesis_formula"));
+          if (!errata.empty()) thesis += " (erratum)";
+          else if (confirmed_by_theory(theory, str(ck, "thesis_formula"))) thesis += " (confirmed)";
+        }
+      }
+      const json& run = run_of(*firstcase, *first);
+      std::string refs;
+      for (const auto& s : w.refs) refs += (refs.empty() ? "" : ", ") + s;
+      std::vector<std::string> row{refs, str(*first, "run"), g(num(run, "N"), 12), "`" + str(*first, "observable") + "`", thesis};
+      for (const auto& p : precisions) {
+        if ((p == "quad" && !has_quad) || (p == "mpfr50" && !has_mpfr)) continue;
+        auto it = w.by_precision.find(p);
+        row.push_back(it == w.by_precision.end() ? "" : round_significant(str(*it->second.second, "simulated"), table_digits));
+      }
+      row.push_back(round_significant(str(*first, "exact_theory"), table_digits));
+      row.push_back(dev + (str(*first, "tolerance_kind") == "absolute" ? " abs" : " rel"));
+      row.push_back(tolerances.size() > 1 ? std::string(str(*first, "expect") == "differ" ? "> " : "<= ") + tol +
+                                                (str(*first, "tolerance_kind") == "absolute" ? " abs" : " rel")
+                                          : tolerance_text(*first));
+      row.push_back(all_pass ? "pass" : status);
+      table.push_back(row);
+    }
+    r.table(header, table);
+  }
+
+  // each case: what it is, its runs and stages, and the reason of every tolerance
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const json& c = *cases[ci];
+    r.heading(1, "C" + std::to_string(ci + 1) + ". " + str(c, "title"));
+    std::string labels;
+    for (const auto& l : field(c, "labels")) labels += (labels.empty() ? "" : ", ") + l.get<std::string>();
+    const bool pass = field(c, "pass").is_boolean() && c["pass"].get<bool>();
+    std::vector<std::string> items{"case `" + str(c, "name") + "` (labels: " + labels + "): " + (pass ? "PASS" : "FAIL") + " in " + g(num(c, "seconds"), 3) + " s",
+                                   "thesis: " + str(c, "where")};
+    if (!str(c, "failure").empty()) items.push_back("failure: " + str(c, "failure"));
+    r.bullets(items);
+    std::vector<std::vector<std::string>> runs;
+    std::vector<std::string> stages;  // as a list: too long for a table cell of the LaTeX rendering
+    for (const auto& run : field(c, "runs")) {
+      std::string saved;
+      if (run.contains("saving_seconds"))
+        saved = g(num(run, "saving_seconds"), 3) + " s (" + g(num(run, "saving_steps"), 12) + " steps)";
+      runs.push_back({str(run, "label"), str(run, "precision"), g(num(run, "N"), 12), g(num(run, "steps"), 12), g(num(run, "dt"), 4), g(num(run, "seconds"), 3),
+                      saved, str(run, "error").empty() ? "" : "yes"});
+      std::string st = str(run, "label") + ": " + stages_text(run);
+      if (!str(run, "error").empty()) st += ". Refused/stopped: " + str(run, "error");
+      stages.push_back(st);
+    }
+    if (!runs.empty()) {
+      r.table({"run", "precision", "N", "steps", "dt (s)", "time (s)", "left out (timed once)", "refused/stopped"}, runs);
+      r.paragraph("Stages of each run (seconds):");
+      r.bullets(stages);
+    }
+    std::vector<std::string> notes;
+    std::set<std::string> seen;
+    Numbering local{std::vector<std::vector<std::string>>(cases.size())};
+    for (const auto& ck : field(c, "checks")) {
+      const std::string id = local(ci, ck);
+      if (!seen.insert(id).second) continue;
+      std::string s = id + ": `" + str(ck, "observable") + "` against `" + str(ck, "reference") + "`, |deviation| " + tolerance_text(ck) + ". " + str(ck, "reason");
+      if (ck.contains("thesis")) {
+        s += ". Thesis: `" + str(ck, "thesis_formula") + "`";
+        if (std::isfinite(num(ck, "thesis_vs_simulated"))) s += ", relative to grainproof " + g(num(ck, "thesis_vs_simulated"), 3);
+        if (std::isfinite(num(ck, "thesis_vs_theory"))) s += ", relative to the theory " + g(num(ck, "thesis_vs_theory"), 3);
+        if (ck.contains("thesis_minus_simulated_pp")) s += " (a deviation in %; printed minus ours " + g(num(ck, "thesis_minus_simulated_pp"), 3) + " percentage points)";
+        for (const auto& e : errata_of(theory, str(ck, "thesis_formula"))) s += ". Erratum of the thesis, " + e;
+      }
+      if (!str(ck, "note").empty()) s += ". " + str(ck, "note");
+      notes.push_back(s);
+    }
+    if (!notes.empty()) {
+      r.paragraph("Checks, their tolerances and why:");
+      r.bullets(notes);
+    }
+  }
+  out.markdown = r.markdown();
+  out.latex = r.latex();
+  return out;
+}
+
+Page index_page(const std::vector<IndexEntry>& entries) {
+  Page out;
+  out.title = "grainproof reports";
+  ReportBuilder md(out.title), tex(out.title);
+  const std::string intro =
+      "Every thesis table and figure reproduced by grainproof beside the exact theory. Regenerated from nothing by "
+      "`script/run` (the full label) or `script/run --quick` (the quick label): `grainproof theory`, then "
+      "`grainproof verify --json`, then `grainproof report`. Each page exists as Markdown (.md) and LaTeX (.tex).";
+  md.paragraph(intro), tex.paragraph(intro);
+  std::vector<std::vector<std::string>> rows_md, rows_tex;
+  for (const auto& e : entries) {
+    const std::string cases = e.cases < 0 ? "" : std::to_string(e.passed) + " of " + std::to_string(e.cases) + " passed";
+    rows_md.push_back({"[" + e.name + "](" + e.name + ".md)", e.title, cases});
+    rows_tex.push_back({e.name + ".tex", e.title, cases});
+  }
+  md.table({"page", "title", "cases"}, rows_md);
+  tex.table({"page", "title", "cases"}, rows_tex);
+  out.markdown = md.markdown();
+  out.latex = tex.latex();
+  return out;
+}
+
+std::string markdown_title(const std::string& text) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    if (line.rfind("# ", 0) == 0) return line.substr(2);
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  return "";
+}
+
+}  // namespace grainproof::report

@@ -1,0 +1,30 @@
+# Runs `grainproof report` twice on the fixed results document (tests/report/fixture_verify.json) and requires
+# identical bytes in every file written: the pages (.md, .tex), the data files and the figures. The fixture's
+# recorded run times are inputs, so nothing in the output may differ.
+file(REMOVE_RECURSE ${WORK})
+foreach(run 1 2)
+  file(MAKE_DIRECTORY ${WORK}/${run})
+  execute_process(COMMAND ${GRAINPROOF} report --results ${FIXTURE} --out ${WORK}/${run} --plot ${PLOT}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "grainproof report failed with exit code ${rc}: ${err}")
+  endif()
+  message(STATUS "run ${run}: ${err}")
+endforeach()
+file(GLOB_RECURSE files1 RELATIVE ${WORK}/1 ${WORK}/1/*)
+file(GLOB_RECURSE files2 RELATIVE ${WORK}/2 ${WORK}/2/*)
+if(NOT files1 STREQUAL files2)
+  message(FATAL_ERROR "the two runs wrote different files:\n${files1}\n${files2}")
+endif()
+list(LENGTH files1 n)
+if(n LESS 9)  # 4 pages x (.md, .tex) + index (.md, .tex) + data files at least
+  message(FATAL_ERROR "only ${n} files written: ${files1}")
+endif()
+foreach(f ${files1})
+  file(SHA256 ${WORK}/1/${f} h1)
+  file(SHA256 ${WORK}/2/${f} h2)
+  if(NOT h1 STREQUAL h2)
+    message(FATAL_ERROR "${f} differs between two runs")
+  endif()
+endforeach()
+message(STATUS "${n} files identical")
