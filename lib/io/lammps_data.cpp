@@ -1,4 +1,5 @@
 #include "lib/io/lammps_data.hpp"
+#include "lib/io/text_fields.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -45,23 +46,9 @@ struct Reader {
   }
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  std::string t;
-  while (in >> t) v.push_back(t);
-  return v;
-}
-bool num(const std::string& t, double& x) {
-  char* end = nullptr;
-  x = std::strtod(t.c_str(), &end);
-  return end != t.c_str() && *end == '\0';
-}
-bool integer(const std::string& t, long& x) {
-  char* end = nullptr;
-  x = std::strtol(t.c_str(), &end, 10);
-  return end != t.c_str() && *end == '\0';
-}
+using text::split;
+const auto& num = text::to_double;
+const auto& integer = text::to_long;
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }

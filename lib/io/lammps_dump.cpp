@@ -1,4 +1,5 @@
 #include "lib/io/lammps_dump.hpp"
+#include "lib/io/text_fields.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -37,30 +38,15 @@ struct LineReader {
   }
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  std::string t;
-  while (in >> t) v.push_back(t);
-  return v;
-}
-
-bool to_double(const std::string& t, double& x) {
-  char* end = nullptr;
-  x = std::strtod(t.c_str(), &end);
-  return end != t.c_str() && *end == '\0';
-}
-bool to_long(const std::string& t, long& x) {
-  char* end = nullptr;
-  x = std::strtol(t.c_str(), &end, 10);
-  return end != t.c_str() && *end == '\0';
-}
+using text::split;
+using text::to_double;
+using text::to_long;
 
 }  // namespace
 
 std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string& name) {
   std::vector<LammpsSnapshot> out;
-  LineReader r{is, name};
+  LineReader r{is, name, 0, {}};
   while (r.next()) {
     if (r.line.find_first_not_of(" \t") == std::string::npos) continue;
     if (r.line.rfind("ITEM: TIMESTEP", 0) != 0) r.fail("\"ITEM: TIMESTEP\"");

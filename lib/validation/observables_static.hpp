@@ -47,6 +47,7 @@
 #include "lib/analysis/volume_fraction.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/validation/case.hpp"
+#include "lib/validation/engine_points.hpp"
 #include "lib/validation/runner.hpp"
 #include "theory/hcp/contacts.hpp"
 
@@ -94,19 +95,6 @@ std::array<math::Vec3<T>, 12> exact_normals(theory::Layer layer) {
   return out;
 }
 
-template <class T>
-analysis::PointSet<T> points_of(const dem::Engine<T>& engine) {
-  analysis::PointSet<T> ps;
-  const auto kind = engine.spec().packing.boundary;
-  ps.boundary = kind == packing::BoundaryKind::periodic ? analysis::Boundary::periodic
-                : kind == packing::BoundaryKind::walls  ? analysis::Boundary::walls
-                                                        : analysis::Boundary::open;
-  const auto lo = engine.box_low(), hi = engine.box_high();
-  for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
-  for (std::size_t i = 0; i < engine.size(); ++i) ps.position.push_back(engine.wrapped_position(i));
-  ps.radius.assign(engine.size(), engine.radius());
-  return ps;
-}
 
 // |B n box| by slices: two hemispheres (directions +m and -m, m off every axis) integrated by adaptive
 // Gauss-Kronrod over the areas of their disk sections in the box -- independent of the closed form.
@@ -133,7 +121,7 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
   const bool want_rows = sd::names(c, {"sphere_row_"});
   if (!want_ma && !want_emt && !want_rows) return;
   vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
-  const analysis::PointSet<T> ps = sd::points_of(engine);
+  const analysis::PointSet<T> ps = engine_points(engine);
   const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
   const T ball = T(4) / T(3) * dem::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);

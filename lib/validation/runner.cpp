@@ -20,6 +20,7 @@
 #include "lib/analysis/strain_bestfit.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/io/scene.hpp"
+#include "lib/validation/engine_points.hpp"
 #include "lib/validation/expression.hpp"
 #include "lib/validation/observables_walls.hpp"
 #include "lib/validation/observables_static.hpp"
@@ -183,20 +184,6 @@ StrainWants strain_wants(const Case& c) {
   return w;
 }
 
-template <class T>
-analysis::PointSet<T> engine_points(const dem::Engine<T>& engine) {
-  analysis::PointSet<T> ps;
-  const auto kind = engine.spec().packing.boundary;
-  ps.boundary = kind == packing::BoundaryKind::periodic ? analysis::Boundary::periodic
-                : kind == packing::BoundaryKind::walls  ? analysis::Boundary::walls
-                                                        : analysis::Boundary::open;
-  const auto lo = engine.box_low(), hi = engine.box_high();
-  for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
-  ps.position.reserve(engine.size());
-  for (std::size_t i = 0; i < engine.size(); ++i) ps.position.push_back(engine.wrapped_position(i));
-  ps.radius.assign(engine.size(), engine.radius());
-  return ps;
-}
 
 // The B sublattice of a perfect HCP reference (theory/hcp/lattice.hpp: B = A + hcp_b_offset, whose in-plane
 // part is (a1 + a2)/3): the in-plane class round(3 alpha) mod 3 of alpha a1 + beta a2 = x - x_0, a1 = (l, 0),
