@@ -121,10 +121,11 @@ const PageInfo page_info[] = {
     {"table23", "Table 23: strain definitions against the imposed strain",
      "Bagi (eq. 21), best-fit (eqs. 30-33) and Satake (eq. 56) strains of the compressed packings, over all spheres "
      "and over the thesis' centre selection, against the imposed strain."},
-    {"emt-slopes", "Elastic moduli from stress-strain slopes (eqs. 156-158)",
-     "The slope of each stress component against the imposed strain of a periodic compression, against the "
-     "exact relaxed and affine moduli of the prestressed HCP. The study of error against run time is on its own "
-     "page (error-vs-runtime)."},
+    {"emt-slopes", "Elastic moduli from stress-strain slopes (sec. 5.2.4)",
+     "The slope of each stress component against the imposed strain of a periodic or wall-bounded compression, "
+     "against the exact relaxed and affine moduli of the prestressed HCP; for the wall packings each check's "
+     "reason names the wall effect it allows for. The study of error against run time is on its own page "
+     "(error-vs-runtime)."},
     {"relaxation", "Relaxation of the wall packings (Figs. 29-30, Table 10)",
      "Kinetic-energy decay and potential-energy drop while the wall packing relaxes, force balance, the virial "
      "of the wall forces and the overlaps after relaxation."},
