@@ -39,6 +39,19 @@ inline math::Mat3<double> euler_xyz_orientation(double e1, double e2, double e3)
   return R;
 }
 
+// Orientation from a unit quaternion (w, i, j, k), as LAMMPS dumps quatw quati quatj quatk (atom_style
+// ellipsoid/body/sphere with orientation): R v = q v q*. Normalised first; a zero quaternion is refused.
+inline math::Mat3<double> quaternion_orientation(double w, double i, double j, double k) {
+  const double n = std::sqrt(w * w + i * i + j * j + k * k);
+  if (!(n > 0)) throw std::invalid_argument("quaternion (0, 0, 0, 0): an orientation needs a nonzero quaternion");
+  w /= n, i /= n, j /= n, k /= n;
+  math::Mat3<double> R;
+  R(0, 0) = 1 - 2 * (j * j + k * k), R(0, 1) = 2 * (i * j - k * w), R(0, 2) = 2 * (i * k + j * w);
+  R(1, 0) = 2 * (i * j + k * w), R(1, 1) = 1 - 2 * (i * i + k * k), R(1, 2) = 2 * (j * k - i * w);
+  R(2, 0) = 2 * (i * k - j * w), R(2, 1) = 2 * (j * k + i * w), R(2, 2) = 1 - 2 * (i * i + j * j);
+  return R;
+}
+
 // Q_p = R_cur,p R_ref,p^T per sphere; throws if the counts differ.
 template <class T>
 std::vector<math::Mat3<T>> relative_rotations(const std::vector<math::Mat3<T>>& ref, const std::vector<math::Mat3<T>>& cur) {

@@ -194,7 +194,7 @@ int analyze(const AnalyzeOptions& o) {
     if (wants("cambou")) add_strain("cambou", cs.cambou.gradient, cs.cambou.symmetric, cs.cambou.volume, cs.cambou.n_used);
     json rot = {{"present", rotations}, {"used", cs.rotations_given}};
     if (rotations) {
-      rot["source"] = "orientations (Euler angles) of the reference and current snapshots: Q = R_cur R_ref^T per sphere";
+      rot["source"] = "orientations (MercuryDPM Euler angles or LAMMPS quaternions) of the reference and current snapshots: Q = R_cur R_ref^T per sphere";
       rot["rotational"] = analysis::strain_json(cs.rotational);
       text += fmt::format("\nrotations: present in the input and used (eqs. 42-43); rotational part e_rot = liao - cambou\n{}",
                           matrix_text(cs.rotational.gradient));

@@ -94,6 +94,8 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
     const long crad = find({"radius"}), cdia = find({"diameter"});
     const std::array<long, 3> cv{find({"vx"}), find({"vy"}), find({"vz"})};
     const bool has_v = cv[0] >= 0 && cv[1] >= 0 && cv[2] >= 0;
+    const std::array<long, 4> cq{find({"quatw"}), find({"quati"}), find({"quatj"}), find({"quatk"})};
+    const bool has_q = cq[0] >= 0 && cq[1] >= 0 && cq[2] >= 0 && cq[3] >= 0;
     if (cid < 0) r.fail("an \"id\" column in \"ITEM: ATOMS\"");
     for (std::size_t k = 0; k < 3; ++k)
       if (cx[k] < 0 && cs[k] < 0) r.fail(fmt::format("a \"{0}\" (or {0}u, {0}s) column in \"ITEM: ATOMS\"", "xyz"[k]));
@@ -105,9 +107,11 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
     std::vector<std::array<double, 3>> pos;
     std::vector<double> rad;
     std::vector<std::array<double, 3>> vel;
+    std::vector<std::array<double, 4>> quat;
     ids.reserve(ahead), pos.reserve(ahead);
     if (has_r) rad.reserve(ahead);
     if (has_v) vel.reserve(ahead);
+    if (has_q) quat.reserve(ahead);
     for (long a = 0; a < n; ++a) {
       r.need(fmt::format("atom line {} of {}", a + 1, n));
       const auto v = split(r.line);
@@ -116,6 +120,7 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
       ids.emplace_back(), pos.emplace_back();
       if (has_r) rad.emplace_back();
       if (has_v) vel.emplace_back();
+      if (has_q) quat.emplace_back();
       if (!to_long(v[static_cast<std::size_t>(cid)], ids[i])) r.fail("an integer atom id");
       for (std::size_t k = 0; k < 3; ++k) {
         double x = 0;
@@ -136,6 +141,9 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
       if (has_v)
         for (std::size_t k = 0; k < 3; ++k)
           if (!to_double(v[static_cast<std::size_t>(cv[k])], vel[i][k])) r.fail(fmt::format("a number in column v{}", "xyz"[k]));
+      if (has_q)
+        for (std::size_t k = 0; k < 4; ++k)
+          if (!to_double(v[static_cast<std::size_t>(cq[k])], quat[i][k])) r.fail(fmt::format("a number in column quat{}", "wijk"[k]));
     }
     std::vector<std::size_t> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -149,6 +157,7 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
       s.position.push_back(pos[i]);
       if (has_r) s.radius.push_back(rad[i]);
       if (has_v) s.velocity.push_back(vel[i]);
+      if (has_q) s.quaternion.push_back(quat[i]);
     }
     out.push_back(std::move(s));
   }

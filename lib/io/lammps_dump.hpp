@@ -24,6 +24,7 @@ struct LammpsSnapshot {
   std::vector<std::array<double, 3>> position;
   std::vector<double> radius;           // empty when the file has neither radius nor diameter
   std::vector<std::array<double, 3>> velocity;  // vx vy vz; empty when the file lacks any of them
+  std::vector<std::array<double, 4>> quaternion;  // quatw quati quatj quatk (orientation); empty when absent
 };
 
 // Throws std::runtime_error "<name>:<line>: expected <what>, found \"...\"" on malformed or truncated input,

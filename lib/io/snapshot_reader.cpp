@@ -139,6 +139,10 @@ Snapshot from_dump(const std::string& file, const std::string& which, const Snap
     ps.position.push_back({d.position[i][0], d.position[i][1], d.position[i][2]});
     ps.radius.push_back(d.radius.empty() ? *o.radius : d.radius[i]);
   }
+  for (const auto& q : d.quaternion) {  // quatw quati quatj quatk: the orientation, identity at (1, 0, 0, 0)
+    out.orientation.push_back(analysis::quaternion_orientation(q[0], q[1], q[2], q[3]));
+    out.orientation_angles = out.orientation_angles || q[1] != 0 || q[2] != 0 || q[3] != 0;
+  }
   ps.id = d.id;
   return out;
 }

@@ -202,6 +202,23 @@ TEST(Rotation, EulerAnglesAreRollPitchYaw) {
   EXPECT_LT(ga::frobenius<double>(R - P), 1e-15);  // the same products in another order: round-off only
 }
 
+TEST(Rotation, QuaternionsAreTheRotationTheyEncode) {
+  // (cos t/2, 0, 0, sin t/2) is Rz(t); 1 - 2 sin^2(t/2) = cos t and 2 sin(t/2) cos(t/2) = sin t up to round-off
+  const double t = 0.7;
+  const auto Q = ga::quaternion_orientation(std::cos(t / 2), 0, 0, std::sin(t / 2));
+  EXPECT_LT(ga::frobenius<double>(Q - ga::euler_xyz_orientation(0, 0, t)), 4e-16);
+  // a general (unnormalised) quaternion: orthonormal, det +1, fixes its axis, turns by 2 atan2(|v|, w)
+  const double w = 0.9, i = -0.3, j = 0.5, k = 0.2;
+  const auto R = ga::quaternion_orientation(2 * w, 2 * i, 2 * j, 2 * k);
+  EXPECT_LT(ga::frobenius<double>(R * R.transpose() - Mat3<double>::identity()), 1e-15);
+  EXPECT_NEAR(grainproof::math::determinant(R), 1.0, 1e-15);
+  const Vec3<double> axis{i, j, k};
+  EXPECT_LT(ga::norm_of(R * axis - axis), 1e-15);
+  const double angle = 2 * std::atan2(std::sqrt(i * i + j * j + k * k), w);
+  EXPECT_NEAR((R(0, 0) + R(1, 1) + R(2, 2) - 1) / 2, std::cos(angle), 1e-15);  // trace = 1 + 2 cos(angle)
+  EXPECT_THROW(ga::quaternion_orientation(0, 0, 0, 0), std::invalid_argument);
+}
+
 TEST(BestFit, TranslationGivesZero) {
   const auto hcp = perturbed_hcp<double>(9);
   const Vec3<double> t{1e-5, -3e-5, 2e-5};

@@ -8,6 +8,10 @@
 #include <numeric>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include "lib/analysis/rotation.hpp"
+#include "lib/analysis/scalar_ops.hpp"
 #include "lib/io/lammps_dump.hpp"
 #include "lib/io/mercury.hpp"
 #include "lib/io/run_scene.hpp"
@@ -164,6 +168,22 @@ TEST(LammpsDump, ShuffledColumnsAndIdsComeBackSortedById) {
   EXPECT_EQ(snap.points.id.front(), 10);
   EXPECT_EQ(snap.points.box_low[1], -2.0);
   EXPECT_EQ(snap.points.box_length[2], 5.0);
+  fs::remove_all(d);
+}
+
+TEST(LammpsDump, QuaternionColumnsGiveOrientations) {
+  // any column order; sphere 2 turned by 0.5 rad about z: (cos 0.25, 0, 0, sin 0.25)
+  const auto d = temp_dir("quat");
+  const std::string c = fmt::format("{:.17g}", std::cos(0.25)), s = fmt::format("{:.17g}", std::sin(0.25));
+  write(d / "q.dump",
+        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+        "ITEM: ATOMS quatk id x y z radius quatj quatw quati\n"
+        "0 1 0.1 0.1 0.1 0.05 0 1 0\n" + s + " 2 0.5 0.5 0.5 0.05 0 " + c + " 0\n");
+  const auto q = io::read_snapshot((d / "q.dump").string());
+  EXPECT_TRUE(q.orientation_angles);
+  ASSERT_EQ(q.orientation.size(), 2u);
+  EXPECT_TRUE(q.orientation[0] == math::Mat3<double>::identity());  // (1, 0, 0, 0) gives 1s and 0s exactly
+  EXPECT_LT(analysis::frobenius<double>(q.orientation[1] - analysis::euler_xyz_orientation(0, 0, 0.5)), 4e-16);
   fs::remove_all(d);
 }
 
