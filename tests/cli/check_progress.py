@@ -97,6 +97,8 @@ def main():
         p = run_pipe(cmd)
         check(p.returncode == rc_expected, f"{what}: exit {p.returncode}, expected {rc_expected}; stderr {p.stderr.strip()!r}")
         check(p.stderr.strip().startswith("grainproof") and p.stderr.count("\n") >= 1, f"{what}: the error line {p.stderr!r}")
+    p = run_pipe([g, "frobnicate"])
+    check("'frobnicate'" in p.stderr and "analyze" in p.stderr, f"an unknown subcommand: the message should name it and the known ones: {p.stderr!r}")
     p = run_pipe([g, "run", str(bad), "--out", str(work / "b")])
     check("stifness" in p.stderr and "stiffness" in p.stderr and str(bad) in p.stderr,
           f"an unknown key: the message should name the file, the key and the suggestion: {p.stderr!r}")
