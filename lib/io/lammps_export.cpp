@@ -14,6 +14,9 @@ namespace grainproof::io {
 
 namespace {
 
+const char* const wall_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+constexpr const char* kWallsHeader = "# grainproof walls: step time xlo xhi ylo yhi zlo zhi F_xlo F_xhi F_ylo F_yhi F_zlo F_zhi";
+
 long steps_for(double seconds, double dt) { return std::lround(seconds / dt); }
 
 // The shortest decimal that reads back as the same double (std::to_chars): exact, and readable (1e-05, not
@@ -130,42 +133,31 @@ LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
     const double gm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     if (gm > 0) in += fmt::format("fix gravity all gravity {} vector {} {} {}\n", exact_decimal(gm), exact_decimal(g[0] / gm), exact_decimal(g[1] / gm), exact_decimal(g[2] / gm));
   }
-  // walls that no load moves: fix wall/gran per axis; the moved ones are added with the loads
+  // Walls: one fix per wall (its `contacts` array gives the force of that wall alone). The fixed ones are
+  // fix wall/gran on a plane; a moved one is fix wall/gran/region on a plane region whose `move` variable is
+  // eq. 119 from t0 on, defined before the relaxation (the wall is there while the packing relaxes, as ours)
+  // with t0 past the relaxation's last step, so that it stands still until t0 is set to the relaxation's end.
   std::array<bool, 6> moved{};
   for (const auto& ld : spec.loads) moved[static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0))] = walls;
   const std::string wall_law =
       fmt::format("hooke {} 0.0 {} 0.0 0.0 0", exact_decimal(m.kn), exact_decimal(m.gamma_n_wall));
-  if (walls)
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (moved[2 * k] && moved[2 * k + 1]) continue;
-      in += fmt::format("fix wall_{0} all wall/gran {1} {0}plane {2} {3}\n", "xyz"[k], wall_law,
-                        moved[2 * k] ? "NULL" : exact_decimal(wall[2 * k]), moved[2 * k + 1] ? "NULL" : exact_decimal(wall[2 * k + 1]));
+  std::array<std::string, 6> wall_fix, wall_at;  // fix id and the wall position as a LAMMPS immediate expression
+  if (walls) {
+    for (std::size_t w = 0; w < 6; ++w) {
+      if (moved[w]) continue;
+      const std::size_t k = w / 2;
+      wall_fix[w] = fmt::format("wall_{}{}", "xyz"[k], w % 2 ? "hi" : "lo");
+      wall_at[w] = exact_decimal(wall[w]);
+      in += fmt::format("fix {} all wall/gran {} {}plane {} {} contacts\n", wall_fix[w], wall_law, "xyz"[k], w % 2 ? "NULL" : wall_at[w],
+                        w % 2 ? wall_at[w] : "NULL");
     }
-  in += "compute ke all ke\nthermo_style custom step time c_ke pe press lx ly lz\n";
-  in += fmt::format("thermo {}\n", m.dump_every > 0 ? m.dump_every : std::max<long>(1, m.run_steps / 10));
-  std::string cols = "id type radius x y z vx vy vz";
-  if (opt.forces) cols += " fx fy fz";
-  if (m.dump_every > 0) {
-    in += fmt::format("dump out all custom {} {} {}\n", m.dump_every, opt.dump_name, cols);
-    in += "dump_modify out sort id format float %.17g\n";
-  }
-  if (sc.relax.enabled) {
-    in += "# [relax]: ends at a check when E_kin < kinetic_energy_below, or after time_limit\n";
-    in += "variable ke equal c_ke\n";
-    in += fmt::format("fix relax all halt {} v_ke < {} error continue\n", m.relax_check, exact_decimal(sc.relax.kinetic_energy_below));
-    in += fmt::format("run {}\nunfix relax\n", m.relax_steps);
-  }
-  in += "variable t0 equal $(time:%.17g)\n";  // the end of the relaxation (0 without one), frozen now
-  // loads
-  std::array<std::string, 3> dl{"0", "0", "0"}, rate{"0", "0", "0"};
-  int k_load = 0;
-  for (const auto& ld : spec.loads) {
-    const auto f = eq119(ld, "${t0}");
-    const auto ax = static_cast<std::size_t>(ld.axis);
-    if (periodic) {
-      dl[ax] += "-" + f.displacement;
-      rate[ax] += "-" + f.rate;
-    } else {
+    // the end of the relaxation (0 without one): an internal variable (read exactly; an equal-style one would be
+    // read back through 15 digits), past the last relaxation step until the relaxation ends
+    in += fmt::format("variable t0 internal {}\n", sc.relax.enabled ? exact_decimal(static_cast<double>(m.relax_steps + 1) * m.dt) : "0");
+    int k_load = 0;
+    for (const auto& ld : spec.loads) {
+      const auto f = eq119(ld, "v_t0");
+      const auto ax = static_cast<std::size_t>(ld.axis);
       const auto w = static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0));
       const double inward = ld.side > 0 ? -1.0 : 1.0;
       const std::string name = fmt::format("load{}", k_load++);
@@ -177,8 +169,66 @@ LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
       nrm[ax] = ld.side > 0 ? "-1" : "1";  // the half-space of the spheres
       in += fmt::format("region {0} plane {1} {2} {3} {4} {5} {6} side in move {7} {8} {9} units box\n", name, p[0], p[1], p[2], nrm[0],
                         nrm[1], nrm[2], mv[0], mv[1], mv[2]);
-      in += fmt::format("fix wall_{0} all wall/gran/region {1} region {0}\n", name, wall_law);
+      in += fmt::format("fix wall_{0} all wall/gran/region {1} region {0} contacts\n", name, wall_law);
+      wall_fix[w] = "wall_" + name;
+      wall_at[w] = p[ax] + "+v_" + name;  // the region's plane point plus its displacement
     }
+    // the force the spheres exert on each wall, along its axis: minus the sum of the wall's contact forces on
+    // the spheres (columns 2-4 of the fix's per-atom `contacts` array)
+    for (std::size_t w = 0; w < 6; ++w)
+      in += fmt::format("compute wf_{} all reduce sum f_{}[{}]\n", wall_names[w], wall_fix[w], 2 + w / 2);
+  }
+  in += "compute ke all ke\nthermo_style custom step time c_ke pe press lx ly lz";
+  // walls: the wall forces in the thermo output too, so that LAMMPS has them current at the last step of a run,
+  // where the final line of the wall file is printed
+  if (walls)
+    for (std::size_t w = 0; w < 6; ++w) in += " c_wf_" + std::string(wall_names[w]);
+  in += "\n";
+  in += fmt::format("thermo {}\n", m.dump_every > 0 ? m.dump_every : std::max<long>(1, m.run_steps / 10));
+  std::string cols = "id type radius x y z vx vy vz";
+  if (opt.forces) cols += " fx fy fz";
+  if (m.dump_every > 0) {
+    in += fmt::format("dump out all custom {} {} {}\n", m.dump_every, opt.dump_name, cols);
+    in += "dump_modify out sort id format float %.17g\n";
+  }
+  // walls: the wall file, one line per dump snapshot (fix print runs at the dump's steps: multiples of N from
+  // step 0, across the relaxation and the run; the final state's line is printed after the run)
+  std::string wall_line;
+  if (walls) {
+    wall_line = "$(step) $(time:%.17g)";
+    for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $({}:%.17g)", wall_at[w]);
+    for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $(-c_wf_{}:%.17g)", wall_names[w]);
+    if (m.dump_every > 0)
+      in += fmt::format("fix walls all print {} \"{}\" file {} screen no title \"{}\"\n", m.dump_every, wall_line, opt.walls_name, kWallsHeader);
+    else
+      in += fmt::format("print \"{}\" file {} screen no\n", kWallsHeader, opt.walls_name);
+  }
+  if (sc.relax.enabled) {
+    in += "# [relax]: ends at a check when E_kin < kinetic_energy_below, or after time_limit\n";
+    in += "variable ke equal c_ke\n";
+    in += fmt::format("fix relax all halt {} v_ke < {} error continue\n", m.relax_check, exact_decimal(sc.relax.kinetic_energy_below));
+    in += fmt::format("run {}\nunfix relax\n", m.relax_steps);
+  }
+  if (!walls) {
+    in += "variable t0 equal $(time:%.17g)\n";  // the end of the relaxation (0 without one), frozen now
+  } else if (sc.relax.enabled) {
+    in += "variable t0 delete\nvariable t0 internal $(time:%.17g)\n";  // the moved walls start now
+    // fix print prints in its setup when the step is one of its steps, and the relaxation may have ended on
+    // one (printed already, as the dump, which LAMMPS does not write twice): from here on the wall file's
+    // steps come from a variable, the next multiple of N after the current step
+    if (m.dump_every > 0)
+      in += fmt::format("unfix walls\nvariable walls_next equal (floor(step/{0})+1)*{0}\n"
+                        "fix walls all print v_walls_next \"{1}\" append {2} screen no title \"# the loading, from the end of the relaxation\"\n",
+                        m.dump_every, wall_line, opt.walls_name);
+  }
+  // periodic loads (the walls' are above)
+  std::array<std::string, 3> dl{"0", "0", "0"}, rate{"0", "0", "0"};
+  for (const auto& ld : spec.loads) {
+    if (!periodic) break;
+    const auto f = eq119(ld, "${t0}");
+    const auto ax = static_cast<std::size_t>(ld.axis);
+    dl[ax] += "-" + f.displacement;
+    rate[ax] += "-" + f.rate;
   }
   if (periodic && !spec.loads.empty()) {
     std::string args;
@@ -196,6 +246,12 @@ LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
                       m.dump_every, opt.dump_name, cols);
   else
     in += fmt::format("write_dump all custom {} {} modify sort id format float %.17g\n", opt.dump_name, cols);
+  if (walls) {
+    if (m.dump_every > 0)
+      in += fmt::format("if \"$(step%{}) != 0\" then \"print '{}' append {} screen no\"\n", m.dump_every, wall_line, opt.walls_name);
+    else
+      in += fmt::format("print \"{}\" append {} screen no\n", wall_line, opt.walls_name);
+  }
   d.input = std::move(in);
   return d;
 }

@@ -12,15 +12,37 @@
 //     m_eff = m m / (m + m) = m/2 (LAMMPS damps with m_eff gamma_n v_n), xmu = 0 (the tangential force is
 //     min(xmu |F_n|, ...) = 0: no friction, so kt and gamma_t do nothing), dampflag 0. LAMMPS does not clamp
 //     F_n >= 0 either.
-//   Walls (boundary "walls"): fix wall/gran hooke with kn = k, gamma_n = gamma0 / m (a wall has infinite
-//     mass: m_eff = m), xmu = 0; a wall moved by a load is fix wall/gran/region on a plane region that
-//     moves by `move v_...` with the eq. 119 law; the box is the walls themselves, boundary f f f.
+//   Walls (boundary "walls"): one fix per wall (fix IDs wall_xlo ... wall_zhi), fix wall/gran hooke with
+//     kn = k, gamma_n = gamma0 / m (a wall has infinite mass: m_eff = m), xmu = 0, on the same overlap as ours
+//     (a - distance to the plane); a wall moved by a load is fix wall/gran/region (ID wall_loadN) on a plane
+//     region that moves by `move v_loadN` with the eq. 119 law from t0 on. Every wall is there from step 0,
+//     through the relaxation, as ours: t0 (the end of the relaxation) is an internal variable, first past the
+//     relaxation's last step and set when it ends. The box is the walls at step 0, boundary f f f; LAMMPS
+//     does not move the box with a region wall, so the dump's box stays there and the walls go to a file:
+//   Wall file (wall scenes; DIR/grainproof.walls, read by lib/io/lammps_walls.hpp): a first line
+//       # grainproof walls: step time xlo xhi ylo yhi zlo zhi F_xlo F_xhi F_ylo F_yhi F_zlo F_zhi
+//     then one line of 14 numbers per dump snapshot: the timestep, LAMMPS' time (s), the six wall positions
+//     (m) as LAMMPS has them at that step, and the force the spheres exert on each wall along its axis (N;
+//     outward positive on the high walls, negative on the low ones, as our summary's wall forces). `fix print`
+//     at the dump's interval (multiples of N from step 0; after a relaxation a second fix print whose next step
+//     is a variable, so that a relaxation ending on a multiple of N is not printed twice: LAMMPS' dump is not
+//     written twice there either) writes them in the same end of step as the dump (checked against the dump's
+//     TIMESTEPs by tests/lammps); the final state's line is printed after the run, beside the final
+//     write_dump. Later lines starting with '#' are comments (the second fix print's title). Positions: a
+//     fixed wall is the decimal the fix was given; a moved one is $(p+v_loadN:%.17g), the region's plane
+//     point plus its displacement (LAMMPS reads v_loadN back through 15 digits there: 1e-15 of a
+//     displacement <= A, far below the last digit of the position; the region itself uses all digits). Forces: minus `compute reduce sum` of columns 2-4 of the wall
+//     fix's per-atom `contacts` array (the wall's force on each sphere, spring and dashpot; LAMMPS 2021),
+//     also in the thermo output so that they are current at the final line.
 //   Periodic loads (eq. 119 on x+/y+/z+): fix deform 1 x variable v_dL v_rate remap x|none, dL(t) = -A sin^2
 //     (omega (t - t0 - start) / 2) for 0 <= omega (t - ...) <= pi, -A afterwards: the same box length as ours.
 //     Difference: LAMMPS changes the box symmetrically about its centre (lo += -dL/2, hi += dL/2), ours keeps
 //     the low corner; with `remap x` the two differ by a rigid translation dL/2 of every sphere, which changes
 //     no stress and no strain. LAMMPS moves the box at the end of a step (forces of step n see the box of
 //     step n-1); ours before the forces: a lag of one dt, A/(T/2 dt) relative in strain.
+//     t0 enters as ${t0}: LAMMPS substitutes an equal-style variable with 15 significant digits (measured,
+//     LAMMPS 2021: a v_name reference or ${name} is read back through %.15g; an internal variable is not), so
+//     the load starts within 5e-16 t0 of ours; kept as it is for the periodic decks.
 //   Background damping gamma_b: fix viscous gamma_b (F = -gamma_b v); gravity: fix gravity.
 //   Time step: the scene's dt (auto = t_c/50 of eq. 117); integrator fix nve/sphere (velocity Verlet, as
 //     ours; LAMMPS damps with the half-step velocity, ours with the predicted v(t+dt), an O(dt) difference in
@@ -44,6 +66,7 @@ struct LammpsExportOptions {
   std::string input_name = "in.grainproof";
   std::string data_name = "grainproof.data";
   std::string dump_name = "grainproof.dump";
+  std::string walls_name = "grainproof.walls";  // wall scenes: the wall file (format above)
 };
 
 // The numbers the deck is made of, for tests and for the README's table.

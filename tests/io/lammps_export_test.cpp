@@ -52,6 +52,9 @@ TEST(LammpsExport, MappingOfThePeriodicCompression) {
   EXPECT_NE(d.input.find("dump out all custom " + std::to_string(m.dump_every) + " grainproof.dump id type radius x y z vx vy vz\n"),
             std::string::npos);
   EXPECT_EQ(d.input.find("fx fy fz"), std::string::npos);
+  // nothing of the walls in a periodic deck (no wall file, t0 frozen as before)
+  EXPECT_EQ(d.input.find("wall"), std::string::npos);
+  EXPECT_TRUE(has_line(d.input, "variable t0 equal $(time:%.17g)"));
   LammpsExportOptions with_forces;
   with_forces.forces = true;
   EXPECT_NE(lammps_deck(sc, with_forces).input.find("vx vy vz fx fy fz"), std::string::npos);
@@ -85,13 +88,56 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
   const dem::Engine<double> e(sc.system);
   const auto w = e.wall_positions();
   EXPECT_TRUE(has_line(d.input, "boundary f f f"));
-  // the unmoved walls: y and z both, x only the low one; the x+ wall moves on a plane region
-  EXPECT_NE(d.input.find("fix wall_y all wall/gran hooke " + exact_decimal(1e5) + " 0.0 "), std::string::npos) << d.input;
-  EXPECT_NE(d.input.find(" xplane " + exact_decimal(w[0]) + " NULL\n"), std::string::npos) << d.input;
-  EXPECT_NE(d.input.find("region load0 plane " + exact_decimal(w[1]) + " 0 0 -1 0 0 side in move v_load0 NULL NULL units box\n"),
-            std::string::npos)
+  // the unmoved walls, one fix each (its contacts array gives that wall's force): y and z both, x only the low
+  // one; the x+ wall moves on a plane region
+  const std::string law = "hooke " + exact_decimal(1e5) + " 0.0 " + exact_decimal(d.mapping.gamma_n_wall) + " 0.0 0.0 0 ";
+  EXPECT_TRUE(has_line(d.input, "fix wall_xlo all wall/gran " + law + "xplane " + exact_decimal(w[0]) + " NULL contacts")) << d.input;
+  EXPECT_EQ(d.input.find("fix wall_xhi "), std::string::npos);
+  EXPECT_TRUE(has_line(d.input, "fix wall_ylo all wall/gran " + law + "yplane " + exact_decimal(w[2]) + " NULL contacts"));
+  EXPECT_TRUE(has_line(d.input, "fix wall_yhi all wall/gran " + law + "yplane NULL " + exact_decimal(w[3]) + " contacts"));
+  EXPECT_TRUE(has_line(d.input, "fix wall_zlo all wall/gran " + law + "zplane " + exact_decimal(w[4]) + " NULL contacts"));
+  EXPECT_TRUE(has_line(d.input, "fix wall_zhi all wall/gran " + law + "zplane NULL " + exact_decimal(w[5]) + " contacts"));
+  EXPECT_TRUE(has_line(d.input, "region load0 plane " + exact_decimal(w[1]) + " 0 0 -1 0 0 side in move v_load0 NULL NULL units box"))
       << d.input;
-  EXPECT_NE(d.input.find("fix wall_load0 all wall/gran/region hooke"), std::string::npos);
+  EXPECT_TRUE(has_line(d.input, "fix wall_load0 all wall/gran/region " + law + "region load0 contacts"));
+  // the moved wall is there during the relaxation, at rest: eq. 119 from t0, and t0 starts past the relaxation's
+  // last step (an internal variable: LAMMPS reads it exactly), set to the relaxation's end after it
+  const auto pos = [&](const std::string& s) { return d.input.find(s); };
+  const std::string t0_before = "variable t0 internal " + exact_decimal(static_cast<double>(d.mapping.relax_steps + 1) * e.dt()) + "\n";
+  ASSERT_NE(pos(t0_before), std::string::npos) << d.input;
+  EXPECT_GT(static_cast<double>(d.mapping.relax_steps + 1) * e.dt(), static_cast<double>(d.mapping.relax_steps) * e.dt());
+  EXPECT_LT(pos(t0_before), pos("variable load0 equal "));
+  EXPECT_NE(pos("(time-v_t0-0)"), std::string::npos);
+  EXPECT_EQ(pos("${t0}"), std::string::npos);
+  EXPECT_LT(pos("fix wall_load0 "), pos("\nrun " + std::to_string(d.mapping.relax_steps) + "\n"));
+  EXPECT_GT(pos("variable t0 delete\nvariable t0 internal $(time:%.17g)\n"), pos("\nrun " + std::to_string(d.mapping.relax_steps) + "\n"));
+  EXPECT_LT(pos("variable t0 delete\n"), pos("\nrun " + std::to_string(d.mapping.run_steps) + "\n"));
+  // wall forces: minus the sum of each wall fix's contact forces along its axis (columns 2-4), in the thermo
+  EXPECT_TRUE(has_line(d.input, "compute wf_xlo all reduce sum f_wall_xlo[2]"));
+  EXPECT_TRUE(has_line(d.input, "compute wf_xhi all reduce sum f_wall_load0[2]"));
+  EXPECT_TRUE(has_line(d.input, "compute wf_yhi all reduce sum f_wall_yhi[3]"));
+  EXPECT_TRUE(has_line(d.input, "compute wf_zlo all reduce sum f_wall_zlo[4]"));
+  EXPECT_TRUE(has_line(d.input, "thermo_style custom step time c_ke pe press lx ly lz c_wf_xlo c_wf_xhi c_wf_ylo c_wf_yhi c_wf_zlo c_wf_zhi"));
+  // the wall file: fix print at the dump's interval from before the relaxation, 14 fields, the moved wall as
+  // the region's point plus its displacement; the final state's line after the run when the dump writes it
+  const std::string line = "$(step) $(time:%.17g) $(" + exact_decimal(w[0]) + ":%.17g) $(" + exact_decimal(w[1]) + "+v_load0:%.17g) $(" +
+                           exact_decimal(w[2]) + ":%.17g) $(" + exact_decimal(w[3]) + ":%.17g) $(" + exact_decimal(w[4]) + ":%.17g) $(" +
+                           exact_decimal(w[5]) + ":%.17g) $(-c_wf_xlo:%.17g) $(-c_wf_xhi:%.17g) $(-c_wf_ylo:%.17g) $(-c_wf_yhi:%.17g) "
+                           "$(-c_wf_zlo:%.17g) $(-c_wf_zhi:%.17g)";
+  const std::string every = std::to_string(d.mapping.dump_every);
+  const std::string fix_print = "fix walls all print " + every + " \"" + line +
+                                "\" file grainproof.walls screen no title \"# grainproof walls: step time xlo xhi ylo yhi zlo zhi "
+                                "F_xlo F_xhi F_ylo F_yhi F_zlo F_zhi\"";
+  EXPECT_TRUE(has_line(d.input, fix_print)) << d.input;
+  EXPECT_LT(pos(fix_print), pos("fix relax "));
+  EXPECT_LT(pos("dump out all custom " + every + " "), pos(fix_print));  // the same interval N as the dump
+  EXPECT_TRUE(has_line(d.input, "if \"$(step%" + every + ") != 0\" then \"print '" + line + "' append grainproof.walls screen no\""));
+  // after the relaxation (which may end on a dump step, printed already) the next print is the next multiple of N
+  const std::string second = "fix walls all print v_walls_next \"" + line + "\" append grainproof.walls screen no title \"# the loading, from the end of the relaxation\"";
+  EXPECT_TRUE(has_line(d.input, "variable walls_next equal (floor(step/" + every + ")+1)*" + every));
+  EXPECT_TRUE(has_line(d.input, second)) << d.input;
+  EXPECT_GT(pos("unfix walls\n"), pos("\nrun " + std::to_string(d.mapping.relax_steps) + "\n"));
+  EXPECT_LT(pos(second), pos("\nrun " + std::to_string(d.mapping.run_steps) + "\n"));
   // [relax]: fix halt on E_kin every check_every, then the run phase
   EXPECT_EQ(d.mapping.relax_steps, std::lround(0.5 / e.dt()));
   EXPECT_EQ(d.mapping.relax_check, std::lround(1e-3 / e.dt()));

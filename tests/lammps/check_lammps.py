@@ -4,6 +4,8 @@ Standard library only. Exit 77 (ctest: skipped) with the reason when lmp or mpir
 
   check_lammps.py pair  --grainproof G --work W --scenes DIR      # one pair and one wall contact against k delta + gamma0 d(delta)/dt
   check_lammps.py round --grainproof G --work W --scene S --theory reports/theory.json [--np 2] [--report JSON]
+  check_lammps.py walls --grainproof G --work W --scene S [--set section.key=value ...] [--np 2] [--report JSON]
+                                                               # a wall compression: walls, stress, strains
 """
 import argparse
 import json
@@ -284,6 +286,198 @@ def cmd_round(a):
     return 0
 
 
+# ---------------------------------------------------------------------------------------------------- walls
+def set_scene_keys(text, assignments):
+    """The scene text with `key = value` replaced inside [section] / [[section]] for each "section.key=value"."""
+    for a in assignments:
+        path, value = a.split("=", 1)
+        section, key = path.rsplit(".", 1)
+        lines, cur, done = text.split("\n"), None, False
+        for i, l in enumerate(lines):
+            m = re.match(r"^\s*\[\[?([A-Za-z_.]+)\]\]?", l)
+            if m:
+                cur = m.group(1)
+            elif cur == section and re.match(rf"^\s*{re.escape(key)}\s*=", l):
+                lines[i] = f"{key} = {value}"
+                done = True
+        if not done:
+            sys.exit(f"--set {a}: no key {key} in section [{section}] of the scene")
+        text = "\n".join(lines)
+    return text
+
+
+def data_boxes(path):
+    """(time, [xmin ymin zmin xmax ymax zmax]) of every snapshot of a MercuryDPM .data file."""
+    lines = Path(path).read_text().split("\n")
+    out, k = [], 0
+    while k < len(lines) and lines[k].strip():
+        h = lines[k].split()
+        n = int(h[0])
+        out.append((float(h[1]), [float(x) for x in h[2:8]]))
+        k += n + 1
+    return out
+
+
+def dump_timesteps(path):
+    lines = Path(path).read_text().split("\n")
+    return [int(lines[i + 1]) for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+
+
+def cmd_walls(a):
+    lmp = need_lammps(a.np)
+    g = a.grainproof
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    scene = work / "scene.toml"
+    scene.write_text(set_scene_keys(Path(a.scene).read_text(), a.set or []))
+    # 1. grainproof's own run; 2. export, LAMMPS, import (the wall file found beside the dump)
+    t0 = time.time()
+    run([g, "run", scene, "--out", work / "own", "-q"])
+    own_wall = time.time() - t0
+    own = json.loads((work / "own" / "summary.json").read_text())
+    run([g, "export", "lammps", scene, "--out", work / "lmp", "-q"])
+    cmd, env = mpi_cmd(lmp, a.np, "in.grainproof")
+    t0 = time.time()
+    run(cmd, cwd=work / "lmp", env=env)
+    lmp_wall = time.time() - t0
+    log = (work / "lmp" / "log.lammps").read_text()
+    dump, wallf = work / "lmp" / "grainproof.dump", work / "lmp" / "grainproof.walls"
+    run([g, "import", "lammps", dump, "--data", work / "lmp" / "grainproof.data", "--dt", repr(own["dt"]), "--out", work / "imp", "-q"])
+    imp = json.loads((work / "imp" / "summary.json").read_text())
+    dt = own["dt"]
+    # the wall file: one line per dump snapshot, at the dump's TIMESTEPs, with LAMMPS' time = step dt
+    steps = dump_timesteps(dump)
+    rows = [l.split() for l in wallf.read_text().split("\n")[1:] if l.strip() and not l.startswith("#")]
+    check([int(r[0]) for r in rows] == steps, f"wall file steps = the dump's {len(steps)} TIMESTEPs ({steps[0]} .. {steps[-1]})")
+    # LAMMPS' time sums dt over its two runs (relaxation, loading): step x dt to a few ulp
+    terr = max(abs(float(r[1]) - int(r[0]) * dt) / max(int(r[0]) * dt, dt) for r in rows)
+    check(terr <= 1e-14, f"wall file times = step x dt (max rel. diff {terr:.1e}, tol 1e-14: round-off of a sum of two run lengths)")
+    check(imp["source"].get("walls") == str(wallf), f"import took the wall file beside the dump ({imp['source'].get('walls')})")
+    # the relaxation ends at the same E_kin check in both (every wall there from step 0, as ours: without the moved
+    # wall during the relaxation LAMMPS relaxed 16872 steps here against our 1332, and every later time shifted)
+    if "relaxed_at" in own:
+        m = re.search(r"Fix halt condition for fix-id relax met on step (\d+)", log)
+        s_lmp = int(m.group(1)) if m else None
+        s_own = round(own["relaxed_at"] / dt)
+        check(s_lmp == s_own, f"relaxation ends at step {s_lmp} in LAMMPS (fix halt), {s_own} in grainproof (t0 = {own['relaxed_at']!r} s)")
+    # the same output times in both run directories
+    bo, bl = data_boxes(next((work / "own").glob("*.data"))), data_boxes(work / "imp" / "grainproof.data")
+    check(len(bo) == len(bl), f"snapshots: LAMMPS {len(bl)}, grainproof {len(bo)}")
+    n = min(len(bo), len(bl))
+    tdiff = max(abs(bo[i][0] - bl[i][0]) / max(bo[i][0], dt) for i in range(n))
+    # ours counts time as steps x dt too; the relaxation ends at the same check (E_kin below the threshold)
+    check(tdiff <= 1e-14, f"snapshot times agree (max rel. diff {tdiff:.1e}, tol 1e-14)")
+    # 3. wall positions at every snapshot. Both integrate eq. 119 in double: the moved wall is p + s(t) with s
+    # <= A = 1e-5 m computed by each engine's sin() from t - t0 (a few ulp of s, ~1e-20 m; LAMMPS prints it
+    # through 15 digits, 5e-21 m) -- below half an ulp of the position (8.7e-19 m at 8.5e-3 m) except when the
+    # sum falls near a rounding tie: 2 ulp of the position. The fixed walls are the same decimal: exact.
+    eps = 2.220446049250313e-16
+    wmax = max(abs(bo[i][1][k] - bl[i][1][k]) / (eps * abs(bo[i][1][k]) if bo[i][1][k] else 1) for i in range(n) for k in range(6))
+    check(wmax <= 2, f"wall positions at all {n} snapshots: max diff {wmax:.1f} ulp (tol 2 ulp)")
+    names = ["x-", "x+", "y-", "y+", "z-", "z+"]
+    for w in names:
+        po, pl = own["walls"][w]["position"], imp["walls"][w]["position"]
+        # after the loading s = A exactly in both (the eq. 119 'after' branch): bit for bit
+        check(po == pl, f"final wall {w}: LAMMPS {pl!r}, grainproof {po!r} (exact)")
+    # 4. wall forces after the relaxation (loading and rest). The engines differ in the velocity the dampers read
+    # (LAMMPS: the half-step velocity, and for the region wall its velocity by finite difference; ours: the
+    # predicted v(t+dt) and eq. 119's rate): by (dt/2) a per sphere, a <= a_max = A omega^2/2, the largest
+    # acceleration of eq. 119 (s = A (1 - cos omega t)/2), which the block of spheres follows quasi-statically.
+    # Each of the N spheres' viscous forces (gamma_b) and at most N wall dashpots (gamma0) are off by
+    # gamma (dt/2) a_max: |dF| <= N (gamma_b + gamma0) dt a_max / 2, first order in dt (measured 2026-12-13 on
+    # the quick scene: 1.47e-5, 7.3e-6, 3.5e-6 N at dt, dt/2, dt/4; the bound 5.8e-5 N). The relaxation's
+    # transient (from the lattice start, not bounded by the wall) is left out; its end is in the series.
+    sc_text = scene.read_text()
+    num = lambda key: float(re.search(rf"^{key}\s*=\s*([\d.eE+-]+)", sc_text, re.M).group(1))
+    amp, period, gamma_b, gamma0 = num("amplitude"), num("period"), num("background_damping"), num("dashpot")
+    a_max = amp * (2 * math.pi / period) ** 2 / 2
+    f_tol = own["N"] * (gamma_b + gamma0) * dt * a_max / 2
+    fo = own["series"]["wall_forces"]
+    t_own = own["series"]["time"]
+    fl = [[float(x) for x in r[8:14]] for r in rows]
+    after = [i for i in range(min(len(fo), len(fl))) if t_own[i] >= own.get("relaxed_at", 0.0)]
+    fmax = max(abs(fo[i][k][k // 2] - fl[i][k]) for i in after for k in range(6))
+    check(fmax <= f_tol, f"wall forces at the {len(after)} snapshots after the relaxation: max diff {fmax:.3e} N "
+          f"(tol N (gamma_b + gamma0) dt a_max / 2 = {f_tol:.3e} N)")
+    fscale = max(abs(fo[-1][k][k // 2]) for k in range(6))
+    ffin = max(abs(own["walls"][w]["force"][k // 2] - imp["walls"][w]["force"][k // 2]) for k, w in enumerate(names)) / fscale
+    # at rest both sit at the same static equilibrium up to round-off, amplified by the softest mode of the packing:
+    # forces off by k x an ulp of the positions (4e-18 m at 2e-2 m) move the equilibrium by that over the smallest
+    # stiffness eigenvalue, ~(pi/n)^2 k for n = 10 spheres across (W_900), i.e. 4e-17 m against overlaps of 1e-6 m:
+    # ~4e-11 of a wall's force. Measured 6.8e-13 (48 spheres) and 1.4e-11 (900); 1e-9.
+    check(ffin <= 1e-9, f"final wall forces: max diff {ffin:.2e} of {fscale:.6g} N (tol 1e-9: at rest, round-off)")
+    # 5. final stress (eq. 11, elastic forces, the wall-defined volume; the same analyze code for both)
+    kk = float(re.search(r"^stiffness\s*=\s*([\d.eE+-]+)", scene.read_text(), re.M).group(1))
+    so = analyze_json(g, f"{work / 'own'}:last", f"{work / 'own'}:last", "--stress", "--stiffness", str(kk))["stress"]
+    sl = analyze_json(g, f"{work / 'imp'}:last", f"{work / 'imp'}:last", "--stress", "--stiffness", str(kk))["stress"]
+    # The final state is at rest (the loading ends half the run before; background damping), so both engines sit
+    # at the same static equilibrium up to round-off: overlaps of 1e-6 m formed from positions of 1e-2 m carry
+    # 1e-18/1e-6 = 1e-12 relative per contact, amplified by the softest mode to ~4e-11 (see the wall forces);
+    # measured 2.6e-13 (48 spheres), 3.0e-12 (900); 1e-9 of |sigma_xx|. A static equilibrium does not see the
+    # dampers (their mapping is lammps.pair_force's) nor the history; it sees kn, the overlap with the walls and
+    # where the walls end: sigma scales with kn, and moves by ~(k/l) (shift/L) with a wall shift, so a wall off by
+    # 1e-12 m (k/l = 4.7e7 Pa, L = 8.5e-3 m: 5.5e-3 Pa) shows at 2.5e-7 of sigma_xx, far above the tolerance.
+    s_scale = abs(so[0][0])
+    sd = max(abs(sl[i][j] - so[i][j]) for i in range(3) for j in range(3)) / s_scale
+    check(sd <= 1e-9, f"final stress: max diff {sd:.2e} of |sigma_xx| = {s_scale:.8e} Pa (tol 1e-9); sigma_xx LAMMPS {sl[0][0]:.12e}, grainproof {so[0][0]:.12e}")
+    # 6. the imposed strain (the moved wall over the wall distance) and Bagi, best-fit, Satake over all spheres
+    strains = {}
+    for name, src in (("grainproof", work / "own"), ("LAMMPS", work / "imp")):
+        out = analyze_json(g, f"{src}:first", f"{src}:last", "--strain", "bagi,bestfit,satake")
+        Lr, Lc = out["ref"]["box_length"], out["cur"]["box_length"]
+        strains[name] = ([Lc[i] / Lr[i] - 1 for i in range(3)], {s: out["strain"][s]["gradient"] for s in ("bagi", "bestfit", "satake")})
+    Ho, Hl = strains["grainproof"][0], strains["LAMMPS"][0]
+    check(Ho == Hl, f"imposed strain: LAMMPS {Hl[0]!r}, grainproof {Ho[0]!r} (exact: the same walls)")
+    # the strains are linear in the displacements (~A = 1e-5 m); the equilibria agree to the position round-off
+    # amplified by the softest mode (4e-17 m, see the wall forces: 4e-12 of A), summed over the spheres with
+    # weights ~1 (measured 3.6e-12 at 48 spheres, 3.8e-11 at 900): 1e-9 of the largest entry; the O(dt) dynamics
+    # of a run that does not end at rest shows (the quick scene with background damping 0, 2026-12-13: stress 9.0e-8,
+    # Satake 1.5e-7, best-fit 1.3e-7 relative, each halving with dt/2: the O(dt) damper velocities above).
+    for sname in ("bagi", "bestfit", "satake"):
+        eo, el = strains["grainproof"][1][sname], strains["LAMMPS"][1][sname]
+        scale = max(abs(eo[i][j]) for i in range(3) for j in range(3))
+        d = max(abs(el[i][j] - eo[i][j]) for i in range(3) for j in range(3)) / scale
+        check(d <= 1e-9, f"{sname} strain: max diff {d:.2e} of its largest entry {scale:.6e} (tol 1e-9); e_xx LAMMPS {el[0][0]:.12e}, grainproof {eo[0][0]:.12e}")
+    # 7. bad wall files: the import stops with the file, line, value and rule
+    wl = wallf.read_text().split("\n")
+    bad = work / "bad"
+    bad.mkdir()
+
+    def import_error(lines, *extra):
+        f = bad / "w.walls"
+        f.write_text("\n".join(lines))
+        p = subprocess.run([str(c) for c in [g, "import", "lammps", dump, "--walls", f, "--out", bad / "imp", "-q", *extra]],
+                           capture_output=True, text=True)
+        return p.returncode, p.stderr.strip()
+
+    k2 = [i for i, l in enumerate(wl) if l.strip() and not l.startswith("#")][1]  # the second snapshot's line
+    rc, err = import_error(wl[:k2] + wl[k2 + 1:])
+    check(rc != 0 and f"no line for TIMESTEP {steps[1]} of {dump}" in err, f"a missing wall line is named: {err}")
+    moved = wl[:]
+    moved[k2] = str(steps[1] + 1) + moved[k2][moved[k2].index(" "):]
+    rc, err = import_error(moved)
+    check(rc != 0 and f"w.walls:{k2 + 1}: step = {steps[1] + 1}: not a TIMESTEP of" in err, f"a step not in the dump is named: {err}")
+    rc, err = import_error(wl, "--dt", repr(2 * dt))
+    check(rc != 0 and f"w.walls:{k2 + 1}: time = " in err and "must be timestep x --dt" in err, f"a time off step x --dt is named: {err}")
+    rc, err = import_error(wl[:1] + [wl[1].rsplit(" ", 1)[0]] + wl[2:])
+    check(rc != 0 and "w.walls:2: line = " in err and "expected 14 numbers" in err and "found 13" in err, f"a short line is named: {err}")
+    # without a wall file the import warns that the walls are the dump's box (where they started)
+    (work / "lonely").mkdir()
+    shutil.copy(dump, work / "lonely" / "grainproof.dump")
+    p = subprocess.run([str(c) for c in [g, "import", "lammps", work / "lonely" / "grainproof.dump", "--out", bad / "imp2"]], capture_output=True,
+                       text=True)
+    check(p.returncode == 0 and "has no wall file" in p.stderr, f"no wall file: a warning ({p.stderr.strip()[:160]})")
+    if a.report:
+        rep = {"scene": a.scene, "set": a.set or [], "N": own["N"], "dt": dt, "steps": own["steps"], "np": a.np,
+               "relaxed_at": own.get("relaxed_at"), "lammps_version": (re.search(r"LAMMPS \(([^)]*)\)", log) or re.search("(.*)", "?")).group(1),
+               "grainproof": {"wall_s": own_wall, "stress": so, "walls": own["walls"], "imposed": Ho, "strain": strains["grainproof"][1]},
+               "lammps": {"wall_s": lmp_wall, "stress": sl, "walls": imp["walls"], "imposed": Hl, "strain": strains["LAMMPS"][1]},
+               "diff": {"stress": sd, "wall_force_series_N": fmax, "wall_force_series_tol_N": f_tol, "wall_force_final": ffin, "wall_position_ulp": wmax, "time": tdiff}}
+        Path(a.report).write_text(json.dumps(rep, indent=1))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     sp = ap.add_subparsers(dest="cmd", required=True)
@@ -299,8 +493,15 @@ def main():
     r.add_argument("--np", type=int, default=2)
     r.add_argument("--report")
     r.add_argument("--time-scale", type=float, default=1.0, help="run the scene on a clock this much faster (quick variant)")
+    w = sp.add_parser("walls")
+    w.add_argument("--grainproof", required=True)
+    w.add_argument("--work", required=True)
+    w.add_argument("--scene", required=True)
+    w.add_argument("--set", action="append", help="section.key=value: override a scene key (as a verify case's [setup.override])")
+    w.add_argument("--np", type=int, default=2)
+    w.add_argument("--report")
     a = ap.parse_args()
-    (cmd_pair if a.cmd == "pair" else cmd_round)(a)
+    {"pair": cmd_pair, "round": cmd_round, "walls": cmd_walls}[a.cmd](a)
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1
