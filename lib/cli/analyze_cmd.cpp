@@ -18,13 +18,16 @@
 #include "lib/analysis/rotation.hpp"
 #include "lib/analysis/emt.hpp"
 #include "lib/analysis/explain.hpp"
+#include "lib/analysis/particle_strain.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/strain_bestfit.hpp"
 #include "lib/analysis/stress.hpp"
 #include "lib/analysis/volume_fraction.hpp"
 #include "lib/cli/commands.hpp"
+#include "lib/io/atomic_file.hpp"
 #include "lib/io/snapshot_reader.hpp"
+#include "lib/io/vtk_strain.hpp"
 
 namespace grainproof::cli {
 
@@ -35,7 +38,7 @@ using json = nlohmann::json;
 
 struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary;
-  std::string moving_average, density_correction;
+  std::string moving_average, density_correction, vtk;
   long sphere = 0;
   bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false;
   double stiffness = 0, radius = 0;
@@ -105,9 +108,9 @@ int analyze(const AnalyzeOptions& o) {
     }
   const bool want_emt = !o.emt.empty();
   if (strains.empty() && !o.stress && !want_emt && o.volume_fraction.empty() && o.moving_average.empty() && !o.contacts &&
-      o.explain.empty())
+      o.explain.empty() && o.vtk.empty())
     throw std::invalid_argument(
-        "nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --moving-average DIR, --contacts or --explain");
+        "nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --moving-average DIR, --contacts, --explain or --vtk FILE");
   if (!o.density_correction.empty() && !want_emt)
     throw std::invalid_argument("--density-correction " + o.density_correction + ": needs --emt (it scales the EMT)");
   if (!o.explain.empty()) {
@@ -238,6 +241,31 @@ int analyze(const AnalyzeOptions& o) {
     }
   }
   if (!strains.empty()) out["strain"] = strain_out;
+  if (!o.vtk.empty()) {
+    // Per-particle strains (lib/analysis/particle_strain.hpp) at the current positions, for ParaView: one
+    // tessellation of the reference; spheres outside the selection's cells carry NAME_valid = 0.
+    run.stage("particle_strain");
+    const analysis::ParticleStrainSystem<double> ps(R, sel);
+    const auto u = ps.displacement_to(C);
+    io::VtkParticles vp;
+    io::VtkField id{"id", 1, {}, true}, radius{"radius", 1, {}, false}, disp{"displacement", 3, {}, false};
+    for (std::size_t i = 0; i < C.size(); ++i) {
+      vp.points.push_back({C.position[i][0], C.position[i][1], C.position[i][2]});
+      id.values.push_back(static_cast<double>(analysis::sphere_id(C, i)));
+      radius.values.push_back(C.radius[i]);
+      for (std::size_t k = 0; k < 3; ++k) disp.values.push_back(u.u[i][k]);
+    }
+    vp.point_data = {id, radius, disp};
+    const auto bagi_p = ps.bagi_strain(u), best_p = ps.best_fit_strain(u);
+    io::add_vtk_strain(vp.point_data, bagi_p);
+    io::add_vtk_strain(vp.point_data, best_p);
+    std::ostringstream os;
+    io::write_vtu(os, vp);
+    io::write_file_atomically(o.vtk, os.str());
+    out["vtk"] = {{"file", o.vtk}, {"spheres", C.size()}, {"bagi_valid", bagi_p.valid_count()}, {"best_fit_valid", best_p.valid_count()}};
+    text += fmt::format("\nVTK particles with displacement, bagi_strain and best_fit_strain (per sphere): {} ({} of {} spheres "
+                        "computable for bagi, {} for best_fit)\n", o.vtk, bagi_p.valid_count(), C.size(), best_p.valid_count());
+  }
 
   if (o.stress || want_emt || o.contacts) {
     run.stage("contacts_cur");
@@ -413,6 +441,9 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("--boundary", o->boundary, "override the snapshots' boundary: periodic | walls | open")
       ->check(CLI::IsMember({"periodic", "walls", "open"}));
   cmd->add_option("--radius", o->radius, "sphere radius for a LAMMPS dump without a radius column");
+  cmd->add_option("--vtk", o->vtk,
+                  "FILE.vtu: the spheres at their current positions with displacement and the per-particle strains bagi_strain, "
+                  "best_fit_strain (9 components) and their NAME_valid flags, for ParaView");
   cmd->add_flag("--json", o->json_out, "print one JSON object (strain.<name>{gradient, symmetric, volume, n_used}, stress, emt, ...)");
   cmd->add_flag("--log-stages", o->log_stages, "print each computation stage on stderr as it starts");
   cmd->callback([o, cmd] {

@@ -15,6 +15,8 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/mercury.hpp"
 #include "lib/io/vtk.hpp"
+#include "lib/io/vtk_strain.hpp"
+#include "lib/validation/engine_points.hpp"
 
 namespace grainproof::io {
 
@@ -45,6 +47,10 @@ class Runner {
     const std::string stem = (std::filesystem::path(opt.out_dir) / sc.output.name).string();
     for (const char* f : {"ene", "fstat", "data"})
       if (sc.output.writes(f)) files_.emplace(f, GrowingFile(stem + "." + f));
+    // Per-particle strain in the .vtu only when asked: the reference is the initial state (t = 0, the first
+    // output, the state the "displacement" field counts from), tessellated once; a resumed run rebuilds it
+    // from the same spec, so the checkpoint need not hold it.
+    if (sc.output.writes("vtk") && !sc.output.vtk_strain.empty()) strain_ref_.emplace(validation::engine_points(*engine_));
   }
 
   RunResult run() {
@@ -215,6 +221,7 @@ class Runner {
       for (std::size_t c = 0; c < 3; ++c) velocity.values.push_back(to_double(v[c])), disp.values.push_back(to_double(d[c]));
     }
     p.point_data = {radius, velocity, disp, id};
+    if (strain_ref_) add_vtk_strains(p.point_data, *strain_ref_, validation::engine_points(*engine_), sc_.output.vtk_strain);
     VtkLines l;
     VtkField overlap{"overlap", 1, {}, false}, force{"normal_force", 1, {}, false}, normal{"normal", 3, {}, false}, ci{"i", 1, {}, true}, cj{"j", 1, {}, true};
     for (const auto& c : engine_->contacts()) {
@@ -282,6 +289,7 @@ class Runner {
     j["precision"] = dem::precision_name(sc_.precision);
     if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at_;
     if (sc_.output.writes("vtk")) j["vtk"] = {{"pvd", sc_.output.name + ".pvd"}, {"outputs", vtk_.size()}};
+    if (strain_ref_) j["vtk"]["strain"] = {{"definitions", sc_.output.vtk_strain}, {"reference", "initial state, t = 0"}};
     if (!series_.empty()) j["series"] = series_;
     if (sc_.output.wants("contacts")) j["contact_count"] = engine_->contact_count();
     if (sc_.output.wants("positions")) {
@@ -353,6 +361,7 @@ class Runner {
   bool phase_run_ = true;
   json series_;
   json vtk_ = json::array();  // per VTK output time: {time, particles, contacts}
+  std::optional<analysis::ParticleStrainSystem<T>> strain_ref_;  // output.vtk_strain: the reference state
   std::map<std::string, GrowingFile> files_;
 };
 

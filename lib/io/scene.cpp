@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/io/vtk_strain_names.hpp"
 #include "lib/packing/cubic.hpp"
 #include "lib/packing/hcp.hpp"
 
@@ -28,7 +29,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"initial", {"random_velocity", "seed", "velocity"}},
       {"relax", {"kinetic_energy_below", "time_limit", "check_every"}},
       {"load", {"boundary", "amplitude", "period", "start"}},
-      {"output", {"every", "observables", "files", "digits", "name"}},
+      {"output", {"every", "observables", "files", "digits", "name", "vtk_strain"}},
   };
   return s;
 }
@@ -353,6 +354,9 @@ Scene parse_scene(std::string_view text, const std::string& name) {
     sc.output.name = get_string(cx, *o, "output", "name", {}, "grainproof");
     if (sc.output.name.empty() || sc.output.name.find_first_of("/\\ ") != std::string::npos)
       cx.fail("output.name", *o->get("name"), "must be a plain file stem (no slash or space)");
+    sc.output.vtk_strain = get_list(cx, *o, "output", "vtk_strain", vtk_strain_names());
+    if (!sc.output.vtk_strain.empty() && !sc.output.writes("vtk"))
+      cx.fail("output.vtk_strain", *o->get("vtk_strain"), "needs \"vtk\" in output.files (the strains go into the .vtu files)");
     if (sc.output.wants("wall_forces") && sc.boundary != "walls")
       cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
   }

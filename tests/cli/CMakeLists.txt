@@ -11,3 +11,10 @@ add_test(NAME cli.behaviour
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/behaviour_work)
 set_tests_properties(cli.behaviour PROPERTIES LABELS quick TIMEOUT 120)
+# `grainproof analyze --vtk`: per-particle Bagi and best-fit strains of a snapshot pair into a .vtu, parsed back
+# (the per-sphere Bagi strains against the global one, selection flags, no NaN, exit codes).
+add_test(NAME cli.analyze_vtk
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_vtk.py --grainproof $<TARGET_FILE:grainproof>
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_vtk_work)
+set_tests_properties(cli.analyze_vtk PROPERTIES LABELS quick TIMEOUT 120)
