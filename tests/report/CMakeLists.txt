@@ -17,3 +17,8 @@ add_test(NAME report.results_latex_compiles
           ${PROJECT_SOURCE_DIR}/reports/plot.py ${CMAKE_CURRENT_BINARY_DIR}/results_latex)
 set_tests_properties(report.results_deterministic PROPERTIES LABELS quick TIMEOUT 300)
 set_tests_properties(report.results_latex_compiles PROPERTIES LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The scale study's script (reports/scale_walls.py check): scenes per axis, the slope fit on made-up data, the
+# network counts (eq. 141) and wall positions (eqs. 138-140) against the kept runs, the static solve at N = 900.
+add_test(NAME report.scale_walls_check COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+         ${GRAINPROOF_PYTHON} ${PROJECT_SOURCE_DIR}/reports/scale_walls.py check)
+set_tests_properties(report.scale_walls_check PROPERTIES LABELS quick TIMEOUT 120 SKIP_RETURN_CODE 77)
