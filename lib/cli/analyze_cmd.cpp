@@ -38,7 +38,7 @@ using json = nlohmann::json;
 
 struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary;
-  std::string moving_average, density_correction, vtk;
+  std::string moving_average, density_correction, vtk, walls;
   long sphere = 0;
   bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false;
   double stiffness = 0, radius = 0;
@@ -84,13 +84,16 @@ struct Run {
 };
 
 json snapshot_json(const io::Snapshot& s) {
-  return {{"source", s.source}, {"format", s.format}, {"index", s.index}, {"snapshots", s.count}, {"time", s.time},
-          {"spheres", s.points.size()},
-          {"box_low", {s.points.box_low[0], s.points.box_low[1], s.points.box_low[2]}},
-          {"box_length", {s.points.box_length[0], s.points.box_length[1], s.points.box_length[2]}},
-          {"boundary", s.points.boundary == analysis::Boundary::periodic ? "periodic"
-                       : s.points.boundary == analysis::Boundary::walls  ? "walls"
-                                                                          : "open"}};
+  json j = {{"source", s.source}, {"format", s.format}, {"index", s.index}, {"snapshots", s.count}, {"time", s.time},
+            {"spheres", s.points.size()},
+            {"box_low", {s.points.box_low[0], s.points.box_low[1], s.points.box_low[2]}},
+            {"box_length", {s.points.box_length[0], s.points.box_length[1], s.points.box_length[2]}},
+            {"boundary", s.points.boundary == analysis::Boundary::periodic ? "periodic"
+                         : s.points.boundary == analysis::Boundary::walls  ? "walls"
+                                                                            : "open"}};
+  if (s.format == "lammps-dump" && s.points.boundary == analysis::Boundary::walls)
+    j["walls"] = s.walls.empty() ? "the dump's box (no wall file: a moved wall stays at its start)" : s.walls;
+  return j;
 }
 
 int analyze(const AnalyzeOptions& o) {
@@ -126,12 +129,17 @@ int analyze(const AnalyzeOptions& o) {
                   : o.boundary == "walls"  ? analysis::Boundary::walls
                                            : analysis::Boundary::open;
   if (o.radius > 0) so.radius = o.radius;
+  so.walls = o.walls;
   so.default_which = "first";
   run.stage("read_ref");
   const auto ref = io::read_snapshot(o.ref, so);
   so.default_which = "last";
   run.stage("read_cur");
   const auto cur = io::read_snapshot(o.cur, so);
+  if (!o.walls.empty() && ref.format != "lammps-dump" && cur.format != "lammps-dump")
+    throw std::invalid_argument(fmt::format("--walls {}: the wall file of a LAMMPS dump, and neither --ref nor --cur is one", o.walls));
+  if (!ref.warning.empty()) std::cerr << "grainproof analyze: warning: " << ref.warning << "\n";
+  if (!cur.warning.empty() && cur.warning != ref.warning) std::cerr << "grainproof analyze: warning: " << cur.warning << "\n";
   const PointSet<double>& R = ref.points;
   const PointSet<double>& C = cur.points;
   if (R.size() != C.size())
@@ -405,8 +413,10 @@ void register_analyze(CLI::App& app) {
   cmd->footer(
       "Snapshots: PATH or PATH:WHICH, PATH a grainproof run directory, a MercuryDPM .data file or a LAMMPS dump custom file "
       "(id x y z [radius]); WHICH = first | last | #K | a time (s; dump: timestep). Without WHICH --ref takes the first "
-      "snapshot, --cur the last. Only what is asked is computed (--log-stages lists the stages). Strain gradients are "
-      "e_ij = du_i/dx_j; the symmetric part is the strain. Exit 0 ok, 1 failed, 2 bad usage or input.");
+      "snapshot, --cur the last. A LAMMPS wall dump (no periodic BOX BOUNDS) takes each snapshot's walls from its wall "
+      "file (--walls, default grainproof.walls beside it), as import lammps does. Only what is asked is computed "
+      "(--log-stages lists the stages). Strain gradients are e_ij = du_i/dx_j; the symmetric part is the strain. Exit 0 ok, "
+      "1 failed, 2 bad usage or input.");
   cmd->add_option("--ref", o->ref, "reference snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--cur", o->cur, "current snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--select", o->select,
@@ -441,6 +451,9 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("--boundary", o->boundary, "override the snapshots' boundary: periodic | walls | open")
       ->check(CLI::IsMember({"periodic", "walls", "open"}));
   cmd->add_option("--radius", o->radius, "sphere radius for a LAMMPS dump without a radius column");
+  cmd->add_option("--walls", o->walls,
+                  "wall file of a LAMMPS wall dump (default: grainproof.walls beside the dump, if present): each snapshot's "
+                  "walls are its TIMESTEP's line, as in import lammps");
   cmd->add_option("--vtk", o->vtk,
                   "FILE.vtu: the spheres at their current positions with displacement and the per-particle strains bagi_strain, "
                   "best_fit_strain (9 components) and their NAME_valid flags, for ParaView");

@@ -31,6 +31,7 @@
 #include "lib/io/lammps_dump.hpp"
 #include "lib/io/lammps_walls.hpp"
 #include "lib/io/mercury.hpp"
+#include "lib/io/snapshot_reader.hpp"
 
 namespace grainproof::cli {
 
@@ -85,9 +86,7 @@ void import_lammps(const ImportOptions& o) {
       if (!wall_at.count(s.timestep))
         throw std::invalid_argument(fmt::format("{}: no line for TIMESTEP {} of {} (one line per dump snapshot)", walls_file, s.timestep, o.dump));
   } else if (walls && !o.quiet) {
-    std::cerr << fmt::format("grainproof import lammps: warning: {} has no wall file (--walls, or grainproof.walls beside it): the walls "
-                             "are the dump's box, where they started (LAMMPS does not move the box with a region wall)\n",
-                             o.dump);
+    std::cerr << "grainproof import lammps: warning: " << io::missing_wall_file_warning(o.dump) << "\n";
   }
   // a snapshot's box: xmin ymin zmin xmax ymax zmax (MercuryDPM), the walls at that step when the file gives them
   auto box_of = [&](long step, const std::array<double, 6>& b) -> std::array<double, 6> {

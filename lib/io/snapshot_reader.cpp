@@ -1,5 +1,6 @@
 #include "lib/io/snapshot_reader.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,11 +13,18 @@
 
 #include "lib/analysis/rotation.hpp"
 #include "lib/io/lammps_dump.hpp"
+#include "lib/io/lammps_walls.hpp"
 #include "lib/io/mercury.hpp"
 
 namespace grainproof::io {
 
 namespace fs = std::filesystem;
+
+std::string missing_wall_file_warning(const std::string& dump) {
+  return fmt::format("{} has no wall file (--walls, or grainproof.walls beside it): the walls are the dump's box, where they "
+                     "started (LAMMPS does not move the box with a region wall)",
+                     dump);
+}
 
 std::pair<std::string, std::string> split_snapshot_name(const std::string& name) {
   std::error_code ec;
@@ -129,9 +137,38 @@ Snapshot from_dump(const std::string& file, const std::string& which, const Snap
   } else {
     throw std::runtime_error(file + ": BOX BOUNDS periodic on some axes only (grainproof needs pp pp pp or none; give --boundary)");
   }
+  // a wall dump's walls: the wall file's line of this TIMESTEP (the given file, else the exporter's beside the dump)
+  std::array<double, 6> box = d.box;  // xlo xhi ylo yhi zlo zhi
+  if (pp == 0) {
+    std::string wall_file = o.walls;
+    if (wall_file.empty()) {
+      const auto beside = fs::path(file).parent_path() / "grainproof.walls";
+      std::error_code ec;
+      if (fs::exists(beside, ec)) wall_file = beside.string();
+    }
+    if (wall_file.empty()) {
+      out.warning = missing_wall_file_warning(file);
+    } else {
+      bool found = false;
+      for (const auto& r : read_lammps_walls_file(wall_file))
+        if (r.step == d.timestep) {
+          box = r.position;
+          found = true;
+        }
+      if (!found)
+        throw std::runtime_error(fmt::format("{}: no line for TIMESTEP {} of {} (the wall file has one line per dump snapshot, "
+                                             "at its TIMESTEPs)",
+                                             wall_file, d.timestep, file));
+      out.walls = wall_file;
+    }
+  } else if (!o.walls.empty()) {
+    throw std::invalid_argument(fmt::format("wall file {}: {} is not a wall dump (its BOX BOUNDS are periodic); a wall file belongs to "
+                                            "a dump with no periodic axis (boundary f f f)",
+                                            o.walls, file));
+  }
   for (std::size_t a = 0; a < 3; ++a) {
-    ps.box_low[a] = d.box[2 * a];
-    ps.box_length[a] = d.box[2 * a + 1] - d.box[2 * a];
+    ps.box_low[a] = box[2 * a];
+    ps.box_length[a] = box[2 * a + 1] - box[2 * a];
   }
   if (d.radius.empty() && !o.radius)
     throw std::runtime_error(file + ": the dump has no radius or diameter column: give the radius (--radius)");

@@ -10,7 +10,11 @@
 // Boundary: a run directory's summary.json says "walls" or "box" (periodic); a .data file next to a
 // summary.json uses it; a lone .data file is periodic unless the caller overrides; a dump is periodic when
 // every BOX BOUNDS flag is "pp", walls when none is, and otherwise rejected. The box is the file's box of
-// that snapshot (MercuryDPM: xmin ymin zmin xmax ymax zmax).
+// that snapshot (MercuryDPM: xmin ymin zmin xmax ymax zmax), except for a wall dump: LAMMPS keeps the box of a
+// boundary f f f dump where the walls started, so its walls come, as in `grainproof import lammps`, from the
+// wall file (lib/io/lammps_walls.hpp; `walls`, default grainproof.walls beside the dump, if there is one): the
+// six positions on the line of the snapshot's TIMESTEP (none: an error naming file, step and rule). Without a
+// wall file the box stays and `warning` says so (the caller prints it).
 // Orientations: a .data file's Euler angles e1 e2 e3 (MercuryDPM's roll, pitch, yaw; lib/analysis/rotation.hpp)
 // become one rotation matrix per sphere, and `orientation_angles` says whether any angle is nonzero (a run of
 // frictionless spheres writes zeros). A dump carries none here.
@@ -30,6 +34,7 @@ struct SnapshotOptions {
   std::string default_which = "last";             // used when the name has no ":WHICH"
   std::optional<analysis::Boundary> boundary;     // overrides what the files say
   std::optional<double> radius;                   // for dumps without a radius column (and overrides none else)
+  std::string walls;                              // wall file of a wall dump; empty: grainproof.walls beside it, if any
 };
 
 struct Snapshot {
@@ -41,11 +46,16 @@ struct Snapshot {
   double time = 0;          // .data: s; dump: the timestep
   std::vector<math::Mat3<double>> orientation;  // per sphere (.data); empty when the format carries none
   bool orientation_angles = false;              // some angle of this snapshot is nonzero
+  std::string walls;    // a wall dump's wall file that gave the box; empty: the file's own box
+  std::string warning;  // for the caller to print (a wall dump without a wall file); empty: none
 };
 
 // Throws std::runtime_error naming the file (and line, for malformed input) and std::invalid_argument for a
 // bad WHICH, naming the value and the rule.
 Snapshot read_snapshot(const std::string& name, const SnapshotOptions& options = {});
+
+// The warning for a wall dump read without its wall file (the walls stay where they started).
+std::string missing_wall_file_warning(const std::string& dump);
 
 // "PATH:WHICH" -> (PATH, WHICH); a name that is an existing path is never split.
 std::pair<std::string, std::string> split_snapshot_name(const std::string& name);

@@ -10,7 +10,8 @@
 #                       same overrides, output and E_kin checks every 2e-4 s: the relaxation ends on a dump step), exported, run with mpirun -np 2 lmp (fix wall/gran and
 #                       the moving fix wall/gran/region), imported with its wall file, against our run: wall file
 #                       steps and times, walls at every snapshot, wall forces, final stress, imposed strain, Bagi,
-#                       best-fit, Satake (1.1e4 steps of 48 spheres per engine: about 5 s, label quick)
+#                       best-fit, Satake; analyze on the raw dump (walls from the wall file beside it) = analyze on
+#                       the import, exactly (1.1e4 steps of 48 spheres per engine: about 5 s, label quick)
 #   lammps.walls        the same on the thesis' W_900_x (900 spheres, period 0.1 s, 1.4e5 steps) with background damping
 #                       0.4 so that it ends at rest, as the quick one (grainproof 14 s, LAMMPS -np 2 4.5 min on 2 cores
 #                       at load 6; label full)

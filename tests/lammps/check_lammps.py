@@ -422,9 +422,9 @@ def cmd_walls(a):
     sd = max(abs(sl[i][j] - so[i][j]) for i in range(3) for j in range(3)) / s_scale
     check(sd <= 1e-9, f"final stress: max diff {sd:.2e} of |sigma_xx| = {s_scale:.8e} Pa (tol 1e-9); sigma_xx LAMMPS {sl[0][0]:.12e}, grainproof {so[0][0]:.12e}")
     # 6. the imposed strain (the moved wall over the wall distance) and Bagi, best-fit, Satake over all spheres
-    strains = {}
+    strains, outs = {}, {}
     for name, src in (("grainproof", work / "own"), ("LAMMPS", work / "imp")):
-        out = analyze_json(g, f"{src}:first", f"{src}:last", "--strain", "bagi,bestfit,satake")
+        out = outs[name] = analyze_json(g, f"{src}:first", f"{src}:last", "--strain", "bagi,bestfit,satake")
         Lr, Lc = out["ref"]["box_length"], out["cur"]["box_length"]
         strains[name] = ([Lc[i] / Lr[i] - 1 for i in range(3)], {s: out["strain"][s]["gradient"] for s in ("bagi", "bestfit", "satake")})
     Ho, Hl = strains["grainproof"][0], strains["LAMMPS"][0]
@@ -439,10 +439,30 @@ def cmd_walls(a):
         scale = max(abs(eo[i][j]) for i in range(3) for j in range(3))
         d = max(abs(el[i][j] - eo[i][j]) for i in range(3) for j in range(3)) / scale
         check(d <= 1e-9, f"{sname} strain: max diff {d:.2e} of its largest entry {scale:.6e} (tol 1e-9); e_xx LAMMPS {el[0][0]:.12e}, grainproof {eo[0][0]:.12e}")
-    # 7. bad wall files: the import stops with the file, line, value and rule
-    wl = wallf.read_text().split("\n")
+    # 6b. analyze on the raw dump: the reader (lib/io/snapshot_reader.hpp) takes each snapshot's walls from the
+    # wall file beside the dump, as the import does, and the import writes the dump's doubles with 17 digits, so
+    # the stress (its volume: the walls), the imposed strain and every strain are those of the import: exact
+    raw_s = analyze_json(g, f"{dump}:last", f"{dump}:last", "--stress", "--stiffness", str(kk))
+    check(raw_s["cur"].get("walls") == str(wallf), f"analyze DUMP took the wall file beside the dump ({raw_s['cur'].get('walls')})")
+    check(raw_s["stress"] == sl, f"stress of analyze DUMP:last = of the import (exact); sigma_xx {raw_s['stress'][0][0]!r}, {sl[0][0]!r}")
+    raw = analyze_json(g, f"{dump}:first", f"{dump}:last", "--strain", "bagi,bestfit,satake")
+    for side in ("ref", "cur"):
+        for key in ("box_low", "box_length"):
+            check(raw[side][key] == outs["LAMMPS"][side][key], f"analyze DUMP: {side} {key} = the import's (exact) {raw[side][key]}")
+    Hr = [raw["cur"]["box_length"][i] / raw["ref"]["box_length"][i] - 1 for i in range(3)]
+    check(Hr == Hl and Hr[0] != 0, f"imposed strain of analyze DUMP = the import's (exact): {Hr[0]!r}")
+    check(raw["strain"] == outs["LAMMPS"]["strain"], "Bagi, best-fit, Satake of analyze DUMP = the import's (exact: gradient, volume, n_used)")
+    # an explicit --walls without the snapshot's TIMESTEP stops analyze with the file, the step and the rule
     bad = work / "bad"
     bad.mkdir()
+    wl = wallf.read_text().split("\n")
+    nostep = bad / "nostep.walls"
+    nostep.write_text("\n".join(l for l in wl if not l.startswith(f"{steps[-1]} ")))
+    p = subprocess.run([str(c) for c in [g, "analyze", "--ref", f"{dump}:first", "--cur", f"{dump}:last", "--walls", nostep, "--strain", "bestfit"]],
+                       capture_output=True, text=True)
+    check(p.returncode == 2 and f"{nostep}: no line for TIMESTEP {steps[-1]} of {dump}" in p.stderr and "one line per dump snapshot" in p.stderr,
+          f"analyze --walls without the TIMESTEP: {p.stderr.strip()[:200]}")
+    # 7. bad wall files: the import stops with the file, line, value and rule
 
     def import_error(lines, *extra):
         f = bad / "w.walls"
@@ -468,6 +488,13 @@ def cmd_walls(a):
     p = subprocess.run([str(c) for c in [g, "import", "lammps", work / "lonely" / "grainproof.dump", "--out", bad / "imp2"]], capture_output=True,
                        text=True)
     check(p.returncode == 0 and "has no wall file" in p.stderr, f"no wall file: a warning ({p.stderr.strip()[:160]})")
+    # so does analyze on that dump, whose walls then stay at the dump's box (where they started)
+    lonely = work / "lonely" / "grainproof.dump"
+    p = subprocess.run([str(c) for c in [g, "analyze", "--ref", f"{lonely}:first", "--cur", f"{lonely}:last", "--strain", "bestfit", "--json"]],
+                       capture_output=True, text=True)
+    box = json.loads(p.stdout)["cur"]["box_length"] if p.returncode == 0 else None
+    check(p.returncode == 0 and f"grainproof analyze: warning: {lonely} has no wall file" in p.stderr and box == raw["ref"]["box_length"]
+          and box != raw["cur"]["box_length"], f"analyze DUMP without a wall file: a warning, the walls where they started ({p.stderr.strip()[:160]})")
     if a.report:
         rep = {"scene": a.scene, "set": a.set or [], "N": own["N"], "dt": dt, "steps": own["steps"], "np": a.np,
                "relaxed_at": own.get("relaxed_at"), "lammps_version": (re.search(r"LAMMPS \(([^)]*)\)", log) or re.search("(.*)", "?")).group(1),
