@@ -25,7 +25,9 @@
 // The two differ on non-affine fields. Example: the internal relaxation of an HCP under uniaxial load, a shift
 // of the B layers against the A layers, is invisible to the per-sphere bagi mean in the perfect HCP (observed
 // to round-off, tests/analysis/particle_strain_test.cpp) but not to best_fit, whose Delaunay neighbours are
-// unbalanced between the sublattices once the octahedra are split (~0.3 sigma/l for a shift sigma).
+// unbalanced between the sublattices once the octahedra are split (~0.3 sigma/l for a shift sigma). From a
+// perturbed (e.g. relaxed) reference the octahedra split differently and bagi sees the shift per sphere too
+// (~0.016 |eps| in tests/io/vtk_strain_test.cpp); the volume-weighted mean is the box strain either way.
 //
 // Conventions as in bagi.hpp: e_ij = du_i/dx_j; a tessellation edge runs from sphere m to sphere n with
 // l = x_n + r (x) L - x_m and Delta u = u(n, r) - u_m; periodic packings through the same images (and the

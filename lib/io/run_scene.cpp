@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "lib/dem/engine.hpp"
+#include "lib/dem/serialize.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/mercury.hpp"
 #include "lib/io/vtk.hpp"
@@ -25,7 +26,11 @@ namespace {
 using nlohmann::json;
 using dem::to_double;
 
-constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '2'};  // 002: + the VTK file list
+constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '3'};  // 003: + the relaxed strain reference
+constexpr char kMagic002[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '2'};  // 002: + the VTK file list (still read)
+
+using dem::serialize::read_scalar;  // lib/dem/serialize.hpp: the encoding of the engine's own checkpoint
+using dem::serialize::write_scalar;
 
 std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
 
@@ -47,10 +52,15 @@ class Runner {
     const std::string stem = (std::filesystem::path(opt.out_dir) / sc.output.name).string();
     for (const char* f : {"ene", "fstat", "data"})
       if (sc.output.writes(f)) files_.emplace(f, GrowingFile(stem + "." + f));
-    // Per-particle strain in the .vtu only when asked: the reference is the initial state (t = 0, the first
-    // output, the state the "displacement" field counts from), tessellated once; a resumed run rebuilds it
-    // from the same spec, so the checkpoint need not hold it.
-    if (sc.output.writes("vtk") && !sc.output.vtk_strain.empty()) strain_ref_.emplace(validation::engine_points(*engine_));
+    // Per-particle strain in the .vtu only when asked, against a reference tessellated once. "initial": the
+    // state at t = 0 (the first output, the state the "displacement" field counts from); a resumed run rebuilds
+    // it from the same spec. "relaxed": the state at the end of [relax] (where the loads start), made when the
+    // relaxation ends (set_relaxed_reference); a checkpoint after that stores its points.
+    const bool strain = sc.output.writes("vtk") && !sc.output.vtk_strain.empty();
+    strain_relaxed_ = strain && sc.output.vtk_strain_reference == "relaxed";
+    if (strain_relaxed_ && !sc.relax.enabled)  // the parser says so too; a scene built in code may not
+      throw std::invalid_argument("output.vtk_strain_reference = \"relaxed\": needs a [relax] table (the reference is the state at the end of the relaxation)");
+    if (strain && !strain_relaxed_) strain_ref_.emplace(validation::engine_points(*engine_));
   }
 
   RunResult run() {
@@ -69,11 +79,7 @@ class Runner {
     if (opt_.resume) res.resumed_from_step = engine_->steps();
     for (;;) {
       const std::int64_t s = engine_->steps();
-      if (!phase_run_) {
-        const bool limit = s >= relax_limit_;
-        const bool calm = s > 0 && s % relax_check_ == 0 && to_double(engine_->kinetic_energy()) < sc_.relax.kinetic_energy_below;
-        if (limit || calm) start_run_phase(s);
-      }
+      if (!phase_run_ && relaxation_over(s)) start_run_phase(s);
       if (phase_run_ && s >= relax_end_ + run_steps_) break;
       engine_->step();
       const std::int64_t n = engine_->steps();
@@ -103,7 +109,20 @@ class Runner {
   std::string checkpoint_path() const { return (std::filesystem::path(opt_.out_dir) / "checkpoint.bin").string(); }
   std::string summary_path() const { return (std::filesystem::path(opt_.out_dir) / "summary.json").string(); }
 
+  // The relaxation ends at step s (the state after s steps) when its time is up or the spheres are calm.
+  bool relaxation_over(std::int64_t s) const {
+    const bool limit = s >= relax_limit_;
+    const bool calm = s > 0 && s % relax_check_ == 0 && to_double(engine_->kinetic_energy()) < sc_.relax.kinetic_energy_below;
+    return limit || calm;
+  }
+  // output.vtk_strain_reference = "relaxed": the current state (the end of the relaxation) becomes the reference.
+  void set_relaxed_reference(analysis::PointSet<T> points) {
+    strain_ref_.emplace(points);
+    strain_ref_points_ = std::move(points);
+  }
+
   void start_run_phase(std::int64_t s) {
+    if (strain_relaxed_ && !strain_ref_) set_relaxed_reference(validation::engine_points(*engine_));
     phase_run_ = true;
     relax_end_ = s;
     relaxed_at_ = to_double(engine_->time());
@@ -221,7 +240,23 @@ class Runner {
       for (std::size_t c = 0; c < 3; ++c) velocity.values.push_back(to_double(v[c])), disp.values.push_back(to_double(d[c]));
     }
     p.point_data = {radius, velocity, disp, id};
-    if (strain_ref_) add_vtk_strains(p.point_data, *strain_ref_, validation::engine_points(*engine_), sc_.output.vtk_strain);
+    // The output at the step where the relaxation ends is the relaxed reference itself (zero strain): the
+    // reference is made here, before the main loop's check at that step finds the same end.
+    if (strain_relaxed_ && !strain_ref_ && !phase_run_ && relaxation_over(engine_->steps()))
+      set_relaxed_reference(validation::engine_points(*engine_));
+    if (strain_ref_) {
+      add_vtk_strains(p.point_data, *strain_ref_, validation::engine_points(*engine_), sc_.output.vtk_strain);
+    } else {
+      // during the relaxation the relaxed reference does not exist yet: the same arrays as later, every sphere
+      // not computable (zeros, valid = 0), so the series keeps one set of arrays for ParaView
+      for (const auto& name : sc_.output.vtk_strain) {
+        analysis::ParticleStrains<T> none;
+        none.name = name;
+        none.symmetric.resize(engine_->size());
+        none.valid.assign(engine_->size(), 0);
+        add_vtk_strain(p.point_data, none);
+      }
+    }
     VtkLines l;
     VtkField overlap{"overlap", 1, {}, false}, force{"normal_force", 1, {}, false}, normal{"normal", 3, {}, false}, ci{"i", 1, {}, true}, cj{"j", 1, {}, true};
     for (const auto& c : engine_->contacts()) {
@@ -289,7 +324,11 @@ class Runner {
     j["precision"] = dem::precision_name(sc_.precision);
     if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at_;
     if (sc_.output.writes("vtk")) j["vtk"] = {{"pvd", sc_.output.name + ".pvd"}, {"outputs", vtk_.size()}};
-    if (strain_ref_) j["vtk"]["strain"] = {{"definitions", sc_.output.vtk_strain}, {"reference", "initial state, t = 0"}};
+    if (strain_ref_) {
+      j["vtk"]["strain"] = {{"definitions", sc_.output.vtk_strain}, {"reference", sc_.output.vtk_strain_reference},
+                            {"reference_time", strain_relaxed_ ? relaxed_at_ : 0.0}};
+      if (strain_relaxed_) j["vtk"]["strain"]["before_reference"] = "zeros with valid = 0 (the relaxation is not over)";
+    }
     if (!series_.empty()) j["series"] = series_;
     if (sc_.output.wants("contacts")) j["contact_count"] = engine_->contact_count();
     if (sc_.output.wants("positions")) {
@@ -317,6 +356,16 @@ class Runner {
     const std::string v = vtk_.dump();  // the VTK files written so far (for the .pvd)
     pod(static_cast<std::uint64_t>(v.size()));
     os.write(v.data(), static_cast<std::streamsize>(v.size()));
+    // 003: the relaxed strain reference once made (the initial one is rebuilt from the scene): its box and points
+    const bool ref = strain_relaxed_ && strain_ref_;
+    pod(static_cast<std::uint8_t>(ref));
+    if (ref) {
+      const auto& ps = strain_ref_points_;
+      pod(static_cast<std::uint64_t>(ps.size()));
+      for (std::size_t k = 0; k < 3; ++k) write_scalar(os, ps.box_low[k]), write_scalar(os, ps.box_length[k]);
+      for (const auto& x : ps.position)
+        for (std::size_t k = 0; k < 3; ++k) write_scalar(os, x[k]);
+    }
     engine_->save(os);
     write_file_atomically(checkpoint_path(), os.str());
   }
@@ -326,7 +375,9 @@ class Runner {
     if (!in) throw std::invalid_argument(checkpoint_path() + ": no checkpoint to resume from");
     char magic[8];
     in.read(magic, 8);
-    if (!in || std::string(magic, 8) != std::string(kMagic, 8)) throw std::runtime_error(checkpoint_path() + ": not a grainproof run checkpoint");
+    const std::string m(magic, 8);
+    if (!in || (m != std::string(kMagic, 8) && m != std::string(kMagic002, 8)))
+      throw std::runtime_error(checkpoint_path() + ": not a grainproof run checkpoint");
     auto pod = [&](auto& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); };
     std::uint8_t ph = 0;
     pod(ph);
@@ -347,6 +398,27 @@ class Runner {
     std::string v(len, '\0');
     in.read(v.data(), static_cast<std::streamsize>(len));
     vtk_ = json::parse(v);
+    std::uint8_t ref = 0;  // 002 has no reference block
+    if (m == std::string(kMagic, 8)) pod(ref);
+    if (ref) {
+      if (!strain_relaxed_)
+        throw std::runtime_error(checkpoint_path() + ": holds a relaxed strain reference, the scene has output.vtk_strain_reference = \"" +
+                                 sc_.output.vtk_strain_reference + "\" (not the scene of this checkpoint)");
+      std::uint64_t n = 0;
+      pod(n);
+      if (n != engine_->size())
+        throw std::runtime_error(checkpoint_path() + ": strain reference of " + std::to_string(n) + " spheres, the scene has " +
+                                 std::to_string(engine_->size()));
+      auto ps = validation::engine_points(*engine_);  // boundary kind and radii from the scene
+      for (std::size_t k = 0; k < 3; ++k) read_scalar(in, ps.box_low[k]), read_scalar(in, ps.box_length[k]);
+      for (auto& x : ps.position)
+        for (std::size_t k = 0; k < 3; ++k) read_scalar(in, x[k]);
+      if (!in) throw std::runtime_error(checkpoint_path() + ": truncated strain reference");
+      set_relaxed_reference(std::move(ps));
+    } else if (strain_relaxed_ && phase_run_) {
+      throw std::runtime_error(checkpoint_path() + ": written after the relaxation without its strain reference (" + m +
+                               "), output.vtk_strain_reference = \"relaxed\" needs it: run again without --resume");
+    }
     engine_->load(in);
     if (phase_run_) apply_loads();
   }
@@ -362,6 +434,8 @@ class Runner {
   json series_;
   json vtk_ = json::array();  // per VTK output time: {time, particles, contacts}
   std::optional<analysis::ParticleStrainSystem<T>> strain_ref_;  // output.vtk_strain: the reference state
+  bool strain_relaxed_ = false;                                    // output.vtk_strain_reference = "relaxed"
+  analysis::PointSet<T> strain_ref_points_;                        // "relaxed": the reference's points (for the checkpoint)
   std::map<std::string, GrowingFile> files_;
 };
 

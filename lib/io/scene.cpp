@@ -29,7 +29,7 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"initial", {"random_velocity", "seed", "velocity"}},
       {"relax", {"kinetic_energy_below", "time_limit", "check_every"}},
       {"load", {"boundary", "amplitude", "period", "start"}},
-      {"output", {"every", "observables", "files", "digits", "name", "vtk_strain"}},
+      {"output", {"every", "observables", "files", "digits", "name", "vtk_strain", "vtk_strain_reference"}},
   };
   return s;
 }
@@ -357,6 +357,11 @@ Scene parse_scene(std::string_view text, const std::string& name) {
     sc.output.vtk_strain = get_list(cx, *o, "output", "vtk_strain", vtk_strain_names());
     if (!sc.output.vtk_strain.empty() && !sc.output.writes("vtk"))
       cx.fail("output.vtk_strain", *o->get("vtk_strain"), "needs \"vtk\" in output.files (the strains go into the .vtu files)");
+    sc.output.vtk_strain_reference = get_string(cx, *o, "output", "vtk_strain_reference", {"initial", "relaxed"}, "initial");
+    if (o->get("vtk_strain_reference") && sc.output.vtk_strain.empty())
+      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"), "needs output.vtk_strain (it is the reference of those strains)");
+    if (sc.output.vtk_strain_reference == "relaxed" && !sc.relax.enabled)
+      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"), "needs a [relax] table (the reference is the state at the end of the relaxation)");
     if (sc.output.wants("wall_forces") && sc.boundary != "walls")
       cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
   }

@@ -24,6 +24,7 @@ struct OutputSpec {
   std::vector<std::string> observables;   // energy, stress, contacts, positions, wall_forces, box
   std::vector<std::string> files;         // ene, fstat, data (MercuryDPM formats), vtk (ParaView, lib/io/vtk.hpp)
   std::vector<std::string> vtk_strain;    // bagi, best_fit: per-particle strain in the .vtu (lib/analysis/particle_strain.hpp)
+  std::string vtk_strain_reference = "initial";  // the strain's reference: "initial" (t = 0) or "relaxed" (end of [relax])
   int digits = 17;                        // significant digits in the MercuryDPM files
   std::string name = "grainproof";        // file stem: DIR/<name>.ene, ...
   bool wants(std::string_view observable) const;

@@ -2,6 +2,9 @@
 // periodic HCP compression writes bagi_strain / best_fit_strain close to the imposed strain at every sphere,
 // exactly zero at t = 0 (the reference), and nothing of it without the key. The files are parsed back with
 // Boost.PropertyTree's XML reader, a parser independent of the writer. Scene-parse errors for bad values.
+// output.vtk_strain_reference = "relaxed" (VtkStrainReference): the same compression after a relaxation of
+// random velocities counts from the end of the relaxation; resume across it is byte-identical; GPRUN002
+// checkpoints are read or rejected clearly.
 #include <gtest/gtest.h>
 
 #include <boost/property_tree/ptree.hpp>
@@ -9,6 +12,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -253,6 +258,301 @@ TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
   }
 }
 
+// ---- output.vtk_strain_reference: the same compression after a relaxation of random velocities --------------
+// The spheres start on the lattice with random velocities of 1e-3 m/s (no net momentum); [relax] ends at the
+// first check (every 1e-3 s, the output interval, so the output at that step is the reference itself) where the
+// kinetic energy is below the bound, and the x+ compression starts from there.
+std::string relax_scene(const std::string& output_extra) {
+  std::string s = scene("vtk_strain = [\"bagi\", \"best_fit\"]\n" + output_extra);
+  s.replace(s.find("[[load]]"), 8, R"([initial]
+random_velocity = 1e-3
+seed = 7
+[relax]
+kinetic_energy_below = 1e-16
+time_limit = 1.0
+check_every = 1e-3
+[[load]])");
+  s.replace(s.find("every = 5e-3"), 12, "every = 1e-3");
+  s.replace(s.find("observables = [\"box\"]"), 21, "observables = [\"box\", \"energy\"]");
+  return s;
+}
+
+// The .pvd's particle files in order, with their times.
+std::vector<std::pair<double, std::string>> pvd_particles(const fs::path& pvd) {
+  std::istringstream is(slurp(pvd));
+  pt::ptree tree;
+  pt::read_xml(is, tree);
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& [tag, d] : tree.get_child("VTKFile.Collection"))
+    if (tag == "DataSet" && d.get<int>("<xmlattr>.part") == 0)
+      out.push_back({d.get<double>("<xmlattr>.timestep"), d.get<std::string>("<xmlattr>.file")});
+  return out;
+}
+
+analysis::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
+  analysis::PointSet<double> ps;
+  ps.boundary = analysis::Boundary::periodic;
+  for (std::size_t p = 0; p < v.points; ++p) ps.position.push_back({v.xyz[3 * p], v.xyz[3 * p + 1], v.xyz[3 * p + 2]});
+  ps.radius.assign(v.points, 1e-3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    ps.box_low[k] = box["low"][k].get<double>();
+    ps.box_length[k] = box["high"][k].get<double>() - box["low"][k].get<double>();
+  }
+  return ps;
+}
+
+struct RelaxRun {
+  explicit RelaxRun(const std::string& tag) : dir(tag) {}
+  RunDir dir;
+  io::RunResult result;
+  std::vector<std::pair<double, std::string>> files;  // (time, .vtu) per output
+  std::size_t reference = 0;                          // index of the output at the end of the relaxation
+};
+
+void run_relax(RelaxRun& r, const std::string& reference_line) {
+  const auto sc = io::parse_scene(relax_scene(reference_line), "relax.toml");
+  io::RunOptions o;
+  o.out_dir = r.dir.dir.string();
+  r.result = io::run_scene(sc, o);
+  ASSERT_TRUE(r.result.completed);
+  r.files = pvd_particles(r.dir.dir / "hcp.pvd");
+  const double t_relax = r.result.summary["relaxed_at"].get<double>();
+  r.reference = r.files.size();
+  for (std::size_t k = 0; k < r.files.size(); ++k)
+    if (r.files[k].first == t_relax) r.reference = k;
+  ASSERT_LT(r.reference, r.files.size()) << "no output at the end of the relaxation, t = " << t_relax;
+}
+
+// The per-sphere strains of `cur` against `ref` (two .vtu files of one run, with the boxes of their outputs)
+// recomputed through lib/analysis/particle_strain.hpp from the files alone.
+struct Recomputed {
+  analysis::ParticleStrains<double> bagi, best_fit;
+  std::vector<double> tributary;
+};
+Recomputed recompute(const Vtu& ref, const nlohmann::json& ref_box, const Vtu& cur, const nlohmann::json& cur_box) {
+  const analysis::ParticleStrainSystem<double> sys(vtu_points(ref, ref_box));
+  const auto u = sys.displacement_to(vtu_points(cur, cur_box));
+  return {sys.bagi_strain(u), sys.best_fit_strain(u), sys.tributary_volume()};
+}
+
+// The written arrays are exactly the recomputed strains (the same doubles in, 17 digits out).
+void expect_written(const Vtu& v, const Recomputed& r) {
+  for (const auto* s : {&r.bagi, &r.best_fit}) {
+    const auto& e = v.arrays.at(s->name + "_strain").second;
+    const auto& ok = v.arrays.at(s->name + "_valid").second;
+    ASSERT_EQ(e.size(), 9 * v.points);
+    for (std::size_t p = 0; p < v.points; ++p) {
+      ASSERT_EQ(ok[p], 1.0) << s->name << " " << p;
+      for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(e[9 * p + k], s->symmetric[p](k / 3, k % 3)) << s->name << " " << p << " " << k;
+    }
+  }
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+TEST(VtkStrainReference, RelaxedCountsFromTheEndOfTheRelaxation) {
+  RelaxRun rel("rel"), ini("ini");
+  run_relax(rel, "vtk_strain_reference = \"relaxed\"\n");
+  run_relax(ini, "");
+  const auto& s = rel.result.summary;
+  const double t_relax = s["relaxed_at"].get<double>();
+  ASSERT_GT(t_relax, 0.0);
+  EXPECT_EQ(s["vtk"]["strain"]["reference"], "relaxed");
+  EXPECT_EQ(s["vtk"]["strain"]["reference_time"].get<double>(), t_relax);
+  EXPECT_EQ(ini.result.summary["vtk"]["strain"]["reference"], "initial");
+  EXPECT_EQ(ini.result.summary["vtk"]["strain"]["reference_time"].get<double>(), 0.0);
+  // The reference key changes what is written, not the run: the same outputs at the same times.
+  ASSERT_EQ(rel.files, ini.files);
+  ASSERT_EQ(rel.reference, ini.reference);
+  ASSERT_GE(rel.reference, 1u);                      // at least one output during the relaxation
+  ASSERT_GE(rel.files.size(), rel.reference + 3u);   // and some under load
+  const auto& boxes = s["series"]["box"];
+  ASSERT_EQ(boxes.size(), rel.files.size());
+  // During the relaxation: the arrays are there, every sphere not computable, zeros.
+  for (std::size_t k = 0; k < rel.reference; ++k) {
+    const Vtu v = read_vtu(rel.dir.dir / rel.files[k].second);
+    for (const char* n : {"bagi", "best_fit"}) {
+      const auto& e = v.arrays.at(std::string(n) + "_strain").second;
+      ASSERT_EQ(e.size(), 9 * v.points);
+      for (double x : e) EXPECT_EQ(x, 0.0) << k << " " << n;
+      for (double x : v.arrays.at(std::string(n) + "_valid").second) EXPECT_EQ(x, 0.0) << k << " " << n;
+    }
+  }
+  // The output at the end of the relaxation is the reference: exactly zero strain, every sphere valid. The
+  // "initial" run writes there the relaxation's own strain (the residual of the random velocities, ~1e-9,
+  // against round-off 2e-15: see CompressionWritesTheImposedStrainAtEverySphere), recomputed exactly from
+  // its t = 0 file.
+  const Vtu ref = read_vtu(rel.dir.dir / rel.files[rel.reference].second);
+  for (const char* n : {"bagi", "best_fit"}) {
+    for (double x : ref.arrays.at(std::string(n) + "_strain").second) EXPECT_EQ(x, 0.0) << n;
+    for (double x : ref.arrays.at(std::string(n) + "_valid").second) EXPECT_EQ(x, 1.0) << n;
+  }
+  const Vtu ini0 = read_vtu(ini.dir.dir / ini.files.front().second), ini_ref = read_vtu(ini.dir.dir / ini.files[ini.reference].second);
+  EXPECT_EQ(ini_ref.xyz, ref.xyz);  // the same state
+  expect_written(ini_ref, recompute(ini0, boxes.front(), ini_ref, boxes[ini.reference]));
+  const double relaxation_part = max_abs(ini_ref.arrays.at("bagi_strain").second);
+  EXPECT_GT(relaxation_part, 1e-6 * 1e-6 / 8e-3);  // ~1e-9 measured; > 1e-10, so far above round-off
+  // The final output: "relaxed" writes the strain from the reference output's state, "initial" from t = 0,
+  // each exactly as recomputed from its files.
+  const Vtu rl = read_vtu(rel.dir.dir / rel.files.back().second), il = read_vtu(ini.dir.dir / ini.files.back().second);
+  EXPECT_EQ(rl.xyz, il.xyz);
+  const Recomputed from_relaxed = recompute(ref, boxes[rel.reference], rl, boxes.back());
+  const Recomputed from_initial = recompute(ini0, boxes.front(), il, boxes.back());
+  expect_written(rl, from_relaxed);
+  expect_written(il, from_initial);
+  EXPECT_NE(rl.arrays.at("bagi_strain").second, il.arrays.at("bagi_strain").second);
+  EXPECT_NE(rl.arrays.at("best_fit_strain").second, il.arrays.at("best_fit_strain").second);
+  // Both against the imposed strain: the box does not move during the relaxation (the loads start after it),
+  // so both references have the initial box and the imposed strain from either is eps = (L1 - L0) / L0. The
+  // tributary-volume mean of bagi is the global Bagi strain (eq. 21), which in a periodic box is the box
+  // strain whatever the periodic fluctuation (the relaxation's residual, the B-against-A shift): eps to
+  // round-off for both references (2e-15 absolute: the per-term bound of the first test; a mean does not
+  // grow it). A wrong reference box or image shows as a deviation ~|eps|.
+  const double L0 = boxes.front()["high"][0].get<double>() - boxes.front()["low"][0].get<double>();
+  const double L1 = boxes.back()["high"][0].get<double>() - boxes.back()["low"][0].get<double>();
+  EXPECT_EQ(boxes[rel.reference], boxes.front());
+  const double eps = (L1 - L0) / L0;
+  ASSERT_LT(eps, -1e-4);
+  for (const auto* r : {&from_relaxed, &from_initial}) {
+    math::Mat3<double> mean;
+    double V = 0;
+    for (std::size_t p = 0; p < r->tributary.size(); ++p) mean += r->bagi.symmetric[p] * r->tributary[p], V += r->tributary[p];
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(mean(k / 3, k % 3) / V, k == 0 ? eps : 0.0, 2e-15) << k;
+  }
+  // Per sphere, "initial" is the imposed strain to the final residual of the relaxation's waves (measured
+  // 3e-12; 1e-10 bounds it and is far below the relaxation part); "relaxed" is not: the perfect lattice at
+  // t = 0 and the relaxed state (perturbed by the residual) split the HCP's degenerate octahedra differently,
+  // and the per-sphere bagi mean sees the B-against-A shift through the split (measured 2e-6 ~ 0.016 |eps|).
+  for (std::size_t p = 0; p < il.points; ++p)
+    for (std::size_t k = 0; k < 9; ++k)
+      EXPECT_NEAR(from_initial.bagi.symmetric[p](k / 3, k % 3), k == 0 ? eps : 0.0, 1e-10) << p << " " << k;
+}
+
+// A run stopped and resumed writes the same files, byte for byte, as the uninterrupted run, whether the
+// checkpoint is before the end of the relaxation (the resumed run makes the reference), at it, or after it
+// (the checkpoint holds the reference's points).
+std::map<std::string, std::string> outputs_of(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n == "summary.json") {
+      auto j = nlohmann::json::parse(slurp(e.path()));
+      j.erase("wall_seconds");
+      m[n] = j.dump();
+    } else {
+      m[n] = slurp(e.path());
+    }
+  }
+  return m;
+}
+
+struct Stopped {
+  RunDir dir;
+  io::Scene scene;
+  io::RunOptions options;
+};
+
+// Runs `sc` into d until step `stop` with a checkpoint every 1e-3 s (every 2500 steps, the output interval).
+void run_until(Stopped& st, std::int64_t stop) {
+  st.options.out_dir = st.dir.dir.string();
+  st.options.checkpoint_every = 1e-3;
+  st.options.stop_after_steps = stop;
+  ASSERT_FALSE(io::run_scene(st.scene, st.options).completed);
+  st.options.stop_after_steps = -1;
+  st.options.resume = true;
+}
+
+TEST(VtkStrainReference, ResumeAcrossTheRelaxationIsByteIdentical) {
+  const auto sc = io::parse_scene(relax_scene("vtk_strain_reference = \"relaxed\"\n"), "resume.toml");
+  RunDir whole("rwhole");
+  io::RunOptions o;
+  o.out_dir = whole.dir.string();
+  const auto r = io::run_scene(sc, o);
+  ASSERT_TRUE(r.completed);
+  const auto expected = outputs_of(whole.dir);
+  ASSERT_GT(expected.size(), 30u);
+  const std::int64_t relax_end = std::llround(r.summary["relaxed_at"].get<double>() / r.summary["dt"].get<double>());
+  const std::int64_t every = std::llround(1e-3 / r.summary["dt"].get<double>());
+  ASSERT_EQ(relax_end % every, 0);
+  // checkpoint during the relaxation, at its end, after it
+  for (const std::int64_t stop : {relax_end - every / 2, relax_end + every / 2, relax_end + 3 * every / 2}) {
+    Stopped st{RunDir("rpart" + std::to_string(stop)), sc, {}};
+    run_until(st, stop);
+    const auto rr = io::run_scene(st.scene, st.options);
+    ASSERT_TRUE(rr.completed);
+    EXPECT_EQ(rr.resumed_from_step, (stop / every) * every);
+    const auto got = outputs_of(st.dir.dir);
+    ASSERT_EQ(got.size(), expected.size()) << stop;
+    for (const auto& [name, text] : expected) EXPECT_TRUE(got.count(name) && got.at(name) == text) << name << " after a stop at " << stop;
+  }
+}
+
+// A GPRUN002 checkpoint (the layout before the reference block: no flag byte) is still read: before the end
+// of the relaxation it resumes to the same files; after it, with "relaxed", it lacks the reference and is
+// rejected naming the version and the key.
+TEST(VtkStrainReference, Version002CheckpointsAreReadOrRejectedClearly) {
+  const auto sc = io::parse_scene(relax_scene("vtk_strain_reference = \"relaxed\"\n"), "v002.toml");
+  RunDir whole("v2whole");
+  io::RunOptions o;
+  o.out_dir = whole.dir.string();
+  const auto r = io::run_scene(sc, o);
+  ASSERT_TRUE(r.completed);
+  const double dt = r.summary["dt"].get<double>();
+  const std::int64_t relax_end = std::llround(r.summary["relaxed_at"].get<double>() / dt), every = std::llround(1e-3 / dt);
+  // the 003 layout: magic, phase (1), relax_end (8), relaxed_at (8), three file offsets (24), series, VTK list, flag
+  auto to_002 = [](const fs::path& ck) {
+    std::string b = slurp(ck);
+    ASSERT_EQ(b.substr(0, 8), "GPRUN003");
+    std::size_t at = 8 + 1 + 8 + 8 + 24;
+    for (int k = 0; k < 2; ++k) {
+      std::uint64_t len = 0;
+      std::memcpy(&len, b.data() + at, 8);
+      at += 8 + len;
+    }
+    const bool ref = b[at] != 0;
+    const std::size_t block = 1 + (ref ? 8 + 6 * 8 + 128 * 3 * 8 : 0);  // flag, N, box, positions (double)
+    b.erase(at, block);
+    b.replace(0, 8, "GPRUN002");
+    std::ofstream(ck, std::ios::binary) << b;
+  };
+  {
+    Stopped st{RunDir("v2before"), sc, {}};
+    run_until(st, relax_end - every / 2);
+    to_002(st.dir.dir / "checkpoint.bin");
+    ASSERT_TRUE(io::run_scene(st.scene, st.options).completed);
+    EXPECT_EQ(outputs_of(st.dir.dir), outputs_of(whole.dir));
+  }
+  {
+    Stopped st{RunDir("v2after"), sc, {}};
+    run_until(st, relax_end + 3 * every / 2);
+    to_002(st.dir.dir / "checkpoint.bin");
+    try {
+      io::run_scene(st.scene, st.options);
+      FAIL() << "a 002 checkpoint after the relaxation resumed without its reference";
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      for (const char* part : {"checkpoint.bin", "GPRUN002", "output.vtk_strain_reference = \"relaxed\"", "without --resume"})
+        EXPECT_NE(m.find(part), std::string::npos) << m << " lacks " << part;
+    }
+  }
+  // and a 003 checkpoint with a relaxed reference does not resume a scene that asks for "initial"
+  {
+    Stopped st{RunDir("v3mismatch"), sc, {}};
+    run_until(st, relax_end + 3 * every / 2);
+    st.scene = io::parse_scene(relax_scene(""), "v002.toml");
+    try {
+      io::run_scene(st.scene, st.options);
+      FAIL() << "a relaxed reference resumed a scene with the initial one";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("output.vtk_strain_reference = \"initial\""), std::string::npos) << e.what();
+    }
+  }
+}
+
 void expect_error(const std::string& extra, const std::vector<std::string>& parts, const std::string& files = "") {
   std::string text = scene(extra);
   if (!files.empty()) text.replace(text.find("files = [\"vtk\"]"), 15, files);
@@ -272,6 +572,35 @@ TEST(VtkStrain, BadValuesAreRejectedNamingKeyValueAndRule) {
   expect_error("vtk_strain = [\"bagi\", \"bagi\"]\n", {"output.vtk_strain = \"bagi\"", "listed twice"});
   expect_error("vtk_strain = [\"bagi\"]\n", {"output.vtk_strain", "needs \"vtk\" in output.files"}, "files = [\"data\"]");
   expect_error("vtk_strains = [\"bagi\"]\n", {"output.vtk_strains", "did you mean output.vtk_strain?"});
+}
+
+TEST(VtkStrainReference, BadValuesAreRejectedNamingKeyValueAndRule) {
+  const std::string strain = "vtk_strain = [\"bagi\"]\n";
+  // scene() has no [relax]
+  expect_error(strain + "vtk_strain_reference = \"relaxed\"\n",
+               {"bad.toml", "output.vtk_strain_reference = \"relaxed\"", "needs a [relax] table"});
+  expect_error(strain + "vtk_strain_reference = \"relax\"\n",
+               {"output.vtk_strain_reference = \"relax\"", "must be one of \"initial\", \"relaxed\"", "did you mean \"relaxed\""});
+  expect_error(strain + "vtk_strain_reference = 0\n", {"output.vtk_strain_reference = 0", "must be a string"});
+  expect_error("vtk_strain_reference = \"initial\"\n", {"output.vtk_strain_reference = \"initial\"", "needs output.vtk_strain"});
+  try {  // with [relax] both values parse, the default being "initial"
+    EXPECT_EQ(io::parse_scene(relax_scene(""), "ok.toml").output.vtk_strain_reference, "initial");
+    EXPECT_EQ(io::parse_scene(relax_scene("vtk_strain_reference = \"relaxed\"\n"), "ok.toml").output.vtk_strain_reference, "relaxed");
+  } catch (const std::exception& e) {
+    FAIL() << e.what();
+  }
+  // a scene built in code is checked by the runner too
+  auto sc = io::parse_scene(scene(strain), "code.toml");
+  sc.output.vtk_strain_reference = "relaxed";
+  RunDir rd("code");
+  io::RunOptions o;
+  o.out_dir = rd.dir.string();
+  try {
+    io::run_scene(sc, o);
+    FAIL() << "relaxed without [relax] ran";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("output.vtk_strain_reference = \"relaxed\": needs a [relax] table"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
