@@ -1,36 +1,13 @@
 """End-to-end check of `grainproof analyze` (tests/cli/CMakeLists.txt). Standard library only."""
-import argparse
 import json
 import math
-import shutil
-import subprocess
 import sys
-from pathlib import Path
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def run(cmd, expect_rc=0):
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    check(p.returncode == expect_rc, f"{' '.join(map(str, cmd))}: exit {p.returncode}, expected {expect_rc}; stderr: {p.stderr.strip()}")
-    return p
+from cli_checks import arguments, check, run, verdict
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grainproof", required=True)
-    ap.add_argument("--scene", required=True)
-    ap.add_argument("--work", required=True)
-    a = ap.parse_args()
-    g, work = a.grainproof, Path(a.work)
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    a, g, work = arguments()
     rd = work / "run"
     run([g, "run", a.scene, "--out", str(rd), "-q"])
 
@@ -153,11 +130,7 @@ def main():
     p = run([g, "analyze", "--help"])
     check("eq. (11)" in p.stdout and "eqs. 12-21" in p.stdout, "--help names the equations")
 
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all analyze checks passed")
-    return 0
+    return verdict("all analyze checks passed")
 
 
 if __name__ == "__main__":

@@ -1,26 +1,10 @@
 """End-to-end check of `grainproof analyze --vtk FILE.vtu` (per-particle strain for ParaView). Standard library only:
 the .vtu is parsed back with xml.etree, a parser independent of the writer."""
-import argparse
 import json
-import shutil
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def run(cmd, expect_rc=0):
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    check(p.returncode == expect_rc, f"{' '.join(map(str, cmd))}: exit {p.returncode}, expected {expect_rc}; stderr: {p.stderr.strip()}")
-    return p
+from cli_checks import arguments, check, run, verdict
 
 
 def arrays(path):
@@ -32,14 +16,7 @@ def arrays(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grainproof", required=True)
-    ap.add_argument("--scene", required=True)
-    ap.add_argument("--work", required=True)
-    a = ap.parse_args()
-    g, work = a.grainproof, Path(a.work)
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    a, g, work = arguments()
     rd = work / "run"
     run([g, "run", a.scene, "--out", str(rd), "-q"])
 
@@ -84,11 +61,8 @@ def main():
     # 3. --vtk alone is something to do; a directory that does not exist is an input error (exit 2)
     run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--vtk", str(work / "no_such_dir" / "x.vtu")], expect_rc=2)
 
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        sys.exit(1)
-    print("analyze --vtk: all checks passed")
+    return verdict("analyze --vtk: all checks passed")
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

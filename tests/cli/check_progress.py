@@ -1,7 +1,6 @@
 """CLI behaviour of `grainproof run` / `verify` (tests/cli/CMakeLists.txt): the progress bar appears on a
 terminal only (a pty here), never in a pipe or with --quiet; --json; --version; exit codes 0 / 1 / 2.
 Standard library only."""
-import argparse
 import json
 import os
 import pty
@@ -10,17 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-
-
-def run_pipe(cmd):
-    return subprocess.run(cmd, capture_output=True, text=True)
+from cli_checks import arguments, check, run_pipe, verdict
 
 
 def run_pty(cmd):
@@ -44,14 +33,7 @@ def run_pty(cmd):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grainproof", required=True)
-    ap.add_argument("--scene", required=True)
-    ap.add_argument("--work", required=True)
-    a = ap.parse_args()
-    g, work = a.grainproof, Path(a.work)
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    a, g, work = arguments()
 
     # 1. a pipe: no bar, no carriage return; the one summary line on stdout
     p = run_pipe([g, "run", a.scene, "--out", str(work / "pipe")])
@@ -103,12 +85,10 @@ def main():
     check("stifness" in p.stderr and "stiffness" in p.stderr and str(bad) in p.stderr,
           f"an unknown key: the message should name the file, the key and the suggestion: {p.stderr!r}")
 
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all CLI behaviour checks passed")
-    shutil.rmtree(work, ignore_errors=True)
-    return 0
+    rc = verdict("all CLI behaviour checks passed")
+    if rc == 0:
+        shutil.rmtree(work, ignore_errors=True)
+    return rc
 
 
 if __name__ == "__main__":

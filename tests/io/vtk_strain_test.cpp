@@ -26,26 +26,15 @@
 #include "lib/analysis/particle_strain.hpp"
 #include "lib/io/run_scene.hpp"
 #include "lib/io/scene.hpp"
+#include "tests/io/vtk_fixtures.hpp"
 
 namespace {
 
 using namespace grainproof;
 namespace fs = std::filesystem;
 namespace pt = boost::property_tree;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<double> numbers(const std::string& s) {
-  std::istringstream is(s);
-  std::vector<double> v;
-  for (std::string t; is >> t;) v.push_back(std::strtod(t.c_str(), nullptr));
-  return v;
-}
+using grainproof::testing::numbers;
+using grainproof::testing::slurp;
 
 struct Vtu {
   std::size_t points = 0;
@@ -71,31 +60,13 @@ Vtu read_vtu(const fs::path& p) {
 // 128 spheres compressed along x by 1e-6 m over a half period of 2e-2 s, ~100 wave transits of the 8 mm box
 // (sound ~200 m/s), with the dashpot damping the waves: an almost affine uniaxial compression.
 std::string scene(const std::string& output_extra) {
-  return R"(
-[packing]
-lattice = "hcp"
-boundary = "periodic"
-n = 4
-p = 4
-q = 2
-radius = 1e-3
-overlap = 1e-6
-[material]
-density = 2000.0
-stiffness = 1e5
-dashpot = 4e-2
-[run]
-duration = 1e-2
-[[load]]
-boundary = "x+"
-amplitude = 1e-6
-period = 2e-2
-[output]
-every = 5e-3
-observables = ["box"]
-files = ["vtk"]
-name = "hcp"
-)" + output_extra;
+  return grainproof::testing::periodic_x_compression({.material_extra = "dashpot = 4e-2\n",
+                                                      .duration = "1e-2",
+                                                      .period = "2e-2",
+                                                      .every = "5e-3",
+                                                      .observables = "[\"box\"]",
+                                                      .files = "[\"vtk\"]"}) +
+         output_extra;
 }
 
 std::string fmt_index(std::size_t k) {
@@ -111,30 +82,111 @@ struct RunDir {
   ~RunDir() { fs::remove_all(dir); }
 };
 
+// Runs `sc` into `rd` with the default options.
+io::RunResult run_into(const io::Scene& sc, const RunDir& rd) {
+  io::RunOptions o;
+  o.out_dir = rd.dir.string();
+  return io::run_scene(sc, o);
+}
+
+// The imposed strain along x (tension positive) from the first and the last box of the summary's series.
+double imposed_strain(const nlohmann::json& boxes) {
+  const double L0 = boxes.front()["high"][0].get<double>() - boxes.front()["low"][0].get<double>();
+  const double L1 = boxes.back()["high"][0].get<double>() - boxes.back()["low"][0].get<double>();
+  return (L1 - L0) / L0;
+}
+
+// Both definitions' arrays in `v`: 9 components per sphere, every strain value exactly 0 and every flag `valid`.
+void expect_zero_strain(const Vtu& v, double valid, const std::string& where) {
+  for (const char* n : {"bagi", "best_fit"}) {
+    const auto& e = v.arrays.at(std::string(n) + "_strain");
+    ASSERT_EQ(e.first, 9) << where << " " << n;
+    ASSERT_EQ(e.second.size(), 9 * v.points) << where << " " << n;
+    for (double x : e.second) EXPECT_EQ(x, 0.0) << where << " " << n;
+    for (double x : v.arrays.at(std::string(n) + "_valid").second) EXPECT_EQ(x, valid) << where << " " << n;
+  }
+}
+
+// The spheres of a .vtu file in the periodic box of its output, as lib/analysis reads them.
+analysis::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
+  analysis::PointSet<double> ps;
+  ps.boundary = analysis::Boundary::periodic;
+  for (std::size_t p = 0; p < v.points; ++p) ps.position.push_back({v.xyz[3 * p], v.xyz[3 * p + 1], v.xyz[3 * p + 2]});
+  ps.radius.assign(v.points, 1e-3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    ps.box_low[k] = box["low"][k].get<double>();
+    ps.box_length[k] = box["high"][k].get<double>() - box["low"][k].get<double>();
+  }
+  return ps;
+}
+
+// The per-sphere strains of `cur` against `ref` (two .vtu files of one run, with the boxes of their outputs)
+// recomputed through lib/analysis/particle_strain.hpp from the files alone.
+struct Recomputed {
+  analysis::ParticleStrains<double> bagi, best_fit;
+  std::vector<double> tributary;
+};
+Recomputed recompute(const Vtu& ref, const nlohmann::json& ref_box, const Vtu& cur, const nlohmann::json& cur_box) {
+  const analysis::ParticleStrainSystem<double> sys(vtu_points(ref, ref_box));
+  const auto u = sys.displacement_to(vtu_points(cur, cur_box));
+  return {sys.bagi_strain(u), sys.best_fit_strain(u), sys.tributary_volume()};
+}
+
+// The written arrays are exactly the recomputed strains (the same doubles in, 17 digits out).
+void expect_written(const Vtu& v, const Recomputed& r) {
+  for (const auto* s : {&r.bagi, &r.best_fit}) {
+    const auto& e = v.arrays.at(s->name + "_strain").second;
+    const auto& ok = v.arrays.at(s->name + "_valid").second;
+    ASSERT_EQ(e.size(), 9 * v.points);
+    for (std::size_t p = 0; p < v.points; ++p) {
+      ASSERT_EQ(ok[p], 1.0) << s->name << " " << p;
+      for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(e[9 * p + k], s->symmetric[p](k / 3, k % 3)) << s->name << " " << p << " " << k;
+    }
+  }
+}
+
+// A run of `st.scene` into `st.dir` stopped at step `stop` (a checkpoint every `checkpoint_every` s), its
+// options then set to resume from the last checkpoint.
+struct Stopped {
+  RunDir dir;
+  io::Scene scene;
+  io::RunOptions options;
+};
+void run_until(Stopped& st, std::int64_t stop, double checkpoint_every) {
+  st.options.out_dir = st.dir.dir.string();
+  st.options.checkpoint_every = checkpoint_every;
+  st.options.stop_after_steps = stop;
+  ASSERT_FALSE(io::run_scene(st.scene, st.options).completed);
+  st.options.stop_after_steps = -1;
+  st.options.resume = true;
+}
+
+// That running `sc` with `o` throws E whose message holds every one of `parts`.
+template <class E>
+void expect_run_error(const io::Scene& sc, const io::RunOptions& o, const std::vector<std::string>& parts, const std::string& why) {
+  try {
+    io::run_scene(sc, o);
+    FAIL() << why;
+  } catch (const E& e) {
+    const std::string m = e.what();
+    for (const auto& part : parts) EXPECT_NE(m.find(part), std::string::npos) << m << " lacks " << part;
+  }
+}
+
 TEST(VtkStrain, CompressionWritesTheImposedStrainAtEverySphere) {
   const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"best_fit\"]\n"), "strain.toml");
   RunDir rd("on");
-  io::RunOptions o;
-  o.out_dir = rd.dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = run_into(sc, rd);
   ASSERT_TRUE(r.completed);
   EXPECT_EQ(r.summary["vtk"]["strain"]["definitions"], nlohmann::json::array({"bagi", "best_fit"}));
   const auto& boxes = r.summary["series"]["box"];
-  const double L0 = boxes.front()["high"][0].get<double>() - boxes.front()["low"][0].get<double>();
-  const double L1 = boxes.back()["high"][0].get<double>() - boxes.back()["low"][0].get<double>();
-  const double eps = (L1 - L0) / L0;  // the imposed strain (tension positive): -1e-6 / 8e-3
+  const double eps = imposed_strain(boxes);  // -1e-6 / 8e-3
   ASSERT_LT(eps, -1e-4);
   const std::size_t outputs = r.summary["vtk"]["outputs"].get<std::size_t>();
   ASSERT_GE(outputs, 3u);
   // t = 0 is the reference itself: every displacement and so every strain is exactly zero, every sphere valid.
   const Vtu first = read_vtu(rd.dir / "hcp_particles_000000.vtu");
-  for (const char* name : {"bagi", "best_fit"}) {
-    const auto& e = first.arrays.at(std::string(name) + "_strain");
-    ASSERT_EQ(e.first, 9);
-    ASSERT_EQ(e.second.size(), 9 * first.points);
-    for (double x : e.second) EXPECT_EQ(x, 0.0) << name;
-    for (double v : first.arrays.at(std::string(name) + "_valid").second) EXPECT_EQ(v, 1.0) << name;
-  }
+  expect_zero_strain(first, 1.0, "t = 0");
   // The final state. Its non-affine part r_p = u_p - E x_p (u: the file's "displacement", from t = 0; x: the
   // reference points; E = diag(eps, 0, 0)) is the HCP's internal relaxation, a shift sigma of the B layers
   // against the A layers: every r_p lies within 1e-3 |sigma| of its sublattice's mean (the 1e-2 s ramp is
@@ -169,31 +221,13 @@ TEST(VtkStrain, CompressionWritesTheImposedStrainAtEverySphere) {
   // best_fit sees the shift through the unbalanced Delaunay neighbours (a deviation of order sigma / l from E,
   // measured ~0.1 |eps|), so it is checked by recomputing it from the files alone: the reference (first file's
   // points, initial box) and the current state (last file's points, final box) through
-  // lib/analysis/particle_strain.hpp give exactly the written numbers (the same doubles in, 17 digits out).
-  auto points = [&](const Vtu& v, const nlohmann::json& box) {
-    analysis::PointSet<double> ps;
-    ps.boundary = analysis::Boundary::periodic;
-    for (std::size_t p = 0; p < v.points; ++p) ps.position.push_back({v.xyz[3 * p], v.xyz[3 * p + 1], v.xyz[3 * p + 2]});
-    ps.radius.assign(v.points, 1e-3);
-    for (std::size_t k = 0; k < 3; ++k) {
-      ps.box_low[k] = box["low"][k].get<double>();
-      ps.box_length[k] = box["high"][k].get<double>() - box["low"][k].get<double>();
-    }
-    return ps;
-  };
-  const analysis::ParticleStrainSystem<double> sys(points(first, boxes.front()));
-  const auto bf = sys.best_fit_strain(sys.displacement_to(points(last, boxes.back())));
+  // lib/analysis/particle_strain.hpp give exactly the written numbers, valid at every sphere (bagi too).
+  expect_written(last, recompute(first, boxes.front(), last, boxes.back()));
   const auto& ef = last.arrays.at("best_fit_strain").second;
-  const auto& vf = last.arrays.at("best_fit_valid").second;
   ASSERT_EQ(ef.size(), 9 * last.points);
   double worst = 0;
-  for (std::size_t p = 0; p < last.points; ++p) {
-    EXPECT_EQ(vf[p], 1.0);
-    for (std::size_t k = 0; k < 9; ++k) {
-      EXPECT_EQ(ef[9 * p + k], bf.symmetric[p](k / 3, k % 3)) << p << " " << k;
-      worst = std::max(worst, std::abs(ef[9 * p + k] - (k == 0 ? eps : 0.0)));
-    }
-  }
+  for (std::size_t p = 0; p < last.points; ++p)
+    for (std::size_t k = 0; k < 9; ++k) worst = std::max(worst, std::abs(ef[9 * p + k] - (k == 0 ? eps : 0.0)));
   EXPECT_GT(worst, 1e-3 * std::abs(eps));  // the shift is seen (else the check above would be the bagi one again)
   EXPECT_LT(worst, std::abs(eps));         // and is a fraction of the strain
 }
@@ -204,9 +238,7 @@ TEST(VtkStrain, WithoutTheKeyNoStrainIsComputedOrWritten) {
   const auto sc = io::parse_scene(scene(""), "plain.toml");
   EXPECT_TRUE(sc.output.vtk_strain.empty());
   RunDir rd("off");
-  io::RunOptions o;
-  o.out_dir = rd.dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = run_into(sc, rd);
   ASSERT_TRUE(r.completed);
   EXPECT_FALSE(r.summary["vtk"].contains("strain"));
   const Vtu v = read_vtu(rd.dir / fmt_index(r.summary["vtk"]["outputs"].get<std::size_t>() - 1));
@@ -219,9 +251,7 @@ TEST(VtkStrain, WithoutTheKeyNoStrainIsComputedOrWritten) {
 TEST(VtkStrain, OnlyTheAskedDefinitionIsWritten) {
   const auto sc = io::parse_scene(scene("vtk_strain = [\"best_fit\"]\n"), "one.toml");
   RunDir rd("one");
-  io::RunOptions o;
-  o.out_dir = rd.dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = run_into(sc, rd);
   ASSERT_TRUE(r.completed);
   const Vtu v = read_vtu(rd.dir / fmt_index(0));
   EXPECT_EQ(v.arrays.count("best_fit_strain"), 1u);
@@ -234,24 +264,17 @@ TEST(VtkStrain, OnlyTheAskedDefinitionIsWritten) {
 // the reference (the initial state) is rebuilt from the scene, not stored in the checkpoint.
 TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
   const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"best_fit\"]\n"), "resume.toml");
-  RunDir whole("whole"), parts("parts");
-  io::RunOptions o;
-  o.out_dir = whole.dir.string();
-  const auto r = io::run_scene(sc, o);
+  RunDir whole("whole");
+  const auto r = run_into(sc, whole);
   ASSERT_TRUE(r.completed);
-  io::RunOptions oc;
-  oc.out_dir = parts.dir.string();
-  oc.checkpoint_every = 3e-3;
-  oc.stop_after_steps = r.steps * 2 / 3;
-  ASSERT_FALSE(io::run_scene(sc, oc).completed);
-  oc.stop_after_steps = -1;
-  oc.resume = true;
-  const auto rr = io::run_scene(sc, oc);
+  Stopped parts{RunDir("parts"), sc, {}};
+  run_until(parts, r.steps * 2 / 3, 3e-3);
+  const auto rr = io::run_scene(parts.scene, parts.options);
   ASSERT_TRUE(rr.completed);
   ASSERT_GT(rr.resumed_from_step, 0);
   const std::size_t outputs = r.summary["vtk"]["outputs"].get<std::size_t>();
   ASSERT_EQ(rr.summary["vtk"]["outputs"].get<std::size_t>(), outputs);
-  const Vtu a = read_vtu(whole.dir / fmt_index(outputs - 1)), b = read_vtu(parts.dir / fmt_index(outputs - 1));
+  const Vtu a = read_vtu(whole.dir / fmt_index(outputs - 1)), b = read_vtu(parts.dir.dir / fmt_index(outputs - 1));
   for (const char* n : {"bagi_strain", "best_fit_strain", "bagi_valid", "best_fit_valid"}) {
     EXPECT_EQ(a.arrays.at(n).second, b.arrays.at(n).second) << n;
     EXPECT_FALSE(a.arrays.at(n).second.empty()) << n;
@@ -289,18 +312,6 @@ std::vector<std::pair<double, std::string>> pvd_particles(const fs::path& pvd) {
   return out;
 }
 
-analysis::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
-  analysis::PointSet<double> ps;
-  ps.boundary = analysis::Boundary::periodic;
-  for (std::size_t p = 0; p < v.points; ++p) ps.position.push_back({v.xyz[3 * p], v.xyz[3 * p + 1], v.xyz[3 * p + 2]});
-  ps.radius.assign(v.points, 1e-3);
-  for (std::size_t k = 0; k < 3; ++k) {
-    ps.box_low[k] = box["low"][k].get<double>();
-    ps.box_length[k] = box["high"][k].get<double>() - box["low"][k].get<double>();
-  }
-  return ps;
-}
-
 struct RelaxRun {
   explicit RelaxRun(const std::string& tag) : dir(tag) {}
   RunDir dir;
@@ -310,10 +321,7 @@ struct RelaxRun {
 };
 
 void run_relax(RelaxRun& r, const std::string& reference_line) {
-  const auto sc = io::parse_scene(relax_scene(reference_line), "relax.toml");
-  io::RunOptions o;
-  o.out_dir = r.dir.dir.string();
-  r.result = io::run_scene(sc, o);
+  r.result = run_into(io::parse_scene(relax_scene(reference_line), "relax.toml"), r.dir);
   ASSERT_TRUE(r.result.completed);
   r.files = pvd_particles(r.dir.dir / "hcp.pvd");
   const double t_relax = r.result.summary["relaxed_at"].get<double>();
@@ -321,31 +329,6 @@ void run_relax(RelaxRun& r, const std::string& reference_line) {
   for (std::size_t k = 0; k < r.files.size(); ++k)
     if (r.files[k].first == t_relax) r.reference = k;
   ASSERT_LT(r.reference, r.files.size()) << "no output at the end of the relaxation, t = " << t_relax;
-}
-
-// The per-sphere strains of `cur` against `ref` (two .vtu files of one run, with the boxes of their outputs)
-// recomputed through lib/analysis/particle_strain.hpp from the files alone.
-struct Recomputed {
-  analysis::ParticleStrains<double> bagi, best_fit;
-  std::vector<double> tributary;
-};
-Recomputed recompute(const Vtu& ref, const nlohmann::json& ref_box, const Vtu& cur, const nlohmann::json& cur_box) {
-  const analysis::ParticleStrainSystem<double> sys(vtu_points(ref, ref_box));
-  const auto u = sys.displacement_to(vtu_points(cur, cur_box));
-  return {sys.bagi_strain(u), sys.best_fit_strain(u), sys.tributary_volume()};
-}
-
-// The written arrays are exactly the recomputed strains (the same doubles in, 17 digits out).
-void expect_written(const Vtu& v, const Recomputed& r) {
-  for (const auto* s : {&r.bagi, &r.best_fit}) {
-    const auto& e = v.arrays.at(s->name + "_strain").second;
-    const auto& ok = v.arrays.at(s->name + "_valid").second;
-    ASSERT_EQ(e.size(), 9 * v.points);
-    for (std::size_t p = 0; p < v.points; ++p) {
-      ASSERT_EQ(ok[p], 1.0) << s->name << " " << p;
-      for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(e[9 * p + k], s->symmetric[p](k / 3, k % 3)) << s->name << " " << p << " " << k;
-    }
-  }
 }
 
 double max_abs(const std::vector<double>& v) {
@@ -373,24 +356,14 @@ TEST(VtkStrainReference, RelaxedCountsFromTheEndOfTheRelaxation) {
   const auto& boxes = s["series"]["box"];
   ASSERT_EQ(boxes.size(), rel.files.size());
   // During the relaxation: the arrays are there, every sphere not computable, zeros.
-  for (std::size_t k = 0; k < rel.reference; ++k) {
-    const Vtu v = read_vtu(rel.dir.dir / rel.files[k].second);
-    for (const char* n : {"bagi", "best_fit"}) {
-      const auto& e = v.arrays.at(std::string(n) + "_strain").second;
-      ASSERT_EQ(e.size(), 9 * v.points);
-      for (double x : e) EXPECT_EQ(x, 0.0) << k << " " << n;
-      for (double x : v.arrays.at(std::string(n) + "_valid").second) EXPECT_EQ(x, 0.0) << k << " " << n;
-    }
-  }
+  for (std::size_t k = 0; k < rel.reference; ++k)
+    expect_zero_strain(read_vtu(rel.dir.dir / rel.files[k].second), 0.0, "output " + std::to_string(k));
   // The output at the end of the relaxation is the reference: exactly zero strain, every sphere valid. The
   // "initial" run writes there the relaxation's own strain (the residual of the random velocities, ~1e-9,
   // against round-off 2e-15: see CompressionWritesTheImposedStrainAtEverySphere), recomputed exactly from
   // its t = 0 file.
   const Vtu ref = read_vtu(rel.dir.dir / rel.files[rel.reference].second);
-  for (const char* n : {"bagi", "best_fit"}) {
-    for (double x : ref.arrays.at(std::string(n) + "_strain").second) EXPECT_EQ(x, 0.0) << n;
-    for (double x : ref.arrays.at(std::string(n) + "_valid").second) EXPECT_EQ(x, 1.0) << n;
-  }
+  expect_zero_strain(ref, 1.0, "the reference output");
   const Vtu ini0 = read_vtu(ini.dir.dir / ini.files.front().second), ini_ref = read_vtu(ini.dir.dir / ini.files[ini.reference].second);
   EXPECT_EQ(ini_ref.xyz, ref.xyz);  // the same state
   expect_written(ini_ref, recompute(ini0, boxes.front(), ini_ref, boxes[ini.reference]));
@@ -412,10 +385,8 @@ TEST(VtkStrainReference, RelaxedCountsFromTheEndOfTheRelaxation) {
   // strain whatever the periodic fluctuation (the relaxation's residual, the B-against-A shift): eps to
   // round-off for both references (2e-15 absolute: the per-term bound of the first test; a mean does not
   // grow it). A wrong reference box or image shows as a deviation ~|eps|.
-  const double L0 = boxes.front()["high"][0].get<double>() - boxes.front()["low"][0].get<double>();
-  const double L1 = boxes.back()["high"][0].get<double>() - boxes.back()["low"][0].get<double>();
   EXPECT_EQ(boxes[rel.reference], boxes.front());
-  const double eps = (L1 - L0) / L0;
+  const double eps = imposed_strain(boxes);
   ASSERT_LT(eps, -1e-4);
   for (const auto* r : {&from_relaxed, &from_initial}) {
     math::Mat3<double> mean;
@@ -450,28 +421,13 @@ std::map<std::string, std::string> outputs_of(const fs::path& dir) {
   return m;
 }
 
-struct Stopped {
-  RunDir dir;
-  io::Scene scene;
-  io::RunOptions options;
-};
-
-// Runs `sc` into d until step `stop` with a checkpoint every 1e-3 s (every 2500 steps, the output interval).
-void run_until(Stopped& st, std::int64_t stop) {
-  st.options.out_dir = st.dir.dir.string();
-  st.options.checkpoint_every = 1e-3;
-  st.options.stop_after_steps = stop;
-  ASSERT_FALSE(io::run_scene(st.scene, st.options).completed);
-  st.options.stop_after_steps = -1;
-  st.options.resume = true;
-}
+// The relaxation scenes' checkpoint interval: 1e-3 s, every 2500 steps, the output interval.
+constexpr double kRelaxCheckpoint = 1e-3;
 
 TEST(VtkStrainReference, ResumeAcrossTheRelaxationIsByteIdentical) {
   const auto sc = io::parse_scene(relax_scene("vtk_strain_reference = \"relaxed\"\n"), "resume.toml");
   RunDir whole("rwhole");
-  io::RunOptions o;
-  o.out_dir = whole.dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = run_into(sc, whole);
   ASSERT_TRUE(r.completed);
   const auto expected = outputs_of(whole.dir);
   ASSERT_GT(expected.size(), 30u);
@@ -481,7 +437,7 @@ TEST(VtkStrainReference, ResumeAcrossTheRelaxationIsByteIdentical) {
   // checkpoint during the relaxation, at its end, after it
   for (const std::int64_t stop : {relax_end - every / 2, relax_end + every / 2, relax_end + 3 * every / 2}) {
     Stopped st{RunDir("rpart" + std::to_string(stop)), sc, {}};
-    run_until(st, stop);
+    run_until(st, stop, kRelaxCheckpoint);
     const auto rr = io::run_scene(st.scene, st.options);
     ASSERT_TRUE(rr.completed);
     EXPECT_EQ(rr.resumed_from_step, (stop / every) * every);
@@ -497,9 +453,7 @@ TEST(VtkStrainReference, ResumeAcrossTheRelaxationIsByteIdentical) {
 TEST(VtkStrainReference, Version002CheckpointsAreReadOrRejectedClearly) {
   const auto sc = io::parse_scene(relax_scene("vtk_strain_reference = \"relaxed\"\n"), "v002.toml");
   RunDir whole("v2whole");
-  io::RunOptions o;
-  o.out_dir = whole.dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = run_into(sc, whole);
   ASSERT_TRUE(r.completed);
   const double dt = r.summary["dt"].get<double>();
   const std::int64_t relax_end = std::llround(r.summary["relaxed_at"].get<double>() / dt), every = std::llround(1e-3 / dt);
@@ -521,35 +475,26 @@ TEST(VtkStrainReference, Version002CheckpointsAreReadOrRejectedClearly) {
   };
   {
     Stopped st{RunDir("v2before"), sc, {}};
-    run_until(st, relax_end - every / 2);
+    run_until(st, relax_end - every / 2, kRelaxCheckpoint);
     to_002(st.dir.dir / "checkpoint.bin");
     ASSERT_TRUE(io::run_scene(st.scene, st.options).completed);
     EXPECT_EQ(outputs_of(st.dir.dir), outputs_of(whole.dir));
   }
   {
     Stopped st{RunDir("v2after"), sc, {}};
-    run_until(st, relax_end + 3 * every / 2);
+    run_until(st, relax_end + 3 * every / 2, kRelaxCheckpoint);
     to_002(st.dir.dir / "checkpoint.bin");
-    try {
-      io::run_scene(st.scene, st.options);
-      FAIL() << "a 002 checkpoint after the relaxation resumed without its reference";
-    } catch (const std::runtime_error& e) {
-      const std::string m = e.what();
-      for (const char* part : {"checkpoint.bin", "GPRUN002", "output.vtk_strain_reference = \"relaxed\"", "without --resume"})
-        EXPECT_NE(m.find(part), std::string::npos) << m << " lacks " << part;
-    }
+    expect_run_error<std::runtime_error>(st.scene, st.options,
+                                         {"checkpoint.bin", "GPRUN002", "output.vtk_strain_reference = \"relaxed\"", "without --resume"},
+                                         "a 002 checkpoint after the relaxation resumed without its reference");
   }
   // and a 003 checkpoint with a relaxed reference does not resume a scene that asks for "initial"
   {
     Stopped st{RunDir("v3mismatch"), sc, {}};
-    run_until(st, relax_end + 3 * every / 2);
+    run_until(st, relax_end + 3 * every / 2, kRelaxCheckpoint);
     st.scene = io::parse_scene(relax_scene(""), "v002.toml");
-    try {
-      io::run_scene(st.scene, st.options);
-      FAIL() << "a relaxed reference resumed a scene with the initial one";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("output.vtk_strain_reference = \"initial\""), std::string::npos) << e.what();
-    }
+    expect_run_error<std::runtime_error>(st.scene, st.options, {"output.vtk_strain_reference = \"initial\""},
+                                         "a relaxed reference resumed a scene with the initial one");
   }
 }
 
@@ -595,12 +540,8 @@ TEST(VtkStrainReference, BadValuesAreRejectedNamingKeyValueAndRule) {
   RunDir rd("code");
   io::RunOptions o;
   o.out_dir = rd.dir.string();
-  try {
-    io::run_scene(sc, o);
-    FAIL() << "relaxed without [relax] ran";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("output.vtk_strain_reference = \"relaxed\": needs a [relax] table"), std::string::npos) << e.what();
-  }
+  expect_run_error<std::invalid_argument>(sc, o, {"output.vtk_strain_reference = \"relaxed\": needs a [relax] table"},
+                                          "relaxed without [relax] ran");
 }
 
 }  // namespace

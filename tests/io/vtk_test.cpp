@@ -6,7 +6,6 @@
 #include <expat.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <random>
@@ -18,10 +17,13 @@
 #include "lib/io/run_scene.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/io/vtk.hpp"
+#include "tests/io/vtk_fixtures.hpp"
 
 namespace {
 
 using namespace grainproof;
+using grainproof::testing::numbers;
+using grainproof::testing::slurp;
 namespace fs = std::filesystem;
 
 struct Element {
@@ -70,13 +72,6 @@ std::unique_ptr<Element> parse_xml(const std::string& text) {
   XML_ParserFree(p);
   EXPECT_TRUE(ok) << err;
   return root;
-}
-
-std::vector<double> numbers(const std::string& s) {
-  std::istringstream is(s);
-  std::vector<double> v;
-  for (std::string t; is >> t;) v.push_back(std::strtod(t.c_str(), nullptr));
-  return v;
 }
 
 const Element* array_named(const Element* parent, const std::string& name) {
@@ -181,41 +176,15 @@ TEST(Vtk, PvdSeriesAndEscaping) {
   EXPECT_EQ(sets[1]->attr.at("part"), "1");
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A small periodic HCP scene compressed along x; three output times.
-constexpr const char* kScene = R"(
-[packing]
-lattice = "hcp"
-boundary = "periodic"
-n = 4
-p = 4
-q = 2
-radius = 1e-3
-overlap = 1e-6
-[material]
-density = 2000.0
-stiffness = 1e5
-[run]
-duration = 2e-4
-[[load]]
-boundary = "x+"
-amplitude = 1e-6
-period = 4e-4
-[output]
-every = 1e-4
-observables = ["positions", "contacts"]
-files = ["vtk", "data"]
-name = "hcp"
-)";
-
 TEST(Vtk, SceneWritesASeriesParaViewCanOpen) {
-  const auto sc = io::parse_scene(kScene, "vtk.toml");
+  // A small periodic HCP scene compressed along x, undamped; three output times.
+  const auto sc = io::parse_scene(grainproof::testing::periodic_x_compression({.material_extra = "",  // no dashpot
+                                                                               .duration = "2e-4",
+                                                                               .period = "4e-4",
+                                                                               .every = "1e-4",
+                                                                               .observables = "[\"positions\", \"contacts\"]",
+                                                                               .files = "[\"vtk\", \"data\"]"}),
+                                  "vtk.toml");
   const fs::path dir = fs::temp_directory_path() / ("grainproof_vtk_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   io::RunOptions o;
