@@ -137,7 +137,7 @@ TEST(EmtSlopes, SyntheticLineWithKnownResidualsGivesSlopeAndUncertaintyExactly) 
     x.push_back(k);
     y.push_back(3 + 2.5 * k + c * (t * t - m2));
   }
-  const auto f = ga::fit_line(x, y);
+  const auto f = grainproof::math::fit_line(x, y);
   const double sxx = n * (n * n - 1) / 12.0;
   const double sr2 = n * (n * n - 1.0) * (3.0 * n * n - 7) / 240 - n * (n * n - 1.0) * (n * n - 1.0) / 144;
   EXPECT_NEAR(f.slope, 2.5, 1e-14);  // round-off of sums of 11 terms of size ~30
@@ -161,7 +161,7 @@ TEST(EmtSlopes, UncertaintyIsTheSpreadOfSlopesUnderNoise) {
   for (int r = 0; r < R; ++r) {
     std::vector<double> y;
     for (double v : x) y.push_back(7e5 * v + g(rng));
-    const auto f = ga::fit_line(x, y);
+    const auto f = grainproof::math::fit_line(x, y);
     mean_s2 += f.slope_stderr * f.slope_stderr / R;
     m += f.slope / R;
     m2 += f.slope * f.slope / R;
@@ -172,8 +172,8 @@ TEST(EmtSlopes, UncertaintyIsTheSpreadOfSlopesUnderNoise) {
 }
 
 TEST(EmtSlopes, BadRunsAreRejected) {
-  EXPECT_THROW(ga::fit_line<double>({1, 2}, {1, 2}), std::invalid_argument);
-  EXPECT_THROW(ga::fit_line<double>({1, 1, 1}, {1, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(grainproof::math::fit_line<double>({1, 2}, {1, 2}), std::invalid_argument);
+  EXPECT_THROW(grainproof::math::fit_line<double>({1, 1, 1}, {1, 2, 3}), std::invalid_argument);
   std::vector<ga::StressStrainSample<double>> run(4);
   for (int k = 0; k < 4; ++k) {
     run[k].strain[0] = 1e-5 * k;

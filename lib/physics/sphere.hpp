@@ -1,0 +1,27 @@
+// Volume and mass of one sphere (3D) or disk (2D), the one place these are written.
+#pragma once
+
+#include "lib/dem/scalar.hpp"
+
+namespace grainproof::physics {
+
+// V = (4/3) pi r^3
+template <class T>
+T sphere_volume(const T& r) {
+  return T(4) / T(3) * dem::pi<T>() * r * r * r;
+}
+
+// m = rho (4/3) pi r^3 (sec. 4.1: density rho, radius a)
+template <class T>
+T sphere_mass(const T& density, const T& r) {
+  return density * sphere_volume(r);
+}
+
+// Sum of the sphere volumes over the box volume, as the thesis' ene files report it (overlaps not subtracted):
+// N (4/3) pi a^3 / V (eqs. 131/142).
+template <class T>
+T solid_fraction_of_equal_spheres(std::size_t count, const T& r, const T& volume) {
+  return T(static_cast<double>(count)) * sphere_volume(r) / volume;
+}
+
+}  // namespace grainproof::physics
