@@ -1,7 +1,8 @@
 // grainproof report --results verify.json [--out reports] [--theory theory.json] [--plot reports/plot.py]
-// [--python /usr/bin/python3] [--no-plot]: the validation reports. For every page named by a case's `report`
+// [--python /usr/bin/python3] [--no-plot] [--studies DIR]: the validation reports. For every page named by a case's `report`
 // field: the data of its figures (<out>/data/<page>.json), the figures drawn by plot.py (<out>/figures/),
-// <out>/<page>.md and <out>/<page>.tex; then <out>/index.md and .tex listing every <out>/*.md (pages other
+// <out>/<page>.md and <out>/<page>.tex; the pages of the studies whose data is under DIR (default <out>/data:
+// error-vs-runtime/, lammps-crosscheck/, scale-walls/; studies/README.md); then <out>/index.md and .tex listing every <out>/*.md (pages other
 // tools wrote there included). Exit 0 written, 2 bad usage or bad input.
 #include <algorithm>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "lib/cli/commands.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/report/results_report.hpp"
+#include "lib/report/study_pages.hpp"
 #include "theory/output/document.hpp"
 
 namespace grainproof::cli {
@@ -26,7 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 struct ReportOptions {
-  std::string results, out = "reports", theory, plot, python = "/usr/bin/python3";
+  std::string results, out = "reports", theory, plot, python = "/usr/bin/python3", studies;
   bool no_plot = false;
 };
 
@@ -89,6 +91,7 @@ void register_report(CLI::App& app) {
   cmd->add_option("--plot", o->plot, "the plot script (default <out>/plot.py, else reports/plot.py)");
   cmd->add_option("--python", o->python, "the Python with matplotlib (default /usr/bin/python3)");
   cmd->add_flag("--no-plot", o->no_plot, "draw no figures (the pages say so)");
+  cmd->add_option("--studies", o->studies, "the studies' data (default <out>/data): a page for each study found there");
   cmd->callback([o] {
     try {
       const nlohmann::json results = read_json(o->results, "--results");
@@ -112,6 +115,11 @@ void register_report(CLI::App& app) {
         const auto page = report::results_page(results, p, theory, figures);
         io::write_file_atomically((fs::path(o->out) / (p + ".md")).string(), page.markdown);
         io::write_file_atomically((fs::path(o->out) / (p + ".tex")).string(), page.latex);
+      }
+      const auto studies = report::study_pages(o->studies.empty() ? (fs::path(o->out) / "data").string() : o->studies, theory);
+      for (const auto& sp : studies) {
+        io::write_file_atomically((fs::path(o->out) / (sp.name + ".md")).string(), sp.page.markdown);
+        io::write_file_atomically((fs::path(o->out) / (sp.name + ".tex")).string(), sp.page.latex);
       }
       // the index: every page in <out>, sorted by name
       std::vector<std::string> names;
@@ -138,6 +146,7 @@ void register_report(CLI::App& app) {
       for (const auto& [id, s] : figures.items()) drawn += s == "drawn";
       std::cerr << "grainproof report: " << pages.size() << " pages, " << drawn << " of " << ids.size() << " figures drawn, index of "
                 << entries.size() << " pages in " << o->out << "\n";
+      for (const auto& sp : studies) std::cerr << "  study page " << sp.name << " (from " << sp.name << "/ of the studies' data)\n";
       for (const auto& [id, s] : figures.items())
         if (s != "drawn") std::cerr << "  figure " << id << " not drawn: " << s.get<std::string>() << "\n";
       set_exit_code(exit_ok);

@@ -2,10 +2,12 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "lib/cli/commands.hpp"
 #include "lib/report/theory_report.hpp"
 #include "theory/output/document.hpp"
+#include "theory/output/packing_document.hpp"
 
 namespace grainproof::cli {
 
@@ -13,6 +15,7 @@ namespace {
 struct TheoryOptions {
   bool json = false;
   std::string md, tex;
+  std::vector<int> packing;  // n, p, q
 };
 
 int write_file(const std::string& path, const std::string& text) {
@@ -43,7 +46,27 @@ void register_theory(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "print every quantity as one JSON object on stdout");
   cmd->add_option("--md", opts->md, "write the theory report as Markdown to this file (e.g. reports/theory.md)");
   cmd->add_option("--tex", opts->tex, "write the theory report as LaTeX to this file (e.g. reports/theory.tex)");
+  cmd->add_option("--packing", opts->packing,
+                  "with --json: only the wall packing of this size (n,p,q): N (eq. 141), walls (eqs. 138-140), wall contacts, t_c (eq. 117)")
+      ->delimiter(',')
+      ->expected(3);
   cmd->callback([opts] {
+    if (!opts->packing.empty()) {
+      if (!opts->json || !opts->md.empty() || !opts->tex.empty()) {
+        std::cerr << "grainproof theory: --packing n,p,q goes with --json alone\n";
+        set_exit_code(exit_usage);
+        return;
+      }
+      try {
+        const theory::PackingSize s{opts->packing[0], opts->packing[1], opts->packing[2]};
+        std::cout << theory::packing_document(s, theory::thesis_parameters()).dump(1) << "\n";
+        set_exit_code(exit_ok);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "grainproof theory --packing: " << e.what() << "\n";
+        set_exit_code(exit_usage);
+      }
+      return;
+    }
     if (!opts->json && opts->md.empty() && opts->tex.empty()) {
       std::cerr << "grainproof theory: nothing to do: give --json, --md FILE or --tex FILE\n";
       set_exit_code(exit_usage);

@@ -15,6 +15,7 @@ void ReportBuilder::table(const std::vector<std::string>& header, const std::vec
 void ReportBuilder::figure(const std::string& path, const std::string& caption) {
   blocks_.push_back({Kind::figure, 0, {path, caption}, {}});
 }
+void ReportBuilder::code(const std::vector<std::string>& lines) { blocks_.push_back({Kind::code, 0, lines, {}}); }
 
 namespace {
 std::string md_cell(const std::string& s) {
@@ -102,6 +103,10 @@ std::string ReportBuilder::markdown() const {
         o << "\n";
         break;
       case Kind::figure: o << "![" << b.cells[1] << "](" << b.cells[0] << ")\n\n"; break;
+      case Kind::code:
+        for (const auto& l : b.cells) o << "    " << l << "\n";
+        o << "\n";
+        break;
     }
   }
   return o.str();
@@ -150,6 +155,11 @@ std::string ReportBuilder::latex() const {
       case Kind::figure:
         o << "\\begin{figure}[h]\\centering\\includegraphics[width=0.7\\textwidth]{" << b.cells[0]
           << "}\\caption*{" << latex_text(b.cells[1]) << "}\\end{figure}\n";
+        break;
+      case Kind::code:
+        o << "\\begin{verbatim}\n";
+        for (const auto& l : b.cells) o << l << "\n";
+        o << "\\end{verbatim}\n";
         break;
     }
   }

@@ -17,12 +17,13 @@ class ReportBuilder {
   void bullets(const std::vector<std::string>& items);
   void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
   void figure(const std::string& path, const std::string& caption);
+  void code(const std::vector<std::string>& lines);  // verbatim lines (commands): indented in Markdown
 
   std::string markdown() const;
   std::string latex() const;  // a complete document that compiles with pdflatex (amsmath, longtable, graphicx)
 
  private:
-  enum class Kind { heading, paragraph, math, bullets, table, figure };
+  enum class Kind { heading, paragraph, math, bullets, table, figure, code };
   struct Block {
     Kind kind;
     int level = 0;

@@ -11,21 +11,13 @@
 #include <stdexcept>
 
 #include "lib/report/builder.hpp"
+#include "lib/report/results_json.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::report {
 
 using nlohmann::json;
-
-namespace {
-
-std::string g(double x, int digits = 6) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
-
-}  // namespace
+using namespace detail;  // NOLINT: the shared field readers
 
 std::string round_significant(const std::string& text, std::size_t digits) {
   std::size_t i = 0;
@@ -84,26 +76,6 @@ std::string round_significant(const std::string& text, std::size_t digits) {
 }
 
 namespace {
-
-const json& field(const json& j, const char* key) {
-  static const json null;
-  return j.is_object() && j.contains(key) ? j[key] : null;
-}
-std::string str(const json& j, const char* key) {
-  const json& v = field(j, key);
-  return v.is_string() ? v.get<std::string>() : "";
-}
-double num(const json& j, const char* key, double fallback = std::nan("")) {
-  const json& v = field(j, key);
-  if (v.is_number()) return v.get<double>();
-  if (v.is_string()) {
-    try {
-      return std::stod(v.get<std::string>());
-    } catch (const std::exception&) {
-    }
-  }
-  return fallback;
-}
 
 // Page titles and what each page is about; a page not listed here gets a generic title.
 struct PageInfo {
@@ -195,25 +167,6 @@ bool confirmed_by_theory(const json& theory, const std::string& formula) {
   return false;
 }
 
-std::vector<const json*> cases_of(const json& results, const std::string& page) {
-  std::vector<const json*> out;
-  for (const auto& c : results)
-    if (str(c, "report") == page) out.push_back(&c);
-  return out;
-}
-
-const json& run_of(const json& caze, const json& check) {
-  static const json null;
-  const json& runs = field(caze, "runs");
-  const double i = num(check, "run_index", 0);
-  if (!runs.is_array() || i < 0 || i >= static_cast<double>(runs.size())) return null;
-  return runs[static_cast<std::size_t>(i)];
-}
-std::string precision_of(const json& caze, const json& check) {
-  const std::string p = str(run_of(caze, check), "precision");
-  return p.empty() ? "double" : p;
-}
-
 // A check definition of a case: the same observable, reference, tolerance and thesis formula over its runs.
 std::string definition_key(const json& ck) {
   return str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "expect") + "\x1f" + g(num(ck, "tolerance"), 17) +
@@ -247,50 +200,6 @@ std::string stages_text(const json& run) {
   return s;
 }
 
-// Least-squares line y = slope x + intercept.
-std::pair<double, double> fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-  const double n = static_cast<double>(x.size());
-  double sx = 0, sy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sx += x[i], sy += y[i];
-  const double mx = sx / n, my = sy / n;
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  const double s = sxx > 0 ? sxy / sxx : 0;
-  return {s, my - s * mx};
-}
-
-std::vector<double> column(const json& series, const std::string& name) {
-  std::vector<double> out;
-  const json& cols = field(series, "columns");
-  std::size_t k = 0;
-  while (k < cols.size() && cols[k] != name) ++k;
-  if (k == cols.size()) return out;
-  for (const auto& row : field(series, "rows")) out.push_back(row.size() > k && row[k].is_number() ? row[k].get<double>() : std::nan(""));
-  return out;
-}
-
-// The first printed value of a quantity as a double (NaN if none parses): for the thesis' trend line.
-double printed_number(const std::string& quantity) {
-  for (const auto& p : theory::thesis_printed(quantity)) {
-    if (!p.is_string()) continue;
-    try {
-      std::size_t used = 0;
-      const std::string s = p.get<std::string>();
-      const double v = std::stod(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::exception&) {
-    }
-  }
-  return std::nan("");
-}
-
-double theory_value(const json& theory, const std::string& path) {
-  const json* node = theory::resolve_path(theory, path);
-  if (node && node->is_object() && node->contains("value") && (*node)["value"].is_number()) return (*node)["value"].get<double>();
-  return std::nan("");
-}
-
-constexpr std::size_t max_runs_per_figure = 6, max_stress_strain_figures = 12;
 // significant digits of the numbers in a results table: all of a double (17), a quad run's 36 cut to 21 --
 // enough to show its agreement beyond double; the deviation column carries the rest
 constexpr std::size_t table_digits = 21;
@@ -310,100 +219,6 @@ std::vector<std::string> result_pages(const json& results) {
     pages.insert(p);
   }
   return {pages.begin(), pages.end()};
-}
-
-json page_data(const json& results, const std::string& page, const json& theory) {
-  json data{{"page", page}, {"figures", json::array()}};
-  const auto cases = cases_of(results, page);
-  // volume fraction against N (Table 6 / Figs. 26-27, Table 8 / Fig. 28)
-  {
-    json pts = json::array();
-    bool eq142 = false, walls = false;
-    for (const json* c : cases)
-      for (const auto& ck : field(*c, "checks")) {
-        if (str(ck, "observable") != "volume_fraction") continue;
-        const json& run = run_of(*c, ck);
-        json p{{"N", num(run, "N")}, {"simulated", num(ck, "simulated")}, {"exact", num(ck, "exact_theory")}, {"precision", precision_of(*c, ck)}};
-        if (ck.contains("thesis")) p["thesis"] = num(ck, "thesis");
-        pts.push_back(p);
-        eq142 = eq142 || str(ck, "thesis_formula").find("wall_fit_eq142") != std::string::npos;
-        walls = walls || str(ck, "reference").find("wall_counts") != std::string::npos;
-      }
-    if (!pts.empty()) {
-      json f{{"id", page + "-volume-fraction"}, {"kind", "volume_fraction_vs_N"}, {"title", "Volume fraction against N"}, {"points", pts},
-             {"lines", json::array()}, {"hlines", json::array()}};
-      if (eq142) {  // eq. 142: eta N = slope N + intercept, as printed and as fitted to the exact points
-        f["lines"].push_back({{"label", "thesis eq. 142 (printed)"}, {"slope", printed_number("wall_fit_eq142/slope")},
-                              {"intercept", printed_number("wall_fit_eq142/intercept")}});
-        f["lines"].push_back({{"label", "eq. 142 fitted to the exact points"}, {"slope", theory_value(theory, "wall_fit_eq142/slope")},
-                              {"intercept", theory_value(theory, "wall_fit_eq142/intercept")}});
-      }
-      if (walls) {
-        json curve = json::array();
-        for (const auto& w : field(theory, "wall_counts")) curve.push_back({{"N", num(w, "N")}, {"value", num(field(w, "volume_fraction"), "value")}});
-        f["exact_curve"] = curve;
-        f["hlines"].push_back({{"label", "exact large-N limit (sec. 5.2.1)"}, {"value", theory_value(theory, "wall_volume_fraction_limit")}});
-      }
-      data["figures"].push_back(f);
-    }
-  }
-  // energies: the relaxation (Figs. 29-30) and the samples of the run (Figs. 31-32)
-  bool relaxation = false;
-  for (const std::string which : {"relaxation", "samples"}) {
-    json runs = json::array();
-    bool has_stress_strain = false;
-    for (const json* c : cases)
-      for (const auto& run : field(*c, "runs")) {
-        const json& s = field(field(run, "series"), which.c_str());
-        has_stress_strain = has_stress_strain || field(field(run, "series"), "stress_strain").is_object();
-        if (!s.is_object() || runs.size() >= max_runs_per_figure) continue;
-        runs.push_back({{"label", str(*c, "name") + ": " + str(run, "label")}, {"t", column(s, "t")}, {"E_kin", column(s, "E_kin")},
-                        {"E_pot", column(s, "E_pot")}});
-      }
-    if (runs.empty() || (which == "samples" && (has_stress_strain || relaxation))) continue;
-    relaxation = relaxation || which == "relaxation";
-    data["figures"].push_back({{"id", page + (which == "relaxation" ? "-energy-decay" : "-energies")},
-                               {"kind", "energies"},
-                               {"title", which == "relaxation" ? "Energy decay during relaxation" : "Energies during the run"},
-                               {"runs", runs}});
-  }
-  // stress-strain curves with the fitted and the exact slopes
-  std::size_t n_ss = 0;
-  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-    bool slopes = false;  // only where the case judges a slope (a strain case loads the box too)
-    for (const auto& ck : field(*cases[ci], "checks")) slopes = slopes || str(ck, "observable").find("slope_") != std::string::npos;
-    if (!slopes) continue;
-    const json& runs = field(*cases[ci], "runs");
-    for (std::size_t ri = 0; ri < runs.size() && n_ss < max_stress_strain_figures; ++ri) {
-      const json& s = field(field(runs[ri], "series"), "stress_strain");
-      if (!s.is_object()) continue;
-      const auto eps = column(s, "strain");
-      if (eps.size() < 2) continue;
-      json f{{"id", page + "-stress-strain-" + std::to_string(ci + 1) + "-" + std::to_string(ri + 1)},
-             {"kind", "stress_strain"},
-             {"title", "Stress against imposed strain: " + str(*cases[ci], "name") + ", " + str(runs[ri], "label")},
-             {"strain", eps},
-             {"components", json::array()}};
-      static const char* kk[3] = {"11", "22", "33"};
-      for (const char* k : kk) {
-        const auto sig = column(s, std::string("sigma_") + k);
-        const auto [slope, intercept] = fit_line(eps, sig);
-        json comp{{"name", std::string("sigma_") + k}, {"stress", sig}, {"fit_slope", slope}, {"fit_intercept", intercept}, {"theory", json::array()}};
-        for (const auto& ck : field(*cases[ci], "checks")) {
-          if (num(ck, "run_index", -1) != static_cast<double>(ri) || str(ck, "observable") != std::string("slope_") + k) continue;
-          const std::string ref = str(ck, "reference");
-          const std::string label = ref.find("relaxed") != std::string::npos ? "relaxed theory"
-                                    : ref.find("affine") != std::string::npos ? "affine theory"
-                                                                              : ref;
-          comp["theory"].push_back({{"label", label}, {"slope", num(ck, "exact_theory")}});
-        }
-        f["components"].push_back(comp);
-      }
-      data["figures"].push_back(f);
-      ++n_ss;
-    }
-  }
-  return data;
 }
 
 Page results_page(const json& results, const std::string& page, const json& theory, const json& figures) {

@@ -17,8 +17,14 @@ add_test(NAME report.results_latex_compiles
           ${PROJECT_SOURCE_DIR}/reports/plot.py ${CMAKE_CURRENT_BINARY_DIR}/results_latex)
 set_tests_properties(report.results_deterministic PROPERTIES LABELS quick TIMEOUT 300)
 set_tests_properties(report.results_latex_compiles PROPERTIES LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
-# The scale study's script (reports/scale_walls.py check): scenes per axis, the slope fit on made-up data, the
-# network counts (eq. 141) and wall positions (eqs. 138-140) against the kept runs, the static solve at N = 900.
+# The scale study (studies/scale_walls/scale_walls.py check): scenes per axis, the network of grainproof's packing
+# against the wall contacts and walls of `grainproof theory --packing` (eqs. 138-141) and the kept runs' boxes, the
+# static solve at N = 900 against the kept DEM slopes. The page's own analysis is tested in study_pages_test.cpp.
 add_test(NAME report.scale_walls_check COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
-         ${GRAINPROOF_PYTHON} ${PROJECT_SOURCE_DIR}/reports/scale_walls.py check)
+         ${GRAINPROOF_PYTHON} ${PROJECT_SOURCE_DIR}/studies/scale_walls/scale_walls.py check --grainproof $<TARGET_FILE:grainproof>)
 set_tests_properties(report.scale_walls_check PROPERTIES LABELS quick TIMEOUT 120 SKIP_RETURN_CODE 77)
+# The study pages from the kept data (reports/data/<study>/) are the committed pages, byte for byte.
+add_test(NAME report.study_pages_regenerate
+  COMMAND ${CMAKE_COMMAND} -DGRAINPROOF=$<TARGET_FILE:grainproof> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/study_pages
+          -DREPORTS=${PROJECT_SOURCE_DIR}/reports -P ${CMAKE_CURRENT_SOURCE_DIR}/study_pages_regenerate.cmake)
+set_tests_properties(report.study_pages_regenerate PROPERTIES LABELS quick TIMEOUT 300)

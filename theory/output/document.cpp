@@ -8,6 +8,7 @@
 #include "theory/hcp/emt.hpp"
 #include "theory/hcp/energy.hpp"
 #include "theory/output/json_number.hpp"
+#include "theory/output/packing_document.hpp"
 #include "theory/output/hand_worked.hpp"
 #include "theory/output/tessellation_sections.hpp"
 #include "theory/output/thesis_checks.hpp"
@@ -135,13 +136,11 @@ json table19_prediction(const ThesisParameters& p) {
 json thesis_parameter_values(const ThesisParameters& p, const EnergyDensity& energy) {
   const mpq_class l = 2 * p.radius - p.overlap;
   const Q23 l3(mpq_class(l * l * l));
-  // eq. (117): t_c = pi / sqrt(k/m12 - eta0^2); not in the field (pi under a root): evaluated in long double.
+  // eq. (117) t_c (lib/physics/contact_time.hpp); not in the field (pi under a root): evaluated in long double.
   auto contact_time = [&](const mpq_class& a) {
-    const long double m = p.density.get_d() * 4.0L / 3.0L * std::acos(-1.0L) * std::pow(a.get_d(), 3);
-    const long double m12 = m / 2;  // eq. (118), equal masses
-    const long double eta0 = p.dashpot.get_d() / (2 * m12);
-    const long double omega = std::sqrt(p.stiffness.get_d() / m12 - eta0 * eta0);
-    return static_cast<double>(std::acos(-1.0L) / omega);
+    ThesisParameters q = p;
+    q.radius = a;
+    return contact_time_of(q);
   };
   auto inexact = [](double v, const std::string& formula) {
     char buf[64];

@@ -17,11 +17,14 @@ Observables, each against its exact prediction (verify/cases/README.md):
 Wall-clock time of an observable = the runner's stages that produce it (engine setup + dynamics, plus
 its own tessellation / fit stage); scene parsing and the exact theory (computed once) are left out.
 
-  /usr/bin/python3 bench/error_vs_runtime.py --grainproof build/release/lib/cli/grainproof
-  /usr/bin/python3 bench/error_vs_runtime.py --grid full ...      # the whole product (hours)
-  /usr/bin/python3 bench/error_vs_runtime.py --from-json bench/error_vs_runtime.json   # re-render only
+  /usr/bin/python3 studies/error_vs_runtime/error_vs_runtime.py --grainproof build/release/lib/cli/grainproof
+  /usr/bin/python3 studies/error_vs_runtime/error_vs_runtime.py --grid full ...      # the whole product (hours)
+  /usr/bin/python3 studies/error_vs_runtime/error_vs_runtime.py --figure-only        # redraw the figure only
 
-Writes reports/error-vs-runtime.{md,tex,png} and the raw measurements (bench/error_vs_runtime.json).
+Writes the measurements (reports/data/error-vs-runtime/measurements.json) and the figure
+(reports/error-vs-runtime.png); the page reports/error-vs-runtime.{md,tex} is written by `grainproof report` from
+that file and reports/data/error-vs-runtime/discussion.md (the paragraph that reads the tables, by hand).
+The contact time t_c (eq. 117) and the branch length l come from `grainproof theory --json`.
 """
 import argparse
 import itertools
@@ -33,18 +36,17 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = "scenes/table23/P_1000_x.toml"
-# The scene's material (Tables 13, 15): t_c of eq. 117 for a sphere pair, m12 = m/2.
-RADIUS, OVERLAP, DENSITY, STIFFNESS, DASHPOT = 1.07e-3, 1e-6, 2000.0, 1e5, 4e-2
-BRANCH = 2 * RADIUS - OVERLAP
+DATA = os.path.join(ROOT, "reports/data/error-vs-runtime/measurements.json")
 SIZES = {48: (3, 2, 2), 384: (6, 4, 4), 3000: (15, 5, 10), 64000: (40, 20, 20)}  # N = 4 n p q
 
 
-def contact_time():
-    m12 = DENSITY * 4.0 / 3.0 * math.pi * RADIUS ** 3 / 2
-    eta0 = DASHPOT / (2 * m12)
-    return math.pi / math.sqrt(STIFFNESS / m12 - eta0 ** 2)  # eq. 117
+def material(binary):
+    """The scene's material is the thesis' (Tables 13, 15): t_c of eq. 117, l and delta from `grainproof theory --json`."""
+    doc = json.loads(subprocess.run([binary, "theory", "--json"], stdout=subprocess.PIPE, check=True, text=True).stdout)
+    tp = doc["thesis_parameters"]
+    return {"t_c": tp["t_c"]["value"], "branch": tp["branch"]["value"], "overlap": tp["overlap"]["value"]}
 
 
 OBSERVABLES = [
@@ -92,18 +94,18 @@ def grid(kind):
     return out
 
 
-def step(s):
+def step(s, t_c):
     """t_c/dt_div, shortened by < 1/(2 steps) so that the loading half period is a whole number of steps: the
     runner's strain_imposed is the boundary motion at exactly the half period (eq. 119), and a run that stops
     up to dt/2 short of it sees (pi tau/T)^2 less, 4e-7 at t_c/10 and T = 4 ms (the first grid's finding)."""
     half = s["period"] / 2
-    return half / math.ceil(half / (contact_time() / s["dt_div"]))
+    return half / math.ceil(half / (t_c / s["dt_div"]))
 
 
-def case_text(name, s):
+def case_text(name, s, mat):
     n, p, q = SIZES[s["N"]]
-    L0 = n * BRANCH  # x edge of the periodic HCP n x 2p x 2q: n branch lengths
-    dt = step(s)
+    L0 = n * mat["branch"]  # x edge of the periodic HCP n x 2p x 2q: n branch lengths
+    dt = step(s, mat["t_c"])
     lines = [
         f'name = "{name}"',
         'title = "error against run time: one setting"',
@@ -138,6 +140,7 @@ def label(s):
 
 
 def measure(binary, settings):
+    mat = material(binary)
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         cases = os.path.join(tmp, "cases")
@@ -147,7 +150,7 @@ def measure(binary, settings):
             name = f"ev_{i:03d}"
             names.append(name)
             with open(os.path.join(cases, name + ".toml"), "w") as f:
-                f.write(case_text(name, s))
+                f.write(case_text(name, s, mat))
         # one process for the whole grid: the exact theory is computed once (it is cached per overlap)
         proc = subprocess.run([binary, "verify", "--cases", cases, "--root", ROOT, "--json"], stdout=subprocess.PIPE,
                               stderr=None, text=True)
@@ -171,23 +174,8 @@ def measure(binary, settings):
     return results
 
 
-def cheapest(rows, key, target):
-    ok = [r for r in rows if r["errors"][key] <= target]
-    return min(ok, key=lambda r: r["seconds"][key]) if ok else None
-
-
-def fmt_e(x):
-    return "0" if x == 0 else f"{x:.2e}"
-
-
-def tex_escape(s):
-    out = s.replace("\\", r"\textbackslash{}")
-    for c in "_%&#$":
-        out = out.replace(c, "\\" + c)
-    return out.replace("^", r"\textasciicircum{}").replace("~", r"\textasciitilde{}")
-
-
-def render(data, out_dir):
+def figure(data, out_dir):
+    """reports/error-vs-runtime.png: the error of each observable against its run time, every setting a marker."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -219,94 +207,25 @@ def render(data, out_dir):
     fig.savefig(png, dpi=100, metadata={"Software": None})  # no tool version or date in the file
     plt.close(fig)
 
-    meta = data["meta"]
-    md, tex = [], []
-    md += ["# Error against run time", "",
-           "The periodic compression of the HCP (scene `" + SCENE + "`, eq. 119 on x+, Table 15 material, overlap "
-           f"{OVERLAP:g} m), measured with `grainproof verify` by `bench/error_vs_runtime.py`. Each observable "
-           "against its exact prediction:", "",
-           "- **C11**: the stress-strain slope `slope_11` (eq. 11, least squares over the loading half period) against "
-           "the relaxed Cauchy tangent of the pre-stressed crystal, `theory('emt_prestressed/stress_strain_relaxed_voigt/0/0')`;",
-           "- **Bagi** (eq. 21) and **Satake** (eq. 56) strain `e_11` over all spheres against the imposed strain;",
-           "- **best-fit** (eqs. 30-33) against the exact `E (1 + S_11 lever_1)`, S the internal shift.", "",
-           "Time = the runner's stages that produce the observable (engine setup + dynamics, and for a strain its "
-           "tessellation or fit); scene parsing and the exact theory are left out. dt = t_c/r (eq. 117) is shortened "
-           "by less than half a step over the run so that the loading half period is a whole number of steps (the "
-           "reference `strain_imposed` is the boundary motion at exactly the half period; a run that stops up to "
-           "dt/2 short of it sees (pi tau/T)^2 less: 4e-7 at t_c/10, T = 4 ms). One axis is varied at a time "
-           "around the base setting " + label(BASE) + ", plus combinations aimed at 1e-6.", "",
-           f"Grid `{meta['grid']}`: {len(rows)} settings in {meta['seconds']:.0f} s wall-clock on {meta['machine']}; "
-           f"load before: `{meta['uptime_before']}`, after: `{meta['uptime_after']}` (a shared 2-core machine: "
-           "times are upper bounds on a quiet one).", "",
-           "![error against run time](error-vs-runtime.png)", ""]
-    tex += [r"\documentclass[a4paper,10pt]{article}", r"\usepackage[margin=1.8cm]{geometry}", r"\usepackage{graphicx}",
-            r"\usepackage{booktabs}", r"\usepackage{longtable}", r"\begin{document}", r"\section*{Error against run time}",
-            tex_escape("The periodic compression of the HCP (scene " + SCENE + ", eq. 119 on x+), measured with grainproof "
-                       "verify by bench/error_vs_runtime.py: C11 (slope of eq. 11) against the relaxed Cauchy tangent; "
-                       "Bagi (eq. 21), Satake (eq. 56) against the imposed strain; best-fit (eqs. 30-33) against "
-                       "E(1 + S lever). Time = engine setup + dynamics (+ the observable's own tessellation or fit). "
-                       f"Base setting: {label(BASE)}. Grid {meta['grid']}: {len(rows)} settings in {meta['seconds']:.0f} s "
-                       f"on {meta['machine']}; load before: {meta['uptime_before']}; after: {meta['uptime_after']}."), "",
-            r"\begin{center}\includegraphics[width=\textwidth]{error-vs-runtime.png}\end{center}"]
 
-    md += ["## Recommendation", "", "| observable | cheapest setting to 1e-3 | time (s) | cheapest setting to 1e-6 | time (s) |",
-           "|---|---|---|---|---|"]
-    tex += [r"\subsection*{Recommendation}", r"\begin{tabular}{lllll}\toprule",
-            r"observable & cheapest to $10^{-3}$ & time (s) & cheapest to $10^{-6}$ & time (s)\\\midrule"]
-    for key, _, _, _ in OBSERVABLES:
-        cells = []
-        for t in (1e-3, 1e-6):
-            c = cheapest(rows, key, t)
-            cells += [label(c), f"{c['seconds'][key]:.3g}"] if c else ["not reached in this grid", "-"]
-        md.append(f"| {key} | {cells[0]} | {cells[1]} | {cells[2]} | {cells[3]} |")
-        tex.append(tex_escape(f"{key} & {cells[0]} & {cells[1]} & {cells[2]} & {cells[3]}") + r"\\")
-    tex += [r"\bottomrule\end{tabular}", ""]
-    md += ["", data.get("discussion", ""), ""]
-    if data.get("discussion"):
-        tex += [tex_escape(data["discussion"]), ""]
 
-    for key, obs, ref, _ in OBSERVABLES:
-        md += [f"## {key}: `{obs}` against `{ref}`", "",
-               "| N | precision | dt | period (s) | strain | steps | relative error | time (s) |", "|---|---|---|---|---|---|---|---|"]
-        tex += [r"\subsection*{" + tex_escape(f"{key}: {obs}") + "}",
-                r"\begin{longtable}{rlllrrrr}\toprule",
-                r"N & precision & dt & period (s) & strain & steps & rel.\ error & time (s)\\\midrule"]
-        for r in sorted(rows, key=lambda r: r["seconds"][key]):
-            cells = [str(r["N"]), r["precision"], f"t_c/{r['dt_div']}", f"{r['period']:g}", f"{r['strain']:.1e}", str(r["steps"]),
-                     fmt_e(r["errors"][key]), f"{r['seconds'][key]:.3g}"]
-            md.append("| " + " | ".join(cells) + " |")
-            cells[2] = f"$t_c/{r['dt_div']}$"
-            tex.append(" & ".join(cells) + r"\\")
-        md.append("")
-        tex += [r"\bottomrule\end{longtable}", ""]
-
-    md += ["## How to run", "",
-           "    /usr/bin/python3 bench/error_vs_runtime.py --grainproof build/release/lib/cli/grainproof            # this grid",
-           "    /usr/bin/python3 bench/error_vs_runtime.py --grainproof build/release/lib/cli/grainproof --grid full  # the product",
-           "    /usr/bin/python3 bench/error_vs_runtime.py --from-json bench/error_vs_runtime.json                   # re-render", "",
-           "The full grid is the product N in {48, 384, 3000, 64000} x {double, quad, mpfr50} x t_c/{10, 20, 50, 100, 200} x "
-           "period {0.001, 0.004, 0.016, 0.064} s x strain {1.5e-6, 1.5e-8} (480 settings; mpfr50 at N = 64000 and "
-           "period 0.064 s alone is ~ 1e10 particle-steps, days on 2 cores): run it on a larger machine or restrict it.", ""]
-    tex += [r"\subsection*{How to run}", tex_escape("/usr/bin/python3 bench/error_vs_runtime.py --grainproof "
-            "build/release/lib/cli/grainproof [--grid full]; --from-json bench/error_vs_runtime.json re-renders."),
-            r"\end{document}", ""]
-    with open(os.path.join(out_dir, "error-vs-runtime.md"), "w") as f:
-        f.write("\n".join(md))
-    with open(os.path.join(out_dir, "error-vs-runtime.tex"), "w") as f:
-        f.write("\n".join(tex))
+def page_inputs(mat):
+    """What the page (lib/report/error_vs_runtime_page.cpp) reads besides the rows: the scene, the base setting and the
+    observables with their references."""
+    return {"scene": SCENE, "overlap": mat["overlap"], "base": BASE}, [
+        {"key": k, "observable": o, "reference": r} for k, o, r, _ in OBSERVABLES]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--grainproof", default=os.path.join(ROOT, "build/release/lib/cli/grainproof"))
     ap.add_argument("--grid", choices=["quick", "full"], default="quick")
-    ap.add_argument("--out", default=os.path.join(ROOT, "reports"))
-    ap.add_argument("--raw", default=os.path.join(ROOT, "bench/error_vs_runtime.json"))
-    ap.add_argument("--from-json", help="re-render the pages from saved measurements, run nothing")
-    ap.add_argument("--discussion", help="a text file with the discussion paragraph for the pages")
+    ap.add_argument("--out", default=os.path.join(ROOT, "reports"), help="where the figure goes (default reports)")
+    ap.add_argument("--data", default=DATA, help="the measurements (default reports/data/error-vs-runtime/measurements.json)")
+    ap.add_argument("--figure-only", action="store_true", help="redraw the figure from the saved measurements, run nothing")
     args = ap.parse_args()
-    if args.from_json:
-        with open(args.from_json) as f:
+    if args.figure_only:
+        with open(args.data) as f:
             data = json.load(f)
     else:
         settings = grid(args.grid)
@@ -321,17 +240,13 @@ def main():
                 cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
         except (OSError, StopIteration):
             pass
+        meta, observables = page_inputs(material(args.grainproof))
         data = {"meta": {"grid": args.grid, "seconds": secs, "uptime_before": up0, "uptime_after": up1,
-                         "machine": f"{os.cpu_count()} cores, {cpu}"}, "rows": rows}
-        with open(args.raw, "w") as f:
+                         "machine": f"{os.cpu_count()} cores, {cpu}", **meta}, "observables": observables, "rows": rows}
+        os.makedirs(os.path.dirname(args.data), exist_ok=True)
+        with open(args.data, "w") as f:
             json.dump(data, f, indent=1)
-    if args.discussion:
-        with open(args.discussion) as f:
-            data["discussion"] = f.read().strip()
-        if args.from_json:
-            with open(args.from_json, "w") as f:
-                json.dump(data, f, indent=1)
-    render(data, args.out)
+    figure(data, args.out)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,34 @@
+// One wall or periodic HCP of a given size, for the studies (`grainproof theory --packing n,p,q --json`): its sphere
+// count (eq. 141), walls (eqs. 138-140), the spheres touching each wall and the contact time (eq. 117) of the
+// thesis material, so that no study re-derives them.
+#pragma once
+
+#include <array>
+
+#include <gmpxx.h>
+#include <nlohmann/json.hpp>
+
+#include "theory/hcp/counts.hpp"
+#include "theory/output/document.hpp"
+
+namespace grainproof::theory {
+
+// The rational a decimal literal names: the shortest decimal of x (0.00107 -> 107/100000), as a study typed it.
+mpq_class decimal_rational(double x);
+
+// The wall lengths L_x, L_y, L_z of eqs. (138)-(140), exact and then rounded to double.
+std::array<double, 3> wall_box(PackingSize s, double radius, double overlap);
+
+// Spheres whose centre is a - delta from each wall (x-, x+, y-, y+, z-, z+), counted from eqs. (131)-(141): the x
+// walls hold the odd A rows (p a layer) and the even B rows (p - 1); y- the first A rows (n), y+ the last A rows
+// (even, n - 1), no B row (shifted l/(2 sqrt3) in y); z- the bottom A layer ((2n - 1) p), z+ the top B layer
+// ((2n - 1)(p - 1) + n - 1).
+std::array<long long, 6> wall_contact_counts(PackingSize s);
+
+// eq. (117) contact time of two equal spheres of the material, t_c = pi / sqrt(k/m12 - eta0^2), m12 = m/2 (eq. 118)
+double contact_time_of(const ThesisParameters& p);
+
+// {"n","p","q","N","box","volume_fraction","wall_contacts":{"x-",...},"t_c","dt"} of the wall packing of size s
+nlohmann::json packing_document(PackingSize s, const ThesisParameters& p);
+
+}  // namespace grainproof::theory
