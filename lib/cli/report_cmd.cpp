@@ -118,6 +118,8 @@ void register_report(CLI::App& app) {
       }
       const auto studies = report::study_pages(o->studies.empty() ? (fs::path(o->out) / "data").string() : o->studies, theory);
       for (const auto& sp : studies) {
+        if (std::find(pages.begin(), pages.end(), sp.name) != pages.end())
+          throw std::invalid_argument("page " + sp.name + " is named by a validation case and is a study's page (studies/README.md)");
         io::write_file_atomically((fs::path(o->out) / (sp.name + ".md")).string(), sp.page.markdown);
         io::write_file_atomically((fs::path(o->out) / (sp.name + ".tex")).string(), sp.page.latex);
       }
