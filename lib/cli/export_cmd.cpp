@@ -1,5 +1,5 @@
 // grainproof export lammps SCENE.toml --out DIR [--forces]: the scene as a LAMMPS input deck and data file
-// (lib/io/lammps_export.hpp documents every mapping). Run it with `cd DIR && lmp -in in.grainproof` or
+// (lib/sim/lammps_export.hpp documents every mapping). Run it with `cd DIR && lmp -in in.grainproof` or
 // `mpirun -np P lmp -in in.grainproof`. Exit 0 ok, 2 a bad scene or option, 1 an I/O failure.
 #include <iostream>
 #include <memory>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "lib/cli/commands.hpp"
-#include "lib/io/lammps_export.hpp"
+#include "lib/sim/lammps_export.hpp"
 #include "lib/io/scene.hpp"
 
 namespace grainproof::cli {
@@ -34,9 +34,9 @@ void register_export(CLI::App& app) {
   lmp->callback([o] {
     try {
       const auto scene = io::parse_scene_file(o->scene);
-      io::LammpsExportOptions eo;
+      sim::LammpsExportOptions eo;
       eo.forces = o->forces;
-      const auto d = io::export_lammps(scene, o->out, eo);
+      const auto d = sim::export_lammps(scene, o->out, eo);
       if (!o->quiet)
         std::cout << fmt::format("grainproof export lammps: wrote {0}/{1} and {0}/{2} ({3} + {4} steps, dt = {5:.6g} s, dump every {6} steps); "
                                  "run: cd {0} && mpirun -np 2 lmp -in {1}\n",

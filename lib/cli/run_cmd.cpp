@@ -1,4 +1,4 @@
-// grainproof run SCENE.toml --out DIR: run one scene (lib/io/run_scene.hpp); the format is in scenes/README.md.
+// grainproof run SCENE.toml --out DIR: run one scene (lib/sim/run_scene.hpp); the format is in scenes/README.md.
 // A progress bar with ETA on stderr when stderr is a terminal and not --quiet; --json prints
 // DIR/summary.json on stdout. Exit 0 ok, 1 the run failed, 2 a bad scene or option.
 #include <iostream>
@@ -7,7 +7,7 @@
 
 #include "lib/cli/commands.hpp"
 #include "lib/cli/progress.hpp"
-#include "lib/io/run_scene.hpp"
+#include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 
 namespace grainproof::cli {
@@ -38,7 +38,7 @@ void register_run(CLI::App& app) {
   cmd->callback([o] {
     try {
       const auto scene = io::parse_scene_file(o->scene);
-      io::RunOptions ro;
+      sim::RunOptions ro;
       ro.out_dir = o->out;
       ro.checkpoint_every = o->checkpoint_every;
       ro.resume = o->resume;
@@ -46,7 +46,7 @@ void register_run(CLI::App& app) {
       if (o->checkpoint_every < 0) throw std::invalid_argument("--checkpoint-every must be >= 0 (s)");
       ProgressBar bar("grainproof run", "steps", !o->quiet && stderr_is_terminal());
       if (bar.enabled()) ro.progress = [&bar](std::int64_t done, std::int64_t total) { bar.update(done, total); };
-      const auto res = io::run_scene(scene, ro);
+      const auto res = sim::run_scene(scene, ro);
       bar.finish();
       if (o->json) {
         std::cout << (res.completed ? res.summary : nlohmann::json{{"completed", false}, {"steps", res.steps}}).dump(1) << "\n";

@@ -1,36 +1,12 @@
-// Runs a scene: the relaxation phase (if any), the run phase with its loads, the outputs
-// (DIR/summary.json, MercuryDPM files when asked), checkpoints and restart.
+// Transitional: run_scene moved to lib/sim/run_scene.hpp (the protocol layer, above io). Kept for the files that
+// still include it here (tests/io/vtk_test.cpp, snapshot_reader_test.cpp, vtk_strain_test.cpp); remove it when
+// they include lib/sim/run_scene.hpp (lib/io must not include lib/sim).
 #pragma once
 
-#include <cstdint>
-#include <functional>
-#include <string>
-
-#include <nlohmann/json.hpp>
-
-#include "lib/io/scene.hpp"
+#include "lib/sim/run_scene.hpp"
 
 namespace grainproof::io {
-
-struct RunOptions {
-  std::string out_dir;
-  double checkpoint_every = 0.0;    // s of simulated time between checkpoints (DIR/checkpoint.bin); 0 = none
-  bool resume = false;              // continue from DIR/checkpoint.bin
-  std::int64_t stop_after_steps = -1;  // testing: stop at this step as if the process died (no commit)
-  // Called every `progress_every` steps with (steps done, steps expected: relaxation limit + run phase).
-  std::function<void(std::int64_t, std::int64_t)> progress;
-  std::int64_t progress_every = 256;
-};
-
-struct RunResult {
-  nlohmann::json summary;  // what DIR/summary.json holds (empty if the run was stopped early)
-  bool completed = false;
-  std::int64_t steps = 0;
-  std::int64_t resumed_from_step = -1;  // the checkpoint's step when options.resume
-};
-
-// Throws std::invalid_argument for a bad scene/option and std::runtime_error when the run fails
-// (energy blow-up, I/O); never leaves a complete-looking truncated file (atomic_file.hpp).
-RunResult run_scene(const Scene& scene, const RunOptions& options);
-
+using sim::run_scene;
+using sim::RunOptions;
+using sim::RunResult;
 }  // namespace grainproof::io

@@ -47,7 +47,7 @@
 #include "lib/analysis/volume_fraction.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/validation/case.hpp"
-#include "lib/validation/engine_points.hpp"
+#include "lib/sim/engine_points.hpp"
 #include "lib/validation/runner.hpp"
 #include "theory/hcp/contacts.hpp"
 
@@ -121,7 +121,7 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
   const bool want_rows = sd::names(c, {"sphere_row_"});
   if (!want_ma && !want_emt && !want_rows) return;
   vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
-  const analysis::PointSet<T> ps = engine_points(engine);
+  const analysis::PointSet<T> ps = sim::engine_points(engine);
   const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
   const T ball = T(4) / T(3) * dem::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);

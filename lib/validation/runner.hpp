@@ -1,4 +1,5 @@
-// Runs validation cases: each run of a case goes through the DEM engine in the scene's precision, the
+// Runs validation cases: each run of a case goes through the simulation protocol of `grainproof run`
+// (lib/sim/protocol.hpp) in the scene's precision, the
 // stages that ran are logged (so a case can show what it left out), the observables are measured and
 // every check is judged against its exact reference. The thesis' printed value is reported beside,
 // never judged.
@@ -9,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lib/sim/probe.hpp"
 #include "lib/validation/case.hpp"
 
 namespace grainproof::validation {
@@ -61,6 +63,7 @@ struct CaseResult {
 
 struct RunnerOptions {
   std::string root;  // repository root: scene paths in cases are relative to it
+  sim::Probe probe;  // testing: sees every event and step of each run's protocol (lib/sim/probe.hpp); empty = none
 };
 
 CaseResult run_case(const Case& c, const RunnerOptions& options);

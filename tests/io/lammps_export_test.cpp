@@ -1,4 +1,4 @@
-// grainproof export lammps (lib/io/lammps_export.hpp): the numbers of the mapping, the data file read back by
+// grainproof export lammps (lib/sim/lammps_export.hpp): the numbers of the mapping, the data file read back by
 // our own data reader against the engine's initial state, and the deck's lines for each kind of scene.
 // (That LAMMPS computes k delta + gamma0 d(delta)/dt from these lines is checked against LAMMPS itself in
 // tests/lammps, lammps.pair_force.)
@@ -12,11 +12,14 @@
 
 #include "lib/dem/engine.hpp"
 #include "lib/io/lammps_data.hpp"
-#include "lib/io/lammps_export.hpp"
+#include "lib/sim/lammps_export.hpp"
 #include "lib/io/scene.hpp"
 
-namespace grainproof::io {
+namespace grainproof::sim {
 namespace {
+
+using io::parse_scene_file;
+using io::read_lammps_data;
 
 Scene scene(const std::string& rel) { return parse_scene_file(std::string(GRAINPROOF_SOURCE_DIR) + "/" + rel); }
 
@@ -150,4 +153,4 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
 }
 
 }  // namespace
-}  // namespace grainproof::io
+}  // namespace grainproof::sim

@@ -9,10 +9,11 @@
 
 #include "lib/dem/engine.hpp"
 #include "lib/io/mercury.hpp"
-#include "lib/io/run_scene.hpp"
+#include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 
 namespace io = grainproof::io;
+namespace sim = grainproof::sim;
 namespace fs = std::filesystem;
 
 namespace {
@@ -77,27 +78,27 @@ void strip_wall_seconds(std::string& json) {
 TEST(RunScene, DeterministicAndRestartIsBitIdentical) {
   const auto sc = io::parse_scene(kScene, "test.toml");
   const auto a = tmpdir("a"), b = tmpdir("b"), c = tmpdir("c");
-  io::RunOptions oa;
+  sim::RunOptions oa;
   oa.out_dir = a.string();
-  const auto ra = io::run_scene(sc, oa);
+  const auto ra = sim::run_scene(sc, oa);
   ASSERT_TRUE(ra.completed);
-  io::RunOptions ob = oa;
+  sim::RunOptions ob = oa;
   ob.out_dir = b.string();
-  io::run_scene(sc, ob);
+  sim::run_scene(sc, ob);
   // Interrupted run: checkpoints every 3e-5 s (67 steps), killed at step 301 (after the relaxation, which
   // ends at its time limit, step 222), then resumed from the checkpoint of step 268.
-  io::RunOptions oc = oa;
+  sim::RunOptions oc = oa;
   oc.out_dir = c.string();
   oc.checkpoint_every = 3e-5;
   oc.stop_after_steps = 301;
-  const auto stopped = io::run_scene(sc, oc);
+  const auto stopped = sim::run_scene(sc, oc);
   EXPECT_FALSE(stopped.completed);
   EXPECT_FALSE(fs::exists(c / "summary.json"));      // nothing looks complete
   EXPECT_FALSE(fs::exists(c / "grainproof.fstat"));  // only grainproof.fstat.part
   EXPECT_TRUE(fs::exists(c / "grainproof.fstat.part"));
   oc.stop_after_steps = -1;
   oc.resume = true;
-  const auto resumed = io::run_scene(sc, oc);
+  const auto resumed = sim::run_scene(sc, oc);
   ASSERT_TRUE(resumed.completed);
   EXPECT_EQ(resumed.resumed_from_step, 268);  // the last checkpoint: 4 x round(3e-5 s / dt) = 4 x 67 steps
   for (const char* f : {"grainproof.ene", "grainproof.fstat", "grainproof.data"}) {
@@ -117,9 +118,9 @@ TEST(RunScene, DeterministicAndRestartIsBitIdentical) {
 TEST(RunScene, MercuryFilesReadBackAndMatchTheSummary) {
   const auto sc = io::parse_scene(kScene, "test.toml");
   const auto dir = tmpdir("files");
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = sim::run_scene(sc, o);
   const auto ene = io::read_ene_file((dir / "grainproof.ene").string());
   const auto data = io::read_data_file((dir / "grainproof.data").string());
   const auto fstat = io::read_fstat_file((dir / "grainproof.fstat").string());
@@ -144,9 +145,9 @@ TEST(RunScene, OnlyWhatTheSceneAsksForIsWritten) {
   text = text.substr(0, text.find("[output]")) + "[output]\nevery = 5e-5\nobservables = [\"energy\"]\n";
   const auto sc = io::parse_scene(text, "energy_only.toml");
   const auto dir = tmpdir("energy");
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = sim::run_scene(sc, o);
   EXPECT_FALSE(fs::exists(dir / "grainproof.fstat"));
   EXPECT_FALSE(fs::exists(dir / "grainproof.ene"));
   EXPECT_TRUE(r.summary["series"].contains("kinetic_energy"));
@@ -164,10 +165,10 @@ TEST(RunScene, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
   text.replace(text.find("dt = \"auto\""), 11, "dt = 2e-5");  // the limit 2/omega_max is ~7.8e-6 s here
   const auto sc = io::parse_scene(text, "fast.toml");
   const double limit = grainproof::dem::Engine<double>::stability_limit(sc.system);
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = tmpdir("dt").string();
   try {
-    io::run_scene(sc, o);
+    sim::run_scene(sc, o);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
@@ -190,10 +191,10 @@ TEST(RunScene, EnergyBlowUpStopsWithStepAndTime) {
   sc.system.material.background_damping = 0;
   sc.relax.enabled = false;
   sc.duration = 1.0;
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = tmpdir("blowup").string();
   try {
-    io::run_scene(sc, o);
+    sim::run_scene(sc, o);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();

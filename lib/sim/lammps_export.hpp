@@ -1,5 +1,5 @@
-// A scene (scene.hpp) as a LAMMPS input deck and data file: the same packing, material, loads, time step and
-// output times, for `grainproof export lammps SCENE.toml --out DIR` and the round trip of tests/lammps.
+// A scene (lib/io/scene.hpp) as a LAMMPS input deck and data file: the same packing, material, loads, time step,
+// output times and protocol (protocol.hpp: relaxation, then the loads; the step counts of schedule.hpp), for `grainproof export lammps SCENE.toml --out DIR` and the round trip of tests/lammps.
 //
 // The mapping (every line of the deck comes from one of these; README section "LAMMPS bridge"):
 //   units si, atom_style sphere, atom_modify map array; one atom type; data file line
@@ -59,7 +59,9 @@
 
 #include "lib/io/scene.hpp"
 
-namespace grainproof::io {
+namespace grainproof::sim {
+
+using io::Scene;
 
 struct LammpsExportOptions {
   bool forces = false;                 // dump fx fy fz too
@@ -95,4 +97,4 @@ LammpsDeck lammps_deck(const Scene& scene, const LammpsExportOptions& options = 
 // Writes DIR/<input_name> and DIR/<data_name> (creating DIR); returns the deck.
 LammpsDeck export_lammps(const Scene& scene, const std::string& dir, const LammpsExportOptions& options = {});
 
-}  // namespace grainproof::io
+}  // namespace grainproof::sim

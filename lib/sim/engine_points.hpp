@@ -5,7 +5,7 @@
 #include "lib/analysis/point_set.hpp"
 #include "lib/dem/engine.hpp"
 
-namespace grainproof::validation {
+namespace grainproof::sim {
 
 template <class T>
 analysis::PointSet<T> engine_points(const dem::Engine<T>& engine) {
@@ -22,4 +22,4 @@ analysis::PointSet<T> engine_points(const dem::Engine<T>& engine) {
   return ps;
 }
 
-}  // namespace grainproof::validation
+}  // namespace grainproof::sim

@@ -1,0 +1,131 @@
+// Table 23 strain observables of the validation runner (sec. 5.3; verify/cases/README.md): Bagi (eq. 21),
+// Satake (eq. 56) and best-fit (eqs. 30-33) strains of the whole packing or of its centre selection, between
+// the state at the start of the run phase and the final state, and the best-fit lever of an HCP's internal shift.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lib/analysis/bagi.hpp"
+#include "lib/analysis/point_set.hpp"
+#include "lib/analysis/satake.hpp"
+#include "lib/analysis/selection.hpp"
+#include "lib/analysis/strain_bestfit.hpp"
+#include "lib/validation/case.hpp"
+#include "lib/validation/run_util.hpp"
+#include "lib/validation/runner.hpp"
+
+namespace grainproof::validation {
+
+// ---- Table 23 strain observables (sec. 5.3, Table 23): reference = the state before the first step,
+// current = the final state, both as the engine's wrapped positions (what a snapshot file holds).
+
+// Which strain observables a case asks for (only those are computed: the tessellations of a large
+// packing are not free). Names: strain_{bagi,bestfit,satake}_{11,22,33}[_center], bestfit_lever_kk[_center].
+struct StrainWants {
+  bool bagi = false, satake = false, bestfit = false, any = false;
+};
+inline StrainWants strain_wants(const Case& c) {
+  StrainWants w;
+  for (const auto& ck : c.checks)
+    for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis}) {
+      w.bagi = w.bagi || f->find("strain_bagi_") != std::string::npos;
+      w.satake = w.satake || f->find("strain_satake_") != std::string::npos || f->find("satake_identity_") != std::string::npos;
+      w.bestfit = w.bestfit || f->find("strain_bestfit_") != std::string::npos || f->find("bestfit_lever_") != std::string::npos;
+      w.any = w.any || f->find("strain_imposed") != std::string::npos;
+    }
+  w.any = w.any || w.bagi || w.satake || w.bestfit;
+  return w;
+}
+
+
+// The B sublattice of a perfect HCP reference (theory/hcp/lattice.hpp: B = A + hcp_b_offset, whose in-plane
+// part is (a1 + a2)/3): the in-plane class round(3 alpha) mod 3 of alpha a1 + beta a2 = x - x_0, a1 = (l, 0),
+// a2 = (l/2, sqrt3 l/2). An HCP has two classes c and c + 1 (mod 3): the second is B. Throws if the reference
+// is not such a crystal (then the best-fit lever has no meaning).
+template <class T>
+std::vector<char> b_sublattice(const analysis::PointSet<T>& ps, double l) {
+  const std::size_t N = ps.size();
+  std::vector<int> cls(N);
+  bool seen[3] = {false, false, false};
+  const double s3 = std::sqrt(3.0);
+  for (std::size_t p = 0; p < N; ++p) {
+    const auto d = analysis::minimum_image(ps, math::Vec3<T>(ps.position[p] - ps.position[0]));
+    const double y = static_cast<double>(d[1]) / l, x = static_cast<double>(d[0]) / l;
+    const double beta = 2 * y / s3, alpha = x - beta / 2;
+    const double c3 = 3 * alpha;
+    // the classes are 1 apart in 3 alpha: 0.1 accepts a relaxed packing (a wall HCP: displacements < 1e-3 l)
+    if (std::abs(c3 - std::round(c3)) > 0.1 || std::abs(3 * beta - std::round(3 * beta)) > 0.1)
+      throw std::invalid_argument("strain observables: sphere " + std::to_string(p + 1) + " is not within 0.03 l of an HCP site of the reference (the best-fit lever needs the crystal)");
+    cls[p] = ((static_cast<long>(std::llround(c3)) % 3) + 3) % 3;
+    seen[cls[p]] = true;
+  }
+  const int present = seen[0] + seen[1] + seen[2];
+  if (present != 2) throw std::invalid_argument("strain observables: the reference has " + std::to_string(present) + " in-plane site classes, an HCP has 2");
+  int a = 0;
+  while (!(seen[a] && seen[(a + 1) % 3])) ++a;  // A = c, B = c + 1 (mod 3)
+  std::vector<char> b(N);
+  for (std::size_t p = 0; p < N; ++p) b[p] = cls[p] == (a + 1) % 3;
+  return b;
+}
+
+// The strain observables of one selection (suffix "" or "_center").
+template <class T>
+void strain_observables(const StrainWants& w, const analysis::PointSet<T>& ref, const analysis::PointSet<T>& cur,
+                        const analysis::Selection& sel, const std::string& suffix, const T& l, std::map<std::string, T>& vars,
+                        RunRecord& rec) {
+  static const char* kk[3] = {"11", "22", "33"};
+  auto put = [&](const std::string& name, const math::Mat3<T>& e) {
+    for (std::size_t k = 0; k < 3; ++k) vars["strain_" + name + "_" + kk[k] + suffix] = e(k, k);
+  };
+  if (w.bagi) {
+    auto t = Clock::now();
+    const analysis::BagiSystem<T> bagi(ref, sel);  // eq. (21)
+    put("bagi", bagi.strain(bagi.displacement_to(cur)).symmetric);
+    rec.stages.push_back({"strain bagi" + suffix + " (Delaunay, eq. 21)", since(t), 0});
+  }
+  if (w.satake) {
+    auto t = Clock::now();
+    const analysis::SatakeSystem<T> satake(ref, sel);  // eq. (56)
+    put("satake", satake.strain(satake.displacement_to(cur)).symmetric);
+    // (sum l (x) h)_kk / V: 1 for the whole periodic box; below 1 where faces are dropped (hull, selection edge)
+    const math::Mat3<T> lh = satake.branch_dual_sum();
+    for (std::size_t k = 0; k < 3; ++k) vars["satake_identity_" + std::string(kk[k]) + suffix] = lh(k, k) / satake.volume();
+    rec.stages.push_back({"strain satake" + suffix + " (power diagram, eq. 56)", since(t), 0});
+  }
+  if (w.bestfit) {
+    auto t = Clock::now();
+    const auto in = analysis::select(ref, sel);
+    const auto disp = analysis::displacements(ref, cur);
+    put("bestfit", analysis::bestfit_translations(ref, disp.u, in).symmetric);  // eqs. (30)-(33)
+    // Lever of the internal shift: u = E x + s [p in B] gives, by eqs. (30)-(33), e = E + s (x) A^-1 g with
+    // g = sum_{p in B, selected} (x_p - xbar), A = sum (x_p - xbar)(x_p - xbar)^T; so e_kk = E_kk + s_k lever_k / l
+    // with lever = l A^-1 g (dimensionless, a property of the reference positions alone).
+    const auto b = b_sublattice(ref, static_cast<double>(l));
+    math::Vec3<T> xm;
+    std::size_t n = 0;
+    for (std::size_t p = 0; p < ref.size(); ++p)
+      if (in[p]) xm += ref.position[p], ++n;
+    xm /= T(static_cast<long>(n));
+    math::Mat3<T> A;
+    math::Mat<T, 3, 1> g;
+    for (std::size_t p = 0; p < ref.size(); ++p) {
+      if (!in[p]) continue;
+      const math::Vec3<T> x = ref.position[p] - xm;
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j) A(i, j) += x[i] * x[j];
+        if (b[p]) g(i, 0) += x[i];
+      }
+    }
+    const auto lever = analysis::solve3(A, g, "best-fit lever");
+    for (std::size_t k = 0; k < 3; ++k) vars["bestfit_lever_" + std::string(kk[k]) + suffix] = l * lever(k, 0);
+    rec.stages.push_back({"strain bestfit" + suffix + " (eqs. 30-33)", since(t), 0});
+  }
+}
+
+}  // namespace grainproof::validation
