@@ -166,9 +166,12 @@ void run_in(const Case& c, const io::Scene& sc, const sim::Probe& probe, RunReco
 template <class T>
 void judge(const Case& c, const std::map<std::string, T>& vars, const std::string& label, CaseResult& res,
            std::map<std::size_t, std::vector<double>>& spread) {
-  const nlohmann::json& doc = theory_for(static_cast<double>(vars.at("a")), static_cast<double>(vars.at("delta")));
+  const nlohmann::json* doc = nullptr;  // the exact theory of the run's radius and overlap, built when a formula reads it
   Lookup lookup = [&](const std::string& f, const std::string& path) -> std::string {
-    if (f == "theory") return theory_decimal(doc, path);
+    if (f == "theory") {
+      if (!doc) doc = &theory_for(static_cast<double>(vars.at("a")), static_cast<double>(vars.at("delta")));
+      return theory_decimal(*doc, path);
+    }
     if (f == "printed") return printed_decimal(path);
     throw std::invalid_argument("unknown function " + f + "() (theory, printed)");
   };

@@ -244,9 +244,10 @@ TEST(Protocol, WallRelaxationToTheTimeLimitRunAndVerifyAreBitIdentical) {
   const auto& rec = p.result.runs[0];
   const auto* relax = series(rec, "relaxation");
   ASSERT_NE(relax, nullptr);
-  // E at t = 0 and at each check up to the limit: all of them are output times of the run
-  EXPECT_EQ(expect_energies_agree(p.summary, *relax), relax->rows.size());
-  EXPECT_GE(relax->rows.size(), 3u);
+  // E at t = 0, at each check (output times of the run: output.every = relax.check_every) and at the limit (not
+  // a multiple of the check interval here: no output there)
+  ASSERT_GE(relax->rows.size(), 3u);
+  EXPECT_EQ(expect_energies_agree(p.summary, *relax), relax->rows.size() - 1);
   // the relaxation ended at the limit, where the run phase starts: summary.json's relaxed_at
   EXPECT_EQ(relax->rows.back()[0], p.summary["relaxed_at"].get<double>());
   const auto* samples = series(rec, "samples");

@@ -26,7 +26,7 @@ const gv::RunRecord& only_run(const gv::CaseResult& r) {
 TEST(LeaveOut, VolumeFractionRunsNoDynamicsAndNoTessellation) {
   const std::string root = GRAINPROOF_SOURCE_DIR;
   auto c = gv::load_case(root + "/verify/cases/leave_out_volume_fraction.toml");
-  const auto result = gv::run_case(c, {root});
+  const auto result = gv::run_case(c, {root, {}});
   const auto& run = only_run(result);
   EXPECT_EQ(run.steps, 0);  // the observables come from no time step
   bool timed = false;
@@ -49,7 +49,7 @@ TEST(LeaveOut, VolumeFractionRunsNoDynamicsAndNoTessellation) {
 TEST(LeaveOut, BestFitBuildsNoTessellation) {
   const std::string root = GRAINPROOF_SOURCE_DIR;
   auto c = gv::load_case(root + "/verify/cases/leave_out_bestfit.toml");
-  const auto result = gv::run_case(c, {root});
+  const auto result = gv::run_case(c, {root, {}});
   const auto& run = only_run(result);
   bool bestfit = false, bagi_timed = false, satake_timed = false;
   for (const auto& s : run.stages) {
@@ -76,14 +76,14 @@ TEST(LeaveOut, AskingForBagiBuildsTheDelaunay) {
   auto ck = c.checks[0];
   ck.observable = "strain_bagi_11", ck.reference = "strain_imposed", ck.tolerance = 1e-9;
   c.checks.push_back(ck);
-  const auto result = gv::run_case(c, {root});
+  const auto result = gv::run_case(c, {root, {}});
   const auto& run = only_run(result);
   bool delaunay = false;
   for (const auto& s : run.stages) delaunay = delaunay || (has(s.name, "strain bagi") && has(s.name, "Delaunay") && !timed_only(s.name));
   EXPECT_TRUE(delaunay);
   // measure_tessellation_saving with a Bagi observable is refused: nothing is left out
   c.measure_tessellation_saving = true;
-  const auto refused = gv::run_case(c, {root});
+  const auto refused = gv::run_case(c, {root, {}});
   EXPECT_FALSE(refused.pass);
   EXPECT_NE(refused.failure.find("measure_tessellation_saving"), std::string::npos) << refused.failure;
 }

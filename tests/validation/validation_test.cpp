@@ -75,13 +75,13 @@ TEST(Runner, VolumeFractionCaseRunsNoDynamics) {
   auto c = gv::load_case(root + "/verify/cases/table8_volume_fraction.toml");
   c.runs.resize(1);
   c.measure_saving = false;
-  const auto r = gv::run_case(c, {root});
+  const auto r = gv::run_case(c, {root, {}});
   ASSERT_TRUE(r.pass) << r.failure;
   ASSERT_EQ(r.runs.size(), 1u);
   EXPECT_EQ(r.runs[0].steps, 0);
   for (const auto& s : r.runs[0].stages) EXPECT_EQ(s.name.find("dynamics"), std::string::npos) << s.name;
   c.measure_saving = true;
-  const auto m = gv::run_case(c, {root});
+  const auto m = gv::run_case(c, {root, {}});
   ASSERT_TRUE(m.pass) << m.failure;
   EXPECT_EQ(m.runs[0].steps, 0);             // the observables still come from no time step
   EXPECT_GT(m.runs[0].saving_steps, 0);      // the scene's own run phase, timed only
@@ -95,7 +95,7 @@ TEST(Runner, DisagreementFails) {
   c.runs.resize(1);
   c.measure_saving = false;
   c.checks[0].reference = "theory('volume_fraction')";  // pi/(3 sqrt2), overlap neglected: 0.14 % off
-  const auto r = gv::run_case(c, {root});
+  const auto r = gv::run_case(c, {root, {}});
   EXPECT_FALSE(r.pass);
   ASSERT_EQ(r.checks.size(), 1u);
   EXPECT_GT(std::abs(r.checks[0].deviation), 1e-3);
