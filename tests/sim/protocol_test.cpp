@@ -9,11 +9,13 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -145,8 +147,9 @@ fs::path tmpdir(const std::string& name) {
   return p;
 }
 
-// The scene text through both paths, each with a probe.
-Paths run_both(const std::string& name, const std::string& text, int samples) {
+// The scene text through both paths, each with a probe; overrides (the case's setup.override) change the
+// runner's scene only (the negative control).
+Paths run_both(const std::string& name, const std::string& text, int samples, const nlohmann::json& overrides = nlohmann::json::object()) {
   const fs::path dir = tmpdir(name);
   {
     std::ofstream(dir / "scene.toml") << text;
@@ -163,6 +166,7 @@ Paths run_both(const std::string& name, const std::string& text, int samples) {
   c.name = name;
   c.runs = {{"scene.toml", {}}};
   c.samples = samples;
+  c.overrides = overrides;
   validation::RunnerOptions vo;
   vo.root = dir.string();
   vo.probe = p.verify.probe();
@@ -172,13 +176,19 @@ Paths run_both(const std::string& name, const std::string& text, int samples) {
   return p;
 }
 
+// The first event at which the two paths' states differ (none: the same trajectory, event for event).
+std::optional<std::size_t> first_divergence(const Paths& p) {
+  const std::size_t n = std::min(p.run.events.size(), p.verify.events.size());
+  for (std::size_t k = 0; k < n; ++k)
+    if (p.run.events[k] != p.verify.events[k]) return k;
+  if (p.run.events.size() != p.verify.events.size()) return n;
+  return std::nullopt;
+}
+
 void expect_same_trajectory(const Paths& p) {
   ASSERT_GT(p.run.events.size(), 10u);
-  ASSERT_EQ(p.run.events.size(), p.verify.events.size());
-  for (std::size_t k = 0; k < p.run.events.size(); ++k) {
-    ASSERT_EQ(p.run.events[k].first, p.verify.events[k].first) << "event " << k;
-    ASSERT_EQ(p.run.events[k].second, p.verify.events[k].second) << "event " << k << ": the paths diverge";
-  }
+  const auto k = first_divergence(p);
+  EXPECT_FALSE(k) << "the paths diverge at event " << *k << ":\n" << p.run.events[*k].second << "\n" << p.verify.events[*k].second;
 }
 
 const validation::Series* series(const validation::RunRecord& r, const std::string& name) {
@@ -235,6 +245,15 @@ TEST(Protocol, PeriodicLoadRunAndVerifyAreBitIdentical) {
   for (std::size_t k = 0; k < ss->rows.size(); ++k)
     for (std::size_t q = 0; q < 3; ++q) EXPECT_EQ(ss->rows[k][1 + q], stress[k][q][q].get<double>()) << k;
   EXPECT_EQ(rec.steps, p.summary["steps"].get<long long>());
+}
+
+// The negative control: the runner's scene with dt one ulp larger (a case override) is another trajectory, and
+// the comparison finds it at the first step.
+TEST(Protocol, TheComparisonSeesAOneUlpDifferenceInDt) {
+  const Paths p = run_both("periodic_ulp", kPeriodic, 21, {{"run.dt", std::nextafter(1e-7, 1.0)}});
+  const auto k = first_divergence(p);
+  ASSERT_TRUE(k);
+  EXPECT_EQ(*k, 2u);  // events 0 and 1 (start, run start) are the state at t = 0, the same packing; 2 is the first step
 }
 
 TEST(Protocol, WallRelaxationToTheTimeLimitRunAndVerifyAreBitIdentical) {
