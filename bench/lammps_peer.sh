@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The LAMMPS peer of bench/dem_bench.cpp (not part of ctest): the same periodic HCP (eqs. 120-130, Table 15
-# material), the same dt = t_c/50, written by `grainproof export lammps` (lib/io/lammps_export.hpp: pair_style
+# material), the same dt = t_c/50, written by `grainproof export lammps` (lib/sim/lammps_export.hpp: pair_style
 # gran/hooke, fix deform by eq. 119 with remap x), one process, one thread.
 # Usage: bench/lammps_peer.sh [n ...]   (N = n^3 with p = q = n/2; default: 10 40 -> N = 1000, 64000)
 #   GRAINPROOF=path/to/grainproof (default: build/release/lib/cli/grainproof), LMP=lmp, STEPS=2000

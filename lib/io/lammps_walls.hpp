@@ -1,5 +1,5 @@
 // The wall file `grainproof export lammps` has LAMMPS write beside the dump of a wall scene (format in
-// lib/io/lammps_export.hpp): where the six walls are, and what force they carry, at each dump snapshot.
+// lib/sim/lammps_export.hpp): where the six walls are, and what force they carry, at each dump snapshot.
 //   # grainproof walls: step time xlo xhi ylo yhi zlo zhi F_xlo F_xhi F_ylo F_yhi F_zlo F_zhi
 //   <step> <time> <6 wall positions> <6 wall forces>      one line per snapshot, 14 numbers
 // The first line must be that header (it names the format); later lines starting with '#' and blank lines

@@ -14,7 +14,7 @@
 #include "lib/analysis/scalar_ops.hpp"
 #include "lib/io/lammps_dump.hpp"
 #include "lib/io/mercury.hpp"
-#include "lib/io/run_scene.hpp"
+#include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/io/snapshot_reader.hpp"
 
@@ -117,9 +117,9 @@ duration = 1e-4
 every = 5e-5
 files = ["data"]
 )", "reader.toml");
-  io::RunOptions ro;
+  sim::RunOptions ro;
   ro.out_dir = d.string();
-  const auto res = io::run_scene(scene, ro);
+  const auto res = sim::run_scene(scene, ro);
   ASSERT_TRUE(res.completed);
   const auto s0 = io::read_snapshot(d.string() + ":first"), s1 = io::read_snapshot(d.string());
   EXPECT_EQ(s0.format, "grainproof-run");

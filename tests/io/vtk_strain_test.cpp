@@ -24,7 +24,7 @@
 #include <unistd.h>
 
 #include "lib/analysis/particle_strain.hpp"
-#include "lib/io/run_scene.hpp"
+#include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 #include "tests/io/vtk_fixtures.hpp"
 
@@ -83,10 +83,10 @@ struct RunDir {
 };
 
 // Runs `sc` into `rd` with the default options.
-io::RunResult run_into(const io::Scene& sc, const RunDir& rd) {
-  io::RunOptions o;
+sim::RunResult run_into(const io::Scene& sc, const RunDir& rd) {
+  sim::RunOptions o;
   o.out_dir = rd.dir.string();
-  return io::run_scene(sc, o);
+  return sim::run_scene(sc, o);
 }
 
 // The imposed strain along x (tension positive) from the first and the last box of the summary's series.
@@ -150,22 +150,22 @@ void expect_written(const Vtu& v, const Recomputed& r) {
 struct Stopped {
   RunDir dir;
   io::Scene scene;
-  io::RunOptions options;
+  sim::RunOptions options;
 };
 void run_until(Stopped& st, std::int64_t stop, double checkpoint_every) {
   st.options.out_dir = st.dir.dir.string();
   st.options.checkpoint_every = checkpoint_every;
   st.options.stop_after_steps = stop;
-  ASSERT_FALSE(io::run_scene(st.scene, st.options).completed);
+  ASSERT_FALSE(sim::run_scene(st.scene, st.options).completed);
   st.options.stop_after_steps = -1;
   st.options.resume = true;
 }
 
 // That running `sc` with `o` throws E whose message holds every one of `parts`.
 template <class E>
-void expect_run_error(const io::Scene& sc, const io::RunOptions& o, const std::vector<std::string>& parts, const std::string& why) {
+void expect_run_error(const io::Scene& sc, const sim::RunOptions& o, const std::vector<std::string>& parts, const std::string& why) {
   try {
-    io::run_scene(sc, o);
+    sim::run_scene(sc, o);
     FAIL() << why;
   } catch (const E& e) {
     const std::string m = e.what();
@@ -269,7 +269,7 @@ TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
   ASSERT_TRUE(r.completed);
   Stopped parts{RunDir("parts"), sc, {}};
   run_until(parts, r.steps * 2 / 3, 3e-3);
-  const auto rr = io::run_scene(parts.scene, parts.options);
+  const auto rr = sim::run_scene(parts.scene, parts.options);
   ASSERT_TRUE(rr.completed);
   ASSERT_GT(rr.resumed_from_step, 0);
   const std::size_t outputs = r.summary["vtk"]["outputs"].get<std::size_t>();
@@ -315,7 +315,7 @@ std::vector<std::pair<double, std::string>> pvd_particles(const fs::path& pvd) {
 struct RelaxRun {
   explicit RelaxRun(const std::string& tag) : dir(tag) {}
   RunDir dir;
-  io::RunResult result;
+  sim::RunResult result;
   std::vector<std::pair<double, std::string>> files;  // (time, .vtu) per output
   std::size_t reference = 0;                          // index of the output at the end of the relaxation
 };
@@ -438,7 +438,7 @@ TEST(VtkStrainReference, ResumeAcrossTheRelaxationIsByteIdentical) {
   for (const std::int64_t stop : {relax_end - every / 2, relax_end + every / 2, relax_end + 3 * every / 2}) {
     Stopped st{RunDir("rpart" + std::to_string(stop)), sc, {}};
     run_until(st, stop, kRelaxCheckpoint);
-    const auto rr = io::run_scene(st.scene, st.options);
+    const auto rr = sim::run_scene(st.scene, st.options);
     ASSERT_TRUE(rr.completed);
     EXPECT_EQ(rr.resumed_from_step, (stop / every) * every);
     const auto got = outputs_of(st.dir.dir);
@@ -477,7 +477,7 @@ TEST(VtkStrainReference, Version002CheckpointsAreReadOrRejectedClearly) {
     Stopped st{RunDir("v2before"), sc, {}};
     run_until(st, relax_end - every / 2, kRelaxCheckpoint);
     to_002(st.dir.dir / "checkpoint.bin");
-    ASSERT_TRUE(io::run_scene(st.scene, st.options).completed);
+    ASSERT_TRUE(sim::run_scene(st.scene, st.options).completed);
     EXPECT_EQ(outputs_of(st.dir.dir), outputs_of(whole.dir));
   }
   {
@@ -538,7 +538,7 @@ TEST(VtkStrainReference, BadValuesAreRejectedNamingKeyValueAndRule) {
   auto sc = io::parse_scene(scene(strain), "code.toml");
   sc.output.vtk_strain_reference = "relaxed";
   RunDir rd("code");
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = rd.dir.string();
   expect_run_error<std::invalid_argument>(sc, o, {"output.vtk_strain_reference = \"relaxed\": needs a [relax] table"},
                                           "relaxed without [relax] ran");

@@ -14,7 +14,7 @@
 
 #include <unistd.h>
 
-#include "lib/io/run_scene.hpp"
+#include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/io/vtk.hpp"
 #include "tests/io/vtk_fixtures.hpp"
@@ -187,9 +187,9 @@ TEST(Vtk, SceneWritesASeriesParaViewCanOpen) {
                                   "vtk.toml");
   const fs::path dir = fs::temp_directory_path() / ("grainproof_vtk_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  io::RunOptions o;
+  sim::RunOptions o;
   o.out_dir = dir.string();
-  const auto r = io::run_scene(sc, o);
+  const auto r = sim::run_scene(sc, o);
   ASSERT_TRUE(r.completed);
   const auto pvd = parse_xml(slurp(dir / "hcp.pvd"));
   const auto sets = pvd->child("VTKFile")->child("Collection")->all("DataSet");
