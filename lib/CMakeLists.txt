@@ -1,6 +1,6 @@
 # grainproof -- the DEM and analysis library (packing, dem, analysis, tessellation, io) and the CLI.
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
-  packing/*.cpp dem/*.cpp analysis/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp validation/*.cpp)
+  packing/*.cpp dem/*.cpp analysis/*.cpp explain/*.cpp tessellation/*.cpp io/*.cpp report/*.cpp validation/*.cpp)
 # CGAL is confined to *_cgal.cpp, compiled apart: CGAL adds -frounding-math, which must not slow the DEM kernels.
 file(GLOB LIB_CGAL_SOURCES CONFIGURE_DEPENDS tessellation/*_cgal.cpp)
 list(REMOVE_ITEM LIB_SOURCES ${LIB_CGAL_SOURCES})

@@ -1,4 +1,5 @@
-// The contact network of one sphere in the layout of the thesis' Tables 9-12 (sec. 5.2.2), and the check of
+// The contact network of one sphere in the layout of the thesis' Tables 9-12 (sec. 5.2.2; printed by
+// lib/explain/contact_listing_markdown.hpp), and the check of
 // a snapshot against the exact HCP network (theory/hcp/contacts.hpp), with the largest deviation reported.
 //
 // Row order is the thesis' numbering rule (theory/CONVENTIONS.md): the in-plane contacts (|n_3| < 1/2)
@@ -9,7 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
+#include <stdexcept>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -30,6 +31,20 @@ struct ContactRow {
 template <class T>
 long sphere_id(const PointSet<T>& ps, std::size_t p) {
   return ps.id.empty() ? static_cast<long>(p + 1) : ps.id[p];
+}
+
+// The index of the sphere with file id `id` (ids empty: id = index + 1); throws std::invalid_argument
+// naming the id.
+template <class T>
+std::size_t sphere_index(const PointSet<T>& ps, long id) {
+  if (ps.id.empty()) {
+    if (id < 1 || static_cast<std::size_t>(id) > ps.size())
+      throw std::invalid_argument("explain: sphere id " + std::to_string(id) + " is not in 1.." + std::to_string(ps.size()));
+    return static_cast<std::size_t>(id - 1);
+  }
+  const auto it = std::find(ps.id.begin(), ps.id.end(), id);
+  if (it == ps.id.end()) throw std::invalid_argument("explain: sphere id " + std::to_string(id) + " is not in the snapshot");
+  return static_cast<std::size_t>(it - ps.id.begin());
 }
 
 namespace detail {
@@ -69,20 +84,6 @@ std::vector<ContactRow<T>> contact_listing(const PointSet<T>& ps, const ContactN
     return detail::thesis_order_key(na) < detail::thesis_order_key(nb);
   });
   return rows;
-}
-
-// Markdown table "Contact | n1 | n2 | n3 | overlap | force" (Tables 9/11/12 plus Table 10's overlap).
-template <class T>
-std::string contact_listing_markdown(const std::vector<ContactRow<T>>& rows) {
-  std::string out = "| Contact | n1 | n2 | n3 | overlap | force |\n|---|---|---|---|---|---|\n";
-  char buf[256];
-  for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "| %ld %ld | %.12g | %.12g | %.12g | %.4e | %.4e |\n", r.other_id, r.this_id,
-                  as_double(r.normal[0]), as_double(r.normal[1]), as_double(r.normal[2]), as_double(r.overlap),
-                  as_double(r.force));
-    out += buf;
-  }
-  return out;
 }
 
 // The check of a snapshot against the exact HCP contact network (eqs. 66, 67) in the thesis frame.

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "lib/analysis/contact_listing.hpp"
+#include "lib/explain/contact_listing_markdown.hpp"
 #include "lib/analysis/contacts.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/stress.hpp"
@@ -121,7 +122,7 @@ TEST(Contacts, ListingFollowsTheThesisNumbering) {
       EXPECT_LT(ga::norm_of(rows[c].normal - e), 1e-14) << "sphere " << p << " contact " << grainproof::theory::contact_labels()[c];
       EXPECT_EQ(rows[c].this_id, static_cast<long>(p + 1));
     }
-    const std::string md = ga::contact_listing_markdown(rows);
+    const std::string md = grainproof::explain::contact_listing_markdown(rows);
     EXPECT_NE(md.find("| " + std::to_string(rows[0].other_id) + " " + std::to_string(p + 1) + " | 1 |"), std::string::npos) << md;
   }
 }

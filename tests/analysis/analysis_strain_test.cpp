@@ -353,7 +353,7 @@ TEST(InternalShift, WhatEachDefinitionReturns) {
               ga::frobenius(cs.cambou.gradient) / sl);
 }
 
-#include "lib/analysis/analysis_json.hpp"
+#include "lib/explain/analysis_json.hpp"
 
 TEST(Json, StrainHasTheIssueFields) {
   const auto hcp = perfect_hcp<double>(6, 4, 4);
@@ -361,7 +361,7 @@ TEST(Json, StrainHasTheIssueFields) {
   E(0, 1) = 1e-3;
   std::vector<Vec3<double>> u;
   for (const auto& x : hcp.ps.position) u.push_back(E * x);
-  const auto j = ga::strain_json(ga::bestfit_translations(hcp.ps, u));
+  const auto j = grainproof::explain::strain_json(ga::bestfit_translations(hcp.ps, u));
   EXPECT_NEAR(j["gradient"][0][1].get<double>(), 1e-3, 1e-16);
   EXPECT_NEAR(j["symmetric"][1][0].get<double>(), 5e-4, 1e-16);
   EXPECT_TRUE(j["volume"].is_null());

@@ -1,4 +1,4 @@
-// Explain mode (lib/analysis/explain.hpp) and the octahedron re-split pass (lib/tessellation/resplit.hpp) on
+// Explain mode (lib/explain/explain.hpp) and the octahedron re-split pass (lib/tessellation/resplit.hpp) on
 // the perfect periodic HCP of the thesis' runs (tests/analysis/hcp_fixture.hpp).
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "lib/analysis/bagi.hpp"
-#include "lib/analysis/explain.hpp"
+#include "lib/explain/explain.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/tessellation/resplit.hpp"
 #include "tests/analysis/hcp_fixture.hpp"
@@ -98,7 +98,7 @@ TEST(Explain, BagiEdge18ThesisSplitPrintsTheExactComplementaryAreaVector) {
   E(0, 0) = -1e-4;
   E(1, 2) = 2e-5;
   const auto u = sys.affine(E);
-  const std::string md = analysis::explain_bagi_edge(sys, s.ps, u, id1, id8, "thesis");
+  const std::string md = grainproof::explain::explain_bagi_edge(sys, s.ps, u, id1, id8, "thesis");
   const auto thesis = theory::space_cells("thesis");
   const V3 d18 = theory::complementary_area(thesis, theory::thesis_spheres(theory::Layer::A)[1],
                                             theory::thesis_spheres(theory::Layer::A)[8]);
@@ -113,7 +113,7 @@ TEST(Explain, BagiEdge18CgalSplitMatchesTheTessellation) {
   const auto s = perfect_hcp<double>(nx, ny, nz);
   const analysis::BagiSystem<double> sys(s.ps);
   const auto u = sys.affine(math::Mat3<double>::identity() * 1e-5);
-  const std::string md = analysis::explain_bagi_edge(sys, s.ps, u, id1, id8, "cgal");
+  const std::string md = grainproof::explain::explain_bagi_edge(sys, s.ps, u, id1, id8, "cgal");
   const V3 d18 = theory::complementary_area(theory::space_cells("cgal"), theory::thesis_spheres(theory::Layer::A)[1],
                                             theory::thesis_spheres(theory::Layer::A)[8]);
   EXPECT_NE(md.find(vec(d18)), std::string::npos) << md;
@@ -124,7 +124,7 @@ TEST(Explain, NonLatticeSnapshotHasNoExactColumn) {
   auto s = perfect_hcp<double>(nx, ny, nz);
   s.ps.position[5][0] += 1e-9 * s.l;  // 1e-9 l >> the 1e-12 l lattice test
   const analysis::BagiSystem<double> sys(s.ps);
-  const std::string md = analysis::explain_bagi_edge(sys, s.ps, sys.affine({}), id1, id8, "cgal");
+  const std::string md = grainproof::explain::explain_bagi_edge(sys, s.ps, sys.affine({}), id1, id8, "cgal");
   EXPECT_NE(md.find("not an exact HCP lattice"), std::string::npos) << md;
   EXPECT_EQ(md.find("exact: d"), std::string::npos) << md;
 }
@@ -132,7 +132,7 @@ TEST(Explain, NonLatticeSnapshotHasNoExactColumn) {
 TEST(Explain, SatakeEdgeExactFaceOfAnInPlaneContact) {
   const auto s = perfect_hcp<double>(nx, ny, nz);
   const analysis::SatakeSystem<double> sys(s.ps);
-  const std::string md = analysis::explain_satake_edge(sys, s.ps, sys.affine({}), 1, 2);
+  const std::string md = grainproof::explain::explain_satake_edge(sys, s.ps, sys.affine({}), 1, 2);
   // Contact 1-2 (along x): its Dirichlet face is a trapezoid; h is along +x. The exact h is printed only after
   // it matched the double one; its x component is the face area.
   EXPECT_NE(md.find("exact (units of l)"), std::string::npos) << md;
@@ -157,7 +157,7 @@ TEST(Explain, SatakeEdge18RhombusFaceInCyclicOrder) {
   // The thesis' 1-8 contact (to the layer above): its Dirichlet face is a rhombus (theory::rhombus_dimensions).
   const auto s = perfect_hcp<double>(nx, ny, nz);
   const analysis::SatakeSystem<double> sys(s.ps);
-  const std::string md = analysis::explain_satake_edge(sys, s.ps, sys.affine({}), id1, id8);
+  const std::string md = grainproof::explain::explain_satake_edge(sys, s.ps, sys.affine({}), id1, id8);
   const auto sp = theory::thesis_spheres(theory::Layer::A);
   const V3 h18 = theory::dual_branch(theory::Layer::A)[8 - 2];  // contact order 1-2 .. 1-13
   EXPECT_NE(md.find("l_c = " + vec(sp[8] - sp[1])), std::string::npos) << md;
@@ -168,7 +168,7 @@ TEST(Explain, SatakeEdge18RhombusFaceInCyclicOrder) {
 TEST(Explain, BestfitExactColumnOnALattice) {
   const auto s = perfect_hcp<double>(nx, ny, nz);
   std::vector<math::Vec3<double>> u(s.ps.size());
-  const std::string md = analysis::explain_bestfit_sphere(s.ps, u, {}, 7);
+  const std::string md = grainproof::explain::explain_bestfit_sphere(s.ps, u, {}, 7);
   // x^7 - x_mean from the fixture's exact sites, and A / l^2 = sum (x - x_mean)(x - x_mean)^T, derived here.
   V3 mean{};
   for (const auto& x : s.exact) mean += x;
@@ -180,7 +180,7 @@ TEST(Explain, BestfitExactColumnOnALattice) {
   EXPECT_NE(md.find("| 3 | " + A(2, 0).str() + " | " + A(2, 1).str() + " | " + A(2, 2).str() + " |"), std::string::npos) << md;
   auto off = s;
   off.ps.position[3][1] += 1e-9 * s.l;  // no lattice any more (1e-9 l >> 1e-12 l)
-  const std::string md2 = analysis::explain_bestfit_sphere(off.ps, u, {}, 7);
+  const std::string md2 = grainproof::explain::explain_bestfit_sphere(off.ps, u, {}, 7);
   EXPECT_NE(md2.find("not an exact HCP lattice"), std::string::npos) << md2;
 }
 
@@ -190,16 +190,16 @@ TEST(Explain, BestfitResidualOfAnAffineFieldIsZero) {
   E(0, 1) = 3e-5;
   std::vector<math::Vec3<double>> u;
   for (const auto& x : s.ps.position) u.push_back(E * x);
-  const std::string md = analysis::explain_bestfit_sphere(s.ps, u, {}, 7);
+  const std::string md = grainproof::explain::explain_bestfit_sphere(s.ps, u, {}, 7);
   EXPECT_NE(md.find("residual"), std::string::npos);
-  EXPECT_THROW(analysis::explain_bestfit_sphere(s.ps, u, {}, 999), std::invalid_argument);
+  EXPECT_THROW(grainproof::explain::explain_bestfit_sphere(s.ps, u, {}, 999), std::invalid_argument);
 }
 
 TEST(Explain, UnknownEdgeIsAClearError) {
   const auto s = perfect_hcp<double>(nx, ny, nz);
   const analysis::BagiSystem<double> sys(s.ps);
   try {
-    analysis::explain_bagi_edge(sys, s.ps, sys.affine({}), 1, 40, "cgal");
+    grainproof::explain::explain_bagi_edge(sys, s.ps, sys.affine({}), 1, 40, "cgal");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("1-40"), std::string::npos) << e.what();

@@ -1,4 +1,4 @@
-// Explain mode of `grainproof analyze --explain` (teaching): the worked computation of one edge or one sphere,
+// Explain mode of `grainproof analyze --explain` (teaching; lib/explain renders, lib/analysis computes): the worked computation of one edge or one sphere,
 // in Markdown, in the thesis' layout.
 //   Bagi (secs. 2.2.1, 5.3.1; Tables 16-17, eqs. 162-170): the space cells containing edge m-n, their
 //     b^{k(t)} (eq. 15) and a^{k(t)} = -b^{k(t)}/3 (eq. 16) of the two edge nodes, the sum of eq. (20)
@@ -25,7 +25,11 @@
 #include "lib/math/vec.hpp"
 #include "theory/hcp/lattice.hpp"
 
-namespace grainproof::analysis {
+namespace grainproof::explain {
+
+using analysis::BagiSystem;
+using analysis::PointSet;
+using analysis::SatakeSystem;
 
 // A snapshot that is an exact HCP lattice about one of its spheres.
 struct ExactLattice {
@@ -41,10 +45,6 @@ struct ExactLattice {
 std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& frame, const PointSet<double>& ps,
                                               std::size_t centre, double rel_tol = 1e-12);
 
-// The index of the sphere with file id `id` (ids empty: id = index + 1); throws std::invalid_argument
-// naming the id.
-std::size_t sphere_index(const PointSet<double>& ps, long id);
-
 std::string explain_bagi_edge(const BagiSystem<double>& system, const PointSet<double>& reference,
                               const tessellation::Displacement<double>& u, long m, long n,
                               const std::string& split = "cgal");
@@ -53,4 +53,4 @@ std::string explain_satake_edge(const SatakeSystem<double>& system, const PointS
 std::string explain_bestfit_sphere(const PointSet<double>& reference, const std::vector<math::Vec3<double>>& u,
                                    const std::vector<char>& in, long id);
 
-}  // namespace grainproof::analysis
+}  // namespace grainproof::explain

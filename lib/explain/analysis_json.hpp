@@ -1,7 +1,8 @@
 // JSON views of the analysis results for `grainproof analyze --json` (issue 4): `strain.<name>` with
 // `gradient` (3x3, e_ij = du_i/dx_j), `symmetric`, `volume` (null when the definition has none), `n_used`;
 // `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components). Numbers as
-// doubles; the library keeps the working precision, the JSON is for reading.
+// doubles; the library keeps the working precision, the JSON is for reading. Rendering only (lib/explain):
+// the numbers come from lib/analysis.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,7 +11,9 @@
 #include "lib/analysis/emt_slopes.hpp"
 #include "lib/analysis/strain_bestfit.hpp"
 
-namespace grainproof::analysis {
+namespace grainproof::explain {
+
+using analysis::as_double;
 
 template <class T, std::size_t R, std::size_t C>
 nlohmann::json matrix_json(const math::Mat<T, R, C>& m) {
@@ -24,7 +27,7 @@ nlohmann::json matrix_json(const math::Mat<T, R, C>& m) {
 }
 
 template <class T>
-nlohmann::json strain_json(const StrainResult<T>& s) {
+nlohmann::json strain_json(const analysis::StrainResult<T>& s) {
   return {{"gradient", matrix_json(s.gradient)},
           {"symmetric", matrix_json(s.symmetric)},
           {"volume", s.volume ? nlohmann::json(as_double(*s.volume)) : nlohmann::json(nullptr)},
@@ -32,8 +35,8 @@ nlohmann::json strain_json(const StrainResult<T>& s) {
 }
 
 template <class T>
-nlohmann::json emt_json(const StaticEmt<T>& e, EmtConvention conv) {
-  return {{"convention", conv == EmtConvention::canonical ? "eq74" : "eq147_tav"},
+nlohmann::json emt_json(const analysis::StaticEmt<T>& e, analysis::EmtConvention conv) {
+  return {{"convention", conv == analysis::EmtConvention::canonical ? "eq74" : "eq147_tav"},
           {"C", matrix_json(e.C)},
           {"volume", as_double(e.volume)},
           {"n_spheres", e.n_spheres},
@@ -42,8 +45,8 @@ nlohmann::json emt_json(const StaticEmt<T>& e, EmtConvention conv) {
 }
 
 template <class T>
-nlohmann::json emt_slopes_json(const EmtFromSlopes<T>& e) {
+nlohmann::json emt_slopes_json(const analysis::EmtFromSlopes<T>& e) {
   return {{"C", matrix_json(e.C)}, {"uncertainty", matrix_json(e.uncertainty)}, {"known_columns", e.known}};
 }
 
-}  // namespace grainproof::analysis
+}  // namespace grainproof::explain

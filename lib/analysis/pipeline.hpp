@@ -1,0 +1,127 @@
+// The analysis pipeline of `grainproof analyze` as one library call: a request (the reference and current
+// point sets, already read, and what to compute) in, a result (all numbers) out. Only what is asked is
+// computed; each computation stage is named in `AnalysisResult::stages` (and reported to `on_stage` as it
+// starts). Rendering (JSON, text, Markdown explanations) is elsewhere: lib/explain/analysis_report.hpp.
+//   strains   bestfit (eqs. 30-33), liao (eq. 39), cambou (eq. 40), cambou_delaunay (eq. 41), bagi
+//             (eqs. 12-21), satake (eqs. 44-56) of the reference -> current displacement, over the selection;
+//             liao/cambou with rotations (eqs. 42-43) when both snapshots carry orientations and some is nonzero
+//   stress    eq. (11) of the current snapshot; emt eq. (74) / eq. (147), optionally density corrected (sec. 5.2.4)
+//   contacts  the current contact network against the exact HCP (sec. 5.2.2), one sphere's listing (Tables 9-12)
+//   volume fraction of a box, moving average (sec. 4.4.2), per-particle strains (particle_strain.hpp)
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/analysis/bagi.hpp"
+#include "lib/analysis/contact_listing.hpp"
+#include "lib/analysis/emt.hpp"
+#include "lib/analysis/particle_strain.hpp"
+#include "lib/analysis/point_set.hpp"
+#include "lib/analysis/satake.hpp"
+#include "lib/analysis/selection.hpp"
+#include "lib/analysis/strain_bestfit.hpp"
+#include "lib/analysis/volume_fraction.hpp"
+#include "lib/math/vec.hpp"
+
+namespace grainproof::analysis {
+
+// The strain definitions in the order they are computed (and printed).
+const std::vector<std::string>& strain_definitions();
+
+// One snapshot: positions, and per-sphere orientations when the format carries them (empty otherwise).
+struct AnalysisSnapshot {
+  PointSet<double> points;
+  std::vector<math::Mat3<double>> orientation;
+  bool orientation_angles = false;  // some orientation angle is nonzero
+};
+
+// What the explanation (lib/explain) of one edge or sphere needs kept from the computation.
+enum class ExplainKind { none, bagi, satake, bestfit };
+
+struct AnalysisRequest {
+  AnalysisSnapshot reference, current;
+  std::string selection = "all";       // all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14)
+  std::vector<std::string> strains;    // names of strain_definitions(), each once
+  bool stress = false;                 // eq. (11), needs stiffness
+  std::optional<EmtConvention> emt;    // eq. (74) (needs stiffness) or eq. (147)
+  std::optional<double> density_reference;  // with emt: phi_reference of C phi_ref / phi_measured (sec. 5.2.4)
+  bool contacts = false;               // the HCP network check, needs stiffness
+  long sphere = 0;                     // > 0: with contacts, that sphere's listing (file id)
+  double stiffness = 0;                // contact stiffness k, N/m
+  std::optional<AlignedBox<double>> volume_fraction_box;
+  std::optional<MovingAverageOptions> moving_average;  // its fraction.subtract_lenses is set from subtract_lenses
+  bool subtract_lenses = false;        // volume fraction and moving average
+  bool particle_strains = false;       // per-sphere bagi and best_fit strains at the current positions
+  ExplainKind explain = ExplainKind::none;
+  std::function<void(const std::string&)> on_stage;  // called as each stage starts (may be empty)
+};
+
+// Throws std::invalid_argument when the request asks for nothing or is inconsistent (the message names the
+// `grainproof analyze` option). Called by run_analysis; callers that read files call it first.
+void validate(const AnalysisRequest& request);
+
+struct RotationSummary {
+  bool present = false;  // both snapshots carry orientations and some angle is nonzero
+  bool used = false;
+  bool carried = false;  // both snapshots carry orientations at all
+  StrainResult<double> rotational;  // eq. (42): liao - cambou (when present)
+};
+
+struct ParticleStrainResult {
+  std::vector<math::Vec3<double>> displacement;  // per sphere, reference -> current
+  ParticleStrains<double> bagi, best_fit;
+};
+
+struct EmtResult {
+  EmtConvention convention = EmtConvention::canonical;
+  StaticEmt<double> emt;
+  struct DensityCorrection {
+    double phi_measured = 0, phi_reference = 0;
+    math::Voigt6<double> C;
+  };
+  std::optional<DensityCorrection> density_corrected;
+};
+
+struct ContactSummary {
+  std::size_t count = 0;
+  HcpNetworkCheck<double> check;
+  long worst_sphere_id = 0;
+  std::optional<std::vector<ContactRow<double>>> listing;  // the request's sphere (Tables 9-12)
+};
+
+struct AnalysisResult {
+  std::size_t spheres = 0;
+  std::vector<StrainResult<double>> strains;  // in the order of strain_definitions()
+  std::optional<RotationSummary> rotations;   // when liao or cambou was computed
+  std::optional<ParticleStrainResult> particles;
+  std::optional<double> current_volume;       // the selection's volume in the current snapshot (stress, emt)
+  std::optional<math::Mat3<double>> stress;
+  std::optional<EmtResult> emt;
+  std::optional<ContactSummary> contacts;
+  std::optional<VolumeFraction<double>> volume_fraction;
+  std::optional<MovingAverage<double>> moving_average;
+  std::vector<std::string> stages;
+
+  // Kept for an explanation (request.explain): the displacements and selection of the reference, and the
+  // tessellations with their displacement fields.
+  DisplacementField<double> displacements;
+  std::vector<char> in_reference;
+  std::shared_ptr<const BagiSystem<double>> bagi;
+  std::optional<tessellation::Displacement<double>> bagi_displacement;
+  std::shared_ptr<const SatakeSystem<double>> satake;
+  std::optional<tessellation::Displacement<double>> satake_displacement;
+};
+
+// The selection named by `text` (Selection::parse, or division:D: the centre sub-cell of Table 14's division
+// D of the reference's box). Throws std::invalid_argument naming the text and the rule.
+Selection parse_selection(const std::string& text, const PointSet<double>& reference);
+
+// The whole computation. Throws std::invalid_argument for a bad request or input (naming it) and what the
+// computations throw (std::domain_error for a singular fit, ...).
+AnalysisResult run_analysis(const AnalysisRequest& request);
+
+}  // namespace grainproof::analysis

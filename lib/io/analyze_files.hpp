@@ -1,0 +1,52 @@
+// `grainproof analyze` as one call over files: read the reference and current snapshots
+// (snapshot_reader.hpp), run the analysis pipeline (lib/analysis/pipeline.hpp), write the per-particle strains
+// to a VTK file if asked, and explain one edge or sphere (lib/explain/explain.hpp). The renderers turn the
+// result into the command's JSON object or text report.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lib/analysis/pipeline.hpp"
+#include "lib/io/snapshot_reader.hpp"
+
+namespace grainproof::io {
+
+struct ExplainRequest {
+  analysis::ExplainKind kind = analysis::ExplainKind::none;
+  long m = 0, n = 0;           // the edge (sphere ids) for bagi and satake
+  std::string split = "cgal";  // Bagi's octahedron split for the exact print (explain.hpp)
+};
+
+struct AnalyzeFilesRequest {
+  std::string reference, current;     // snapshot names PATH[:WHICH]; without WHICH the first and the last
+  SnapshotOptions snapshot;           // boundary, radius and wall file (default_which is set per snapshot)
+  analysis::AnalysisRequest analysis;  // what to compute; its snapshots are filled from the files
+  std::string vtk_file;               // non-empty: the per-particle strains go there (.vtu)
+  std::string volume_fraction_text;   // the volume-fraction box as written, for the report
+  ExplainRequest explain;
+  std::function<void(const std::string&)> on_warning;  // a reader's warning (may be empty)
+};
+
+struct AnalyzeFilesResult {
+  Snapshot reference, current;     // the files' snapshots (their points also in `request.analysis`)
+  analysis::AnalysisRequest request;
+  analysis::AnalysisResult result;
+  std::string explanation;         // Markdown, when an explanation was asked
+  std::vector<std::string> stages;  // read_ref, read_cur, the pipeline's, explain_<kind>
+  std::string vtk_file, volume_fraction_text;
+};
+
+// Throws std::invalid_argument for a bad request (naming the option), std::runtime_error for a file that
+// cannot be read, and what the pipeline throws. `request.analysis.on_stage` is called for every stage.
+AnalyzeFilesResult analyze_files(AnalyzeFilesRequest request);
+
+// The JSON object of `grainproof analyze --json`.
+nlohmann::json analyze_files_json(const AnalyzeFilesResult& r);
+// The text report of `grainproof analyze` (the explanation instead, when there is one).
+std::string analyze_files_text(const AnalyzeFilesResult& r);
+
+}  // namespace grainproof::io
