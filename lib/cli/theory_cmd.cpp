@@ -1,9 +1,9 @@
 // grainproof theory: the exact HCP theory as JSON, Markdown or LaTeX.
-#include <fstream>
 #include <iostream>
 #include <string>
 
 #include "lib/cli/commands.hpp"
+#include "lib/io/atomic_file.hpp"
 #include "lib/report/theory_report.hpp"
 #include "theory/output/document.hpp"
 
@@ -15,22 +15,12 @@ struct TheoryOptions {
   std::string md, tex;
 };
 
+// The report file, written atomically (lib/io/atomic_file.hpp); a failure is bad usage (exit 2).
 int write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) {
-      std::cerr << "grainproof theory: cannot write '" << path << "'\n";
-      return exit_usage;
-    }
-    out << text;
-    if (!out.flush()) {
-      std::cerr << "grainproof theory: write failed for '" << path << "'\n";
-      return exit_usage;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::cerr << "grainproof theory: cannot rename '" << tmp << "' to '" << path << "'\n";
+  try {
+    io::write_file_atomically(path, text);
+  } catch (const std::exception& e) {
+    std::cerr << "grainproof theory: " << e.what() << "\n";
     return exit_usage;
   }
   return exit_ok;

@@ -90,9 +90,12 @@ TEST(Pipeline, ComputesOnlyWhatIsAsked) {
 }
 
 // The current snapshot's quantities are the ones the analysis functions give when called directly: the
-// pipeline adds no arithmetic of its own (bitwise equality).
+// pipeline adds no arithmetic of its own (bitwise equality). Current = reference, the perfect HCP with every
+// contact at overlap delta (the affine field above opens some contacts: its stretch along z, 6e-4 l ~ 1.3e-6,
+// exceeds delta = 1e-6).
 TEST(Pipeline, StressAndEmtAreTheDirectCalls) {
   auto q = affine_pair();
+  q.current = q.reference;
   const auto hcp = ga::testing::perfect_hcp<double>(4, 4, 4);
   q.stress = true;
   q.emt = ga::EmtConvention::canonical;
