@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lib/analysis/dense.hpp"
 #include "lib/analysis/point_set.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 #include "lib/math/vec.hpp"
@@ -44,7 +45,7 @@ struct Cell {
     c.periodic = true;
     c.origin = origin;
     c.h = h;
-    c.h_inv = solve3(h, math::Mat3<T>::identity(), "cell: cell vectors h");
+    c.h_inv = inverse3(h, "cell: cell vectors h");  // Eigen (dense.hpp)
     return c;
   }
   // The periodic cell of `ps` deformed by the displacement gradient H: h' = (I + H) diag(L).

@@ -13,6 +13,8 @@
 #include <limits>
 #include <random>
 
+#include "lib/analysis/cell.hpp"
+#include "lib/analysis/dense.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 #include "lib/dem/scalar.hpp"
 
@@ -73,3 +75,28 @@ void agrees_with_eigen(int systems) {
 TEST(Solve3, AgreesWithEigenPartialPivLUInDouble) { agrees_with_eigen<double>(2000); }
 TEST(Solve3, AgreesWithEigenPartialPivLUInQuad) { agrees_with_eigen<grainproof::dem::quad>(300); }
 TEST(Solve3, AgreesWithEigenPartialPivLUInMpfr50) { agrees_with_eigen<grainproof::dem::mpfr50>(50); }
+
+// inverse3 (dense.hpp, Eigen's LU): A A^-1 = I to round-off in every precision -- 16 eps per entry covers the
+// ~10 operations of each product entry for these well-conditioned cells (condition ~2) -- and a singular
+// matrix is rejected. Cell::general uses it for a sheared periodic cell.
+template <class T>
+void inverse_is_inverse() {
+  Mat3<T> h;
+  h(0, 0) = T(2);
+  h(1, 1) = T(3);
+  h(2, 2) = T(5);
+  h(0, 1) = T(1) / T(3);  // a sheared cell: the cell vectors' columns are not orthogonal
+  h(1, 2) = T(-1) / T(7);
+  const auto cell = ga::Cell<T>::general({}, h);
+  const Mat3<T> P = h * cell.h_inv;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_LE(ga::abs_of(P(i, j) - T(i == j ? 1 : 0)), T(16) * std::numeric_limits<T>::epsilon()) << i << j;
+  Mat3<T> singular = h;
+  for (std::size_t j = 0; j < 3; ++j) singular(2, j) = singular(0, j) + singular(1, j);
+  EXPECT_THROW(ga::inverse3(singular, "test"), std::domain_error);
+}
+
+TEST(Inverse3, EigenInverseOfAShearedCellInDouble) { inverse_is_inverse<double>(); }
+TEST(Inverse3, EigenInverseOfAShearedCellInQuad) { inverse_is_inverse<grainproof::dem::quad>(); }
+TEST(Inverse3, EigenInverseOfAShearedCellInMpfr50) { inverse_is_inverse<grainproof::dem::mpfr50>(); }
