@@ -33,7 +33,6 @@ find_package(fmt REQUIRED)
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
 
-add_subdirectory(theory)
 add_subdirectory(lib)
 
 if(GRAINPROOF_BUILD_TESTS)

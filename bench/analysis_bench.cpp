@@ -13,11 +13,11 @@ using grainproof::math::Vec3;
 
 namespace {
 // A periodic HCP of about n spheres (nx = 2m, ny = 2m, nz = 2m rounded), in doubles, l = 2a - delta.
-ga::PointSet<double> hcp_of_size(std::size_t n) {
+grainproof::core::PointSet<double> hcp_of_size(std::size_t n) {
   const int m = std::max(2, static_cast<int>(std::round(std::cbrt(static_cast<double>(n) / 8.0))));
   const int nx = 2 * m, ny = 2 * m, nz = 2 * m;
   const double a = 1.07e-3, delta = 1e-6, l = 2 * a - delta, r3 = std::sqrt(3.0), h = std::sqrt(2.0 / 3.0);
-  ga::PointSet<double> ps;
+  grainproof::core::PointSet<double> ps;
   for (int t = 0; t < nz; ++t)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -27,7 +27,7 @@ ga::PointSet<double> hcp_of_size(std::size_t n) {
         ps.position.push_back(Vec3<double>{x, j * r3 / 2 + (b ? 1 / (2 * r3) : 0.0), t * h} * l);
         ps.radius.push_back(a);
       }
-  ps.boundary = ga::Boundary::periodic;
+  ps.boundary = grainproof::core::Boundary::periodic;
   ps.box_low = {-l / 4, -l / 4, -l / 4};
   ps.box_length = {nx * l, ny * r3 / 2 * l, nz * h * l};
   return ps;

@@ -23,7 +23,7 @@ dem::SystemSpec spec(int n, bool compress) {
   s.material = {2000.0, 1e5, 4e-2, 0.0};
   // As the LAMMPS peer (bench/lammps_peer.sh): the x+ face moves 1e-5 m inward during the timed steps;
   // eq. 119 with a half period of kSteps steps, so the box (and the remap) changes at every timed step.
-  if (compress) s.loads.push_back({0, +1, 1e-5, 2 * kSteps * dem::to_double(dem::Engine<double>::contact_time(s) / 50), 0.0});
+  if (compress) s.loads.push_back({0, +1, 1e-5, 2 * kSteps * math::to_double(dem::Engine<double>::contact_time(s) / 50), 0.0});
   return s;
 }
 
@@ -46,5 +46,5 @@ void BM_PeriodicHcp(benchmark::State& st) {
 // Double: exactly kSteps timed steps (the compression ends with them), repeated 3 times; the engine is
 // built anew for each repetition, outside the timing.
 BENCHMARK_TEMPLATE(BM_PeriodicHcp, double)->Args({10, 0})->Args({10, 1})->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kSteps / kChunk)->Repetitions(3);
-BENCHMARK_TEMPLATE(BM_PeriodicHcp, dem::quad)->Args({10, 0})->Args({10, 1})->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_PeriodicHcp, math::quad)->Args({10, 0})->Args({10, 1})->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "lib/analysis/scalar_ops.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/math/vec.hpp"
 
 namespace {
 
 using grainproof::math::Mat3;
 using grainproof::math::Vec3;
-using quad = grainproof::dem::quad;
-using mpfr50 = grainproof::dem::mpfr50;
+using quad = grainproof::math::quad;
+using mpfr50 = grainproof::math::mpfr50;
 
 constexpr std::size_t n_terms = 1 << 14;  // edges of a ~2000-sphere Delaunay tessellation
 

@@ -16,10 +16,10 @@ namespace gp = grainproof;
 namespace {
 
 // Periodic HCP, ni x 2 nr x 2 nk spheres, branch length l = 2a - delta of the thesis, in double.
-gp::analysis::PointSet<double> hcp(int ni, int nr, int nk) {
+gp::core::PointSet<double> hcp(int ni, int nr, int nk) {
   const double l = 2 * 1.07e-3 - 1e-6, s3 = std::sqrt(3.0), s23 = std::sqrt(2.0 / 3.0);
-  gp::analysis::PointSet<double> ps;
-  ps.boundary = gp::analysis::Boundary::periodic;
+  gp::core::PointSet<double> ps;
+  ps.boundary = gp::core::Boundary::periodic;
   for (int k = 0; k < 2 * nk; ++k)
     for (int j = 0; j < 2 * nr; ++j)
       for (int i = 0; i < ni; ++i) {
@@ -31,7 +31,7 @@ gp::analysis::PointSet<double> hcp(int ni, int nr, int nk) {
   return ps;
 }
 
-gp::analysis::PointSet<double> hcp_of_size(long n) {
+gp::core::PointSet<double> hcp_of_size(long n) {
   if (n <= 10000) return hcp(22, 11, 10);   // 9680
   if (n <= 100000) return hcp(46, 23, 23);  // 97336
   return hcp(100, 50, 50);                  // 1000000

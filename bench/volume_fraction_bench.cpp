@@ -66,35 +66,35 @@ void BM_SphereBoxCertified(benchmark::State& st) {  // relative 1e-13: float128/
 BENCHMARK(BM_SphereBoxCertified)->Arg(1)->Arg(2)->Arg(3)->Arg(6);
 
 // Thesis material (Table 15): a = 1.07e-3 m, delta = 1e-6 m.
-analysis::PointSet<double> point_set(packing::Packing pk) {
+core::PointSet<double> point_set(packing::Packing pk) {
   dem::SystemSpec spec;
   spec.packing = std::move(pk);
   spec.radius = 1.07e-3;
   spec.overlap = 1e-6;
   dem::Engine<double> e(spec);
-  analysis::PointSet<double> ps;
+  core::PointSet<double> ps;
   for (std::size_t i = 0; i < e.size(); ++i) {
     ps.position.push_back(e.position(i));
     ps.radius.push_back(e.radius());
   }
-  ps.boundary = spec.packing.boundary == packing::BoundaryKind::periodic ? analysis::Boundary::periodic
-                                                                           : analysis::Boundary::walls;
+  ps.boundary = spec.packing.boundary == packing::BoundaryKind::periodic ? core::Boundary::periodic
+                                                                           : core::Boundary::walls;
   const auto lo = e.box_low(), hi = e.box_high();
   ps.box_low = {lo[0], lo[1], lo[2]};
   ps.box_length = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
   return ps;
 }
 
-const analysis::PointSet<double>& wall_1584() {
+const core::PointSet<double>& wall_1584() {
   static const auto ps = point_set(packing::hcp_walls(12, 6, 6));
   return ps;
 }
-const analysis::PointSet<double>& periodic_1e5() {
+const core::PointSet<double>& periodic_1e5() {
   static const auto ps = point_set(packing::hcp_periodic(50, 25, 20));  // 4 n p q = 100000
   return ps;
 }
 
-void moving_average(benchmark::State& st, const analysis::PointSet<double>& ps) {
+void moving_average(benchmark::State& st, const core::PointSet<double>& ps) {
   analysis::MovingAverageOptions opt;  // diagonal, K = 11, 3 x 3 x 3
   opt.fraction.subtract_lenses = st.range(0) != 0;
   double avg = 0;

@@ -16,7 +16,7 @@ std::array<math::Vec3<T>, 4> BagiSystem<T>::nodes(const tessellation::Cell& c) c
 }
 
 template <class T>
-BagiSystem<T>::BagiSystem(const PointSet<T>& reference, const Selection& selection, const tessellation::Options& options)
+BagiSystem<T>::BagiSystem(const core::PointSet<T>& reference, const core::Selection& selection, const tessellation::Options& options)
     : reference_(reference), frame_(tessellation::make_frame(reference)) {
   tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::delaunay,
                                    options);
@@ -94,7 +94,7 @@ tessellation::TessellationStrain<T> BagiSystem<T>::strain_cellwise(const tessell
 }
 
 template class BagiSystem<double>;
-template class BagiSystem<dem::quad>;
-template class BagiSystem<dem::mpfr50>;
+template class BagiSystem<math::quad>;
+template class BagiSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

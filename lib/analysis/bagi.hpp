@@ -17,8 +17,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/core/point_set.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/math/vec.hpp"
 #include "lib/tessellation/frame.hpp"
 #include "lib/tessellation/strain.hpp"
@@ -31,7 +31,7 @@ class BagiSystem {
  public:
   // Tessellates the reference snapshot (throws what tessellation::tessellate and PointSet::validate throw,
   // and std::invalid_argument if the selection leaves no cell).
-  explicit BagiSystem(const PointSet<T>& reference, const Selection& selection = {},
+  explicit BagiSystem(const core::PointSet<T>& reference, const core::Selection& selection = {},
                       const tessellation::Options& options = {});
 
   const tessellation::Frame<T>& frame() const { return frame_; }
@@ -54,14 +54,14 @@ class BagiSystem {
   tessellation::Displacement<T> affine(const math::Mat3<T>& E) const {
     return tessellation::affine_displacement(frame_, E);
   }
-  tessellation::Displacement<T> displacement_to(const PointSet<T>& current) const {
+  tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const {
     return tessellation::displacement_between(reference_, frame_, current);
   }
 
  private:
   std::array<math::Vec3<T>, 4> nodes(const tessellation::Cell& c) const;
 
-  PointSet<T> reference_;
+  core::PointSet<T> reference_;
   tessellation::Frame<T> frame_;
   tessellation::Tessellation tess_;
   tessellation::EdgeTable edges_;
@@ -73,14 +73,14 @@ class BagiSystem {
 
 // Tessellate `reference`, take the displacements to `current` (lib/tessellation/frame.hpp), eq. (21).
 template <class T>
-tessellation::TessellationStrain<T> bagi_strain(const PointSet<T>& reference, const PointSet<T>& current,
-                                                const Selection& selection = {}) {
+tessellation::TessellationStrain<T> bagi_strain(const core::PointSet<T>& reference, const core::PointSet<T>& current,
+                                                const core::Selection& selection = {}) {
   const BagiSystem<T> system(reference, selection);
   return system.strain(system.displacement_to(current));
 }
 
 extern template class BagiSystem<double>;
-extern template class BagiSystem<dem::quad>;
-extern template class BagiSystem<dem::mpfr50>;
+extern template class BagiSystem<math::quad>;
+extern template class BagiSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "lib/analysis/dense.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 #include "lib/math/vec.hpp"
 
@@ -26,10 +26,10 @@ struct Cell {
   math::Mat3<T> h_inv;  // inverse of h
 
   // The cell of a PointSet: periodic -> h = diag(box_length); walls/open -> not periodic.
-  static Cell of(const PointSet<T>& ps) {
+  static Cell of(const core::PointSet<T>& ps) {
     Cell c;
     c.origin = ps.box_low;
-    if (ps.boundary != Boundary::periodic) return c;
+    if (ps.boundary != core::Boundary::periodic) return c;
     c.periodic = true;
     for (std::size_t k = 0; k < 3; ++k) {
       if (!(ps.box_length[k] > T(0)))
@@ -49,7 +49,7 @@ struct Cell {
     return c;
   }
   // The periodic cell of `ps` deformed by the displacement gradient H: h' = (I + H) diag(L).
-  static Cell deformed(const PointSet<T>& ps, const math::Mat3<T>& H) {
+  static Cell deformed(const core::PointSet<T>& ps, const math::Mat3<T>& H) {
     const Cell c0 = of(ps);
     if (!c0.periodic) throw std::invalid_argument("cell: a deformed cell needs a periodic point set");
     return general(ps.box_low, (math::Mat3<T>::identity() + H) * c0.h);

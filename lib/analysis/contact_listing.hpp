@@ -29,14 +29,14 @@ struct ContactRow {
 
 // The file id of sphere p: ps.id[p], or p + 1 when the point set has no ids.
 template <class T>
-long sphere_id(const PointSet<T>& ps, std::size_t p) {
+long sphere_id(const core::PointSet<T>& ps, std::size_t p) {
   return ps.id.empty() ? static_cast<long>(p + 1) : ps.id[p];
 }
 
 // The index of the sphere with file id `id` (ids empty: id = index + 1); throws std::invalid_argument
 // naming the id.
 template <class T>
-std::size_t sphere_index(const PointSet<T>& ps, long id) {
+std::size_t sphere_index(const core::PointSet<T>& ps, long id) {
   if (ps.id.empty()) {
     if (id < 1 || static_cast<std::size_t>(id) > ps.size())
       throw std::invalid_argument("explain: sphere id " + std::to_string(id) + " is not in 1.." + std::to_string(ps.size()));
@@ -63,7 +63,7 @@ inline std::array<double, 3> thesis_order_key(const math::Vec3<double>& n) {
 }  // namespace detail
 
 template <class T>
-std::vector<ContactRow<T>> contact_listing(const PointSet<T>& ps, const ContactNetwork<T>& net, std::size_t p) {
+std::vector<ContactRow<T>> contact_listing(const core::PointSet<T>& ps, const ContactNetwork<T>& net, std::size_t p) {
   if (p >= net.of_sphere.size())
     throw std::invalid_argument("contact listing: sphere index " + std::to_string(p) + " beyond the " +
                                 std::to_string(net.of_sphere.size()) + " spheres");
@@ -99,7 +99,7 @@ struct HcpNetworkCheck {
 };
 
 template <class T>
-HcpNetworkCheck<T> check_hcp_network(const PointSet<T>& ps, const ContactNetwork<T>& net) {
+HcpNetworkCheck<T> check_hcp_network(const core::PointSet<T>& ps, const ContactNetwork<T>& net) {
   HcpNetworkCheck<T> out;
   out.spheres = net.of_sphere.size();
   out.layer.assign(out.spheres, theory::Layer::A);

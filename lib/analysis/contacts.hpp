@@ -16,7 +16,7 @@
 
 #include "lib/analysis/cell.hpp"
 #include "lib/analysis/overlap.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 
 namespace grainproof::analysis {
 
@@ -43,7 +43,7 @@ struct ContactNetwork {
 // Throws std::invalid_argument if k <= 0, or if a periodic cell is too thin for one image per pair
 // (a width below 2 * 2 r_max would let a sphere touch another one twice, sec. 4.2.1).
 template <class T>
-ContactNetwork<T> find_contacts(const PointSet<T>& ps, const T& k, const Cell<T>& cell) {
+ContactNetwork<T> find_contacts(const core::PointSet<T>& ps, const T& k, const Cell<T>& cell) {
   ps.validate();
   if (!(k > T(0))) throw std::invalid_argument("contacts: stiffness k = " + std::to_string(as_double(k)) + " must be > 0");
   ContactNetwork<T> net;
@@ -161,7 +161,7 @@ ContactNetwork<T> find_contacts(const PointSet<T>& ps, const T& k, const Cell<T>
 }
 
 template <class T>
-ContactNetwork<T> find_contacts(const PointSet<T>& ps, const T& k) {
+ContactNetwork<T> find_contacts(const core::PointSet<T>& ps, const T& k) {
   return find_contacts(ps, k, Cell<T>::of(ps));
 }
 

@@ -23,7 +23,7 @@ bool local_best_fit(const math::Mat3<T>& F, const math::Mat3<T>& D, math::Mat3<T
 }
 
 template <class T>
-ParticleStrainSystem<T>::ParticleStrainSystem(const PointSet<T>& reference, const Selection& selection,
+ParticleStrainSystem<T>::ParticleStrainSystem(const core::PointSet<T>& reference, const core::Selection& selection,
                                               const tessellation::Options& options)
     : bagi_(reference, selection, options) {
   const auto& tess = bagi_.tessellation();
@@ -137,10 +137,10 @@ ParticleStrains<T> ParticleStrainSystem<T>::best_fit_strain(const tessellation::
 }
 
 template bool local_best_fit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
-template bool local_best_fit<dem::quad>(const math::Mat3<dem::quad>&, const math::Mat3<dem::quad>&, math::Mat3<dem::quad>&);
-template bool local_best_fit<dem::mpfr50>(const math::Mat3<dem::mpfr50>&, const math::Mat3<dem::mpfr50>&, math::Mat3<dem::mpfr50>&);
+template bool local_best_fit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
+template bool local_best_fit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&, math::Mat3<math::mpfr50>&);
 template class ParticleStrainSystem<double>;
-template class ParticleStrainSystem<dem::quad>;
-template class ParticleStrainSystem<dem::mpfr50>;
+template class ParticleStrainSystem<math::quad>;
+template class ParticleStrainSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

@@ -41,7 +41,7 @@
 #include <vector>
 
 #include "lib/analysis/bagi.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/math/vec.hpp"
 #include "lib/tessellation/cell_geometry.hpp"
 
@@ -70,7 +70,7 @@ template <class T>
 class ParticleStrainSystem {
  public:
   // Tessellates the reference snapshot once (what BagiSystem throws).
-  explicit ParticleStrainSystem(const PointSet<T>& reference, const Selection& selection = {},
+  explicit ParticleStrainSystem(const core::PointSet<T>& reference, const core::Selection& selection = {},
                                 const tessellation::Options& options = {});
 
   const BagiSystem<T>& bagi() const { return bagi_; }
@@ -81,7 +81,7 @@ class ParticleStrainSystem {
   ParticleStrains<T> best_fit_strain(const tessellation::Displacement<T>& u) const;  // eq. (41) per sphere
 
   tessellation::Displacement<T> affine(const math::Mat3<T>& E) const { return bagi_.affine(E); }
-  tessellation::Displacement<T> displacement_to(const PointSet<T>& current) const { return bagi_.displacement_to(current); }
+  tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const { return bagi_.displacement_to(current); }
 
  private:
   void check(const tessellation::Displacement<T>& u) const;
@@ -94,11 +94,11 @@ class ParticleStrainSystem {
 };
 
 extern template bool local_best_fit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
-extern template bool local_best_fit<dem::quad>(const math::Mat3<dem::quad>&, const math::Mat3<dem::quad>&, math::Mat3<dem::quad>&);
-extern template bool local_best_fit<dem::mpfr50>(const math::Mat3<dem::mpfr50>&, const math::Mat3<dem::mpfr50>&,
-                                                 math::Mat3<dem::mpfr50>&);
+extern template bool local_best_fit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
+extern template bool local_best_fit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&,
+                                                 math::Mat3<math::mpfr50>&);
 extern template class ParticleStrainSystem<double>;
-extern template class ParticleStrainSystem<dem::quad>;
-extern template class ParticleStrainSystem<dem::mpfr50>;
+extern template class ParticleStrainSystem<math::quad>;
+extern template class ParticleStrainSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

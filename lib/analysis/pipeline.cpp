@@ -34,8 +34,8 @@ void validate(const AnalysisRequest& q) {
                                             "--emt eq74 and --contacts (eq. 11, eq. 74)", q.stiffness));
 }
 
-Selection parse_selection(const std::string& text, const PointSet<double>& reference) {
-  if (text.rfind("division:", 0) != 0) return Selection::parse(text);
+core::Selection parse_selection(const std::string& text, const core::PointSet<double>& reference) {
+  if (text.rfind("division:", 0) != 0) return core::Selection::parse(text);
   char* end = nullptr;
   const std::string d = text.substr(9);
   const long D = std::strtol(d.c_str(), &end, 10);
@@ -50,15 +50,15 @@ namespace {
 struct Run {
   const AnalysisRequest& q;
   AnalysisResult& out;
-  Selection sel;
+  core::Selection sel;
   std::optional<double> volume;  // the selection's volume in the reference
   bool wants(const char* s) const { return std::find(q.strains.begin(), q.strains.end(), s) != q.strains.end(); }
   void stage(const std::string& name) const {
     out.stages.push_back(name);
     if (q.on_stage) q.on_stage(name);
   }
-  const PointSet<double>& R() const { return q.reference.points; }
-  const PointSet<double>& C() const { return q.current.points; }
+  const core::PointSet<double>& R() const { return q.reference.points; }
+  const core::PointSet<double>& C() const { return q.current.points; }
 };
 
 StrainResult<double> named(StrainResult<double> r, const char* name) {
@@ -154,7 +154,7 @@ void particle_strain_stage(Run& run) {
 // (the selection's box, else the packing's box).
 EmtResult::DensityCorrection density_correction(const Run& run, const StaticEmt<double>& e, double phi_ref) {
   AlignedBox<double> region = packing_box(run.C());
-  if (run.sel.kind == Selection::Kind::box)
+  if (run.sel.kind == core::Selection::Kind::box)
     for (std::size_t k = 0; k < 3; ++k) region.low[k] = run.sel.box[2 * k], region.high[k] = run.sel.box[2 * k + 1];
   const auto vf = volume_fraction(run.C(), region);
   return {vf.fraction, phi_ref, density_corrected(e.C, vf.fraction, phi_ref)};
@@ -168,7 +168,7 @@ void current_contacts_stage(Run& run) {
   const auto net = find_contacts(run.C(), q.stiffness > 0 ? q.stiffness : 1.0);
   const auto in_cur = select(run.C(), run.sel);
   const auto Vc = selection_volume(run.C(), run.sel);
-  const bool all = run.sel.kind == Selection::Kind::all;
+  const bool all = run.sel.kind == core::Selection::Kind::all;
   if ((q.stress || q.emt) && !Vc)
     throw std::invalid_argument("--select " + q.selection +
                                 ": a centre:N selection has no volume of its own; use box:... or all for --stress/--emt");
@@ -217,8 +217,8 @@ void volume_fraction_stages(Run& run) {
 
 AnalysisResult run_analysis(const AnalysisRequest& q) {
   validate(q);
-  const PointSet<double>& R = q.reference.points;
-  const PointSet<double>& C = q.current.points;
+  const core::PointSet<double>& R = q.reference.points;
+  const core::PointSet<double>& C = q.current.points;
   if (R.size() != C.size())
     throw std::invalid_argument(fmt::format("current snapshot: {} spheres, the reference has {} (the snapshots must hold the same spheres)",
                                             C.size(), R.size()));

@@ -20,7 +20,7 @@
 #include "lib/analysis/contact_listing.hpp"
 #include "lib/analysis/emt.hpp"
 #include "lib/analysis/particle_strain.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/strain_bestfit.hpp"
@@ -34,7 +34,7 @@ const std::vector<std::string>& strain_definitions();
 
 // One snapshot: positions, and per-sphere orientations when the format carries them (empty otherwise).
 struct AnalysisSnapshot {
-  PointSet<double> points;
+  core::PointSet<double> points;
   std::vector<math::Mat3<double>> orientation;
   bool orientation_angles = false;  // some orientation angle is nonzero
 };
@@ -118,7 +118,7 @@ struct AnalysisResult {
 
 // The selection named by `text` (Selection::parse, or division:D: the centre sub-cell of Table 14's division
 // D of the reference's box). Throws std::invalid_argument naming the text and the rule.
-Selection parse_selection(const std::string& text, const PointSet<double>& reference);
+core::Selection parse_selection(const std::string& text, const core::PointSet<double>& reference);
 
 // The whole computation. Throws std::invalid_argument for a bad request or input (naming it) and what the
 // computations throw (std::domain_error for a singular fit, ...).

@@ -11,7 +11,7 @@
 namespace grainproof::analysis {
 
 template <class T>
-SatakeSystem<T>::SatakeSystem(const PointSet<T>& reference, const Selection& selection,
+SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Selection& selection,
                               const tessellation::Options& options)
     : reference_(reference), frame_(tessellation::make_frame(reference)) {
   tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::regular,
@@ -98,7 +98,7 @@ tessellation::TessellationStrain<T> SatakeSystem<T>::strain(const tessellation::
 }
 
 template class SatakeSystem<double>;
-template class SatakeSystem<dem::quad>;
-template class SatakeSystem<dem::mpfr50>;
+template class SatakeSystem<math::quad>;
+template class SatakeSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

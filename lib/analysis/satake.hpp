@@ -22,8 +22,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/core/point_set.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/math/vec.hpp"
 #include "lib/tessellation/frame.hpp"
 #include "lib/tessellation/strain.hpp"
@@ -36,7 +36,7 @@ class SatakeSystem {
  public:
   // Throws what tessellation::tessellate and PointSet::validate throw, and std::invalid_argument if the
   // selection leaves no contact.
-  explicit SatakeSystem(const PointSet<T>& reference, const Selection& selection = {},
+  explicit SatakeSystem(const core::PointSet<T>& reference, const core::Selection& selection = {},
                         const tessellation::Options& options = {});
 
   const tessellation::Frame<T>& frame() const { return frame_; }
@@ -59,12 +59,12 @@ class SatakeSystem {
   tessellation::Displacement<T> affine(const math::Mat3<T>& E) const {
     return tessellation::affine_displacement(frame_, E);
   }
-  tessellation::Displacement<T> displacement_to(const PointSet<T>& current) const {
+  tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const {
     return tessellation::displacement_between(reference_, frame_, current);
   }
 
  private:
-  PointSet<T> reference_;
+  core::PointSet<T> reference_;
   tessellation::Frame<T> frame_;
   tessellation::Tessellation tess_;
   tessellation::EdgeTable edges_;
@@ -76,14 +76,14 @@ class SatakeSystem {
 };
 
 template <class T>
-tessellation::TessellationStrain<T> satake_strain(const PointSet<T>& reference, const PointSet<T>& current,
-                                                  const Selection& selection = {}) {
+tessellation::TessellationStrain<T> satake_strain(const core::PointSet<T>& reference, const core::PointSet<T>& current,
+                                                  const core::Selection& selection = {}) {
   const SatakeSystem<T> system(reference, selection);
   return system.strain(system.displacement_to(current));
 }
 
 extern template class SatakeSystem<double>;
-extern template class SatakeSystem<dem::quad>;
-extern template class SatakeSystem<dem::mpfr50>;
+extern template class SatakeSystem<math::quad>;
+extern template class SatakeSystem<math::mpfr50>;
 
 }  // namespace grainproof::analysis

@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "lib/analysis/cell.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 
 namespace grainproof::analysis {
 
 // The axis-aligned box of the system: the periodic box, the walls, or (open) the bounding box of the centres.
 template <class T>
-std::array<double, 6> system_box(const PointSet<T>& ps) {
+std::array<double, 6> system_box(const core::PointSet<T>& ps) {
   std::array<double, 6> b{};
-  if (ps.boundary != Boundary::open) {
+  if (ps.boundary != core::Boundary::open) {
     for (std::size_t k = 0; k < 3; ++k) {
       b[2 * k] = as_double(ps.box_low[k]);
       b[2 * k + 1] = as_double(ps.box_low[k] + ps.box_length[k]);
@@ -40,12 +40,12 @@ std::array<double, 6> system_box(const PointSet<T>& ps) {
 // as in Table 14 and Table 7), the piece whose lower corner is the box centre for odd ones.
 // Throws for divisions < 0.
 template <class T>
-Selection division_cell(const PointSet<T>& ps, int divisions) {
+core::Selection division_cell(const core::PointSet<T>& ps, int divisions) {
   if (divisions < 0)
     throw std::invalid_argument("selection: divisions = " + std::to_string(divisions) + " must be >= 0");
   const auto b = system_box(ps);
-  Selection s;
-  s.kind = Selection::Kind::box;
+  core::Selection s;
+  s.kind = core::Selection::Kind::box;
   const int pieces = divisions + 1;
   const int idx = pieces / 2;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -60,10 +60,10 @@ Selection division_cell(const PointSet<T>& ps, int divisions) {
 // first wrapped into the periodic box); centre:N -> the N centres nearest the box centre (minimum image
 // when periodic; ties broken by index, so the result is deterministic on a perfect lattice).
 template <class T>
-std::vector<char> select(const PointSet<T>& ps, const Selection& sel) {
+std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel) {
   const std::size_t N = ps.size();
   std::vector<char> in(N, 0);
-  if (sel.kind == Selection::Kind::all) {
+  if (sel.kind == core::Selection::Kind::all) {
     std::fill(in.begin(), in.end(), 1);
     return in;
   }
@@ -72,7 +72,7 @@ std::vector<char> select(const PointSet<T>& ps, const Selection& sel) {
     std::array<double, 3> x{};
     for (std::size_t k = 0; k < 3; ++k) {
       double v = as_double(ps.position[p][k]);
-      if (ps.boundary == Boundary::periodic) {
+      if (ps.boundary == core::Boundary::periodic) {
         const double lo = as_double(ps.box_low[k]), L = as_double(ps.box_length[k]);
         v = lo + (v - lo) - L * std::floor((v - lo) / L);
       }
@@ -80,7 +80,7 @@ std::vector<char> select(const PointSet<T>& ps, const Selection& sel) {
     }
     return x;
   };
-  if (sel.kind == Selection::Kind::box) {
+  if (sel.kind == core::Selection::Kind::box) {
     for (std::size_t p = 0; p < N; ++p) {
       const auto x = wrapped(p);
       bool inside = true;
@@ -107,11 +107,11 @@ std::vector<char> select(const PointSet<T>& ps, const Selection& sel) {
 // The volume a selection stands for: `all` -> the system box (periodic: the cell volume), `box` -> the box
 // volume; `centre:N` has none (nullopt: the caller must give one).
 template <class T>
-std::optional<T> selection_volume(const PointSet<T>& ps, const Selection& sel) {
-  if (sel.kind == Selection::Kind::centre) return std::nullopt;
-  if (sel.kind == Selection::Kind::box)
+std::optional<T> selection_volume(const core::PointSet<T>& ps, const core::Selection& sel) {
+  if (sel.kind == core::Selection::Kind::centre) return std::nullopt;
+  if (sel.kind == core::Selection::Kind::box)
     return T((sel.box[1] - sel.box[0]) * (sel.box[3] - sel.box[2]) * (sel.box[5] - sel.box[4]));
-  if (ps.boundary != Boundary::open) return ps.box_length[0] * ps.box_length[1] * ps.box_length[2];
+  if (ps.boundary != core::Boundary::open) return ps.box_length[0] * ps.box_length[1] * ps.box_length[2];
   return std::nullopt;
 }
 

@@ -57,7 +57,7 @@ struct DisplacementField {
   math::Mat3<T> cell_gradient;
 };
 template <class T>
-DisplacementField<T> displacements(const PointSet<T>& ref, const PointSet<T>& cur) {
+DisplacementField<T> displacements(const core::PointSet<T>& ref, const core::PointSet<T>& cur) {
   if (ref.size() != cur.size())
     throw std::invalid_argument("strain: reference has " + std::to_string(ref.size()) + " spheres, current " +
                                 std::to_string(cur.size()) + " (the snapshots must share ids and order)");
@@ -67,7 +67,7 @@ DisplacementField<T> displacements(const PointSet<T>& ref, const PointSet<T>& cu
   const Cell<T> cell = Cell<T>::of(cur);
   f.u.resize(ref.size());
   for (std::size_t p = 0; p < ref.size(); ++p) f.u[p] = cell.minimum_image(cur.position[p] - ref.position[p]);
-  if (ref.boundary == Boundary::periodic)
+  if (ref.boundary == core::Boundary::periodic)
     for (std::size_t k = 0; k < 3; ++k) f.cell_gradient(k, k) = cur.box_length[k] / ref.box_length[k] - T(1);
   return f;
 }
@@ -98,7 +98,7 @@ StrainResult<T> zero_result(std::string name, std::size_t n, std::optional<T> vo
 // eqs. (30)-(33) over the spheres with in[p] != 0 (empty: all). Positions are the reference ones as stored
 // (a periodic snapshot's wrapped positions: the fit then depends on where the box is cut -- see the tests).
 template <class T>
-StrainResult<T> bestfit_translations(const PointSet<T>& ref, const std::vector<math::Vec3<T>>& u,
+StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::vector<math::Vec3<T>>& u,
                                      const std::vector<char>& in = {}, std::optional<T> volume = std::nullopt) {
   const std::size_t N = ref.size();
   if (u.size() != N)
@@ -131,7 +131,7 @@ StrainResult<T> bestfit_translations(const PointSet<T>& ref, const std::vector<m
 
 // eq. (41): Cambou on given pairs (Delaunay edges), l from the reference positions and cell.
 template <class T>
-StrainResult<T> cambou_pairs(const PointSet<T>& ref, const std::vector<Pair>& pairs, const std::vector<math::Vec3<T>>& u,
+StrainResult<T> cambou_pairs(const core::PointSet<T>& ref, const std::vector<Pair>& pairs, const std::vector<math::Vec3<T>>& u,
                              const math::Mat3<T>& cell_gradient = {}, const std::vector<char>& in = {},
                              std::optional<T> volume = std::nullopt, std::string name = "cambou_delaunay") {
   const Cell<T> cell = Cell<T>::of(ref);
@@ -157,7 +157,7 @@ StrainResult<T> cambou_pairs(const PointSet<T>& ref, const std::vector<Pair>& pa
 
 // Pairs given as (i, j) only: the image is the minimum one in the reference cell.
 template <class T>
-std::vector<Pair> minimum_image_pairs(const PointSet<T>& ref, const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
+std::vector<Pair> minimum_image_pairs(const core::PointSet<T>& ref, const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
   const Cell<T> cell = Cell<T>::of(ref);
   std::vector<Pair> out;
   out.reserve(edges.size());
@@ -185,7 +185,7 @@ struct ContactStrains {
 // (relative_rotations; small_rotation(phi) for eq. 43's small phi), or empty (no rotations: frictionless
 // spheres -- Liao = Cambou and the rotational part is exactly zero).
 template <class T>
-ContactStrains<T> contact_strains(const PointSet<T>& ref, const ContactNetwork<T>& net, const std::vector<math::Vec3<T>>& u,
+ContactStrains<T> contact_strains(const core::PointSet<T>& ref, const ContactNetwork<T>& net, const std::vector<math::Vec3<T>>& u,
                                   const math::Mat3<T>& cell_gradient = {}, const std::vector<math::Mat3<T>>& rotation = {},
                                   const std::vector<char>& in = {}, std::optional<T> volume = std::nullopt) {
   if (u.size() != ref.size())

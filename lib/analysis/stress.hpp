@@ -25,7 +25,7 @@ math::Mat3<T> stress(const ContactNetwork<T>& net, const T& volume) {
 
 // eq. (11) over the spheres with in[p] != 0, volume V of the selection.
 template <class T>
-math::Mat3<T> stress(const PointSet<T>& ps, const ContactNetwork<T>& net, const std::vector<char>& in, const T& volume) {
+math::Mat3<T> stress(const core::PointSet<T>& ps, const ContactNetwork<T>& net, const std::vector<char>& in, const T& volume) {
   math::Mat3<T> s;
   for (const auto& c : net.contacts) {
     T w(0);  // sum over the selected spheres of c of their branch to the contact point, r_p - delta/2

@@ -171,7 +171,7 @@ void for_each_overlapping_pair(const std::vector<Piece<T>>& pieces, const Aligne
 }  // namespace
 
 template <class T>
-VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& box, const VolumeFractionOptions& options) {
+VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<T>& box, const VolumeFractionOptions& options) {
   using std::ceil;
   using std::floor;
   ps.validate();
@@ -182,7 +182,7 @@ VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& bo
   out.box = box;
   out.box_volume = box.volume();
   const T four_thirds_pi = T(4) / T(3) * detail::pi_of<T>();
-  const bool periodic = ps.boundary == Boundary::periodic;
+  const bool periodic = ps.boundary == core::Boundary::periodic;
 
   std::vector<Piece<T>> cut, touching;
   Sum<T> solid, spheres;
@@ -265,8 +265,8 @@ VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& bo
 }
 
 template <class T>
-AlignedBox<T> packing_box(const PointSet<T>& ps) {
-  if (ps.boundary == Boundary::open)
+AlignedBox<T> packing_box(const core::PointSet<T>& ps) {
+  if (ps.boundary == core::Boundary::open)
     throw std::invalid_argument("packing box: the point set has open boundaries and no box (pass the box explicitly)");
   ps.validate();
   return {ps.box_low, ps.box_low + ps.box_length};
@@ -348,7 +348,7 @@ AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverag
 }
 
 template <class T>
-MovingAverage<T> moving_average(const PointSet<T>& ps, const AlignedBox<T>& whole, const MovingAverageOptions& options) {
+MovingAverage<T> moving_average(const core::PointSet<T>& ps, const AlignedBox<T>& whole, const MovingAverageOptions& options) {
   moving_average_cell(whole, options, 0);  // validates the options
   MovingAverage<T> out;
   T sum(0), err(0);
@@ -365,11 +365,11 @@ MovingAverage<T> moving_average(const PointSet<T>& ps, const AlignedBox<T>& whol
 #define GRAINPROOF_VOLUME_FRACTION(T)                                                                                  \
   template VolumeBound<T> sphere_box_volume<T>(const math::Vec3<T>&, const T&, const AlignedBox<T>&, const T&,        \
                                                const T&);                                                             \
-  template VolumeFraction<T> volume_fraction<T>(const PointSet<T>&, const AlignedBox<T>&, const VolumeFractionOptions&); \
-  template AlignedBox<T> packing_box<T>(const PointSet<T>&);                                                          \
+  template VolumeFraction<T> volume_fraction<T>(const core::PointSet<T>&, const AlignedBox<T>&, const VolumeFractionOptions&); \
+  template AlignedBox<T> packing_box<T>(const core::PointSet<T>&);                                                          \
   template AlignedBox<T> centre_cell<T>(const AlignedBox<T>&, int, EvenCentre);                                       \
   template AlignedBox<T> moving_average_cell<T>(const AlignedBox<T>&, const MovingAverageOptions&, int);             \
-  template MovingAverage<T> moving_average<T>(const PointSet<T>&, const AlignedBox<T>&, const MovingAverageOptions&);
+  template MovingAverage<T> moving_average<T>(const core::PointSet<T>&, const AlignedBox<T>&, const MovingAverageOptions&);
 
 GRAINPROOF_VOLUME_FRACTION(double)
 GRAINPROOF_VOLUME_FRACTION(quad)

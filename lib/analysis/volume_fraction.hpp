@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/sphere_box_volume.hpp"
 
 namespace grainproof::analysis {
@@ -61,11 +61,11 @@ struct VolumeFraction {
 // Throws std::invalid_argument for an invalid point set (PointSet::validate) or a box with low > high or a
 // zero width (its volume fraction is undefined), naming the axis, the values and the rule.
 template <class T>
-VolumeFraction<T> volume_fraction(const PointSet<T>& ps, const AlignedBox<T>& box, const VolumeFractionOptions& options = {});
+VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<T>& box, const VolumeFractionOptions& options = {});
 
 // The packing's box: periodic and walls [box_low, box_low + box_length]; an open set has none (throws).
 template <class T>
-AlignedBox<T> packing_box(const PointSet<T>& ps);
+AlignedBox<T> packing_box(const core::PointSet<T>& ps);
 
 // Centre sub-cell of the division of `whole` by d cuts per axis into m = d + 1 cells per axis (Table 14:
 // d = 0 is the whole box, d = 2 the centre of 3 x 3 x 3). The cell has the grid's edge L/m. For odd m it is
@@ -113,9 +113,9 @@ template <class T>
 AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverageOptions& options, int sample);
 
 template <class T>
-MovingAverage<T> moving_average(const PointSet<T>& ps, const AlignedBox<T>& whole, const MovingAverageOptions& options = {});
+MovingAverage<T> moving_average(const core::PointSet<T>& ps, const AlignedBox<T>& whole, const MovingAverageOptions& options = {});
 template <class T>
-MovingAverage<T> moving_average(const PointSet<T>& ps, const MovingAverageOptions& options = {}) {
+MovingAverage<T> moving_average(const core::PointSet<T>& ps, const MovingAverageOptions& options = {}) {
   return moving_average(ps, packing_box(ps), options);
 }
 

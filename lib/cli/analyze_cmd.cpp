@@ -1,5 +1,5 @@
 // grainproof analyze --ref A --cur B [...]: the micromechanics of chapter 2 over all spheres of a snapshot pair.
-// Parses the options into a request, calls io::analyze_files (read, lib/analysis/pipeline.hpp, explain), prints.
+// Parses the options into a request, calls sim::analyze_files (read, lib/analysis/pipeline.hpp, explain), prints.
 // Snapshot names: lib/io/snapshot_reader.hpp.
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "lib/cli/commands.hpp"
-#include "lib/io/analyze_files.hpp"
+#include "lib/sim/analyze_files.hpp"
 
 namespace grainproof::cli {
 
@@ -90,8 +90,8 @@ analysis::MovingAverageOptions parse_moving_average(const std::string& text) {
 }
 
 // --explain KIND with --edge M-N (bagi, satake) or --sphere ID (bestfit).
-io::ExplainRequest parse_explain(const AnalyzeOptions& o) {
-  io::ExplainRequest e;
+sim::ExplainRequest parse_explain(const AnalyzeOptions& o) {
+  sim::ExplainRequest e;
   e.split = o.split;
   if (o.explain.empty()) return e;
   e.kind = o.explain == "bagi" ? ExplainKind::bagi : o.explain == "satake" ? ExplainKind::satake : ExplainKind::bestfit;
@@ -105,14 +105,14 @@ io::ExplainRequest parse_explain(const AnalyzeOptions& o) {
   return e;
 }
 
-io::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
-  io::AnalyzeFilesRequest r;
+sim::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
+  sim::AnalyzeFilesRequest r;
   r.reference = o.ref;
   r.current = o.cur;
   if (!o.boundary.empty())
-    r.snapshot.boundary = o.boundary == "periodic" ? analysis::Boundary::periodic
-                          : o.boundary == "walls"  ? analysis::Boundary::walls
-                                                   : analysis::Boundary::open;
+    r.snapshot.boundary = o.boundary == "periodic" ? core::Boundary::periodic
+                          : o.boundary == "walls"  ? core::Boundary::walls
+                                                   : core::Boundary::open;
   if (o.radius > 0) r.snapshot.radius = o.radius;
   r.snapshot.walls = o.walls;
   auto& q = r.analysis;
@@ -144,9 +144,9 @@ io::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
 }
 
 int analyze(const AnalyzeOptions& o) {
-  const auto r = io::analyze_files(parse_request(o));
-  if (o.json_out) std::cout << io::analyze_files_json(r).dump(1) << "\n";
-  else std::cout << io::analyze_files_text(r);
+  const auto r = sim::analyze_files(parse_request(o));
+  if (o.json_out) std::cout << sim::analyze_files_json(r).dump(1) << "\n";
+  else std::cout << sim::analyze_files_text(r);
   return exit_ok;
 }
 

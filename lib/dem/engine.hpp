@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "lib/dem/contact_law.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/dem/system.hpp"
 #include "lib/math/vec.hpp"
 
@@ -184,7 +184,7 @@ class Engine {
 };
 
 extern template class Engine<double>;
-extern template class Engine<quad>;
-extern template class Engine<mpfr50>;
+extern template class Engine<math::quad>;
+extern template class Engine<math::mpfr50>;
 
 }  // namespace grainproof::dem

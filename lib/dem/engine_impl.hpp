@@ -63,14 +63,14 @@ template <class T>
 T Engine<T>::contact_time(const SystemSpec& spec) {
   using std::sqrt;
   const T a(spec.radius);
-  const T m = T(spec.material.density) * T(4) / T(3) * pi<T>() * a * a * a;
+  const T m = T(spec.material.density) * T(4) / T(3) * math::pi<T>() * a * a * a;
   const T m12 = m / T(2);                          // eq. 118 for equal spheres
   const T eta0 = T(spec.material.dashpot) / (T(2) * m12);
   const T omega2 = T(spec.material.stiffness) / m12 - eta0 * eta0;  // eq. 117
   if (!(omega2 > T(0)))
     throw std::invalid_argument("material.dashpot = " + detail::num(spec.material.dashpot) +
                                 ": the contact is overdamped (k/m12 - eta0^2 <= 0 in eq. 117), it has no contact time");
-  return pi<T>() / sqrt(omega2);
+  return math::pi<T>() / sqrt(omega2);
 }
 
 template <class T>
@@ -80,7 +80,7 @@ T Engine<T>::stability_limit(const SystemSpec& spec) {
   probe.dt = 0;  // "auto": the probe only builds the contact network
   const Engine<T> e(std::move(probe));
   const T a(spec.radius);
-  const T m = T(spec.material.density) * T(4) / T(3) * pi<T>() * a * a * a;
+  const T m = T(spec.material.density) * T(4) / T(3) * math::pi<T>() * a * a * a;
   const T omega0 = sqrt(T(spec.material.stiffness) / (m / T(2)));
   const T omega = std::max(omega0, e.highest_mode_frequency());
   return T(2) / omega;
@@ -94,7 +94,7 @@ T Engine<T>::highest_mode_frequency() const {
   // lambda_max; stop when they change by less than 1e-7 relative (or after 2000 iterations).
   const auto cs = contacts();
   if (cs.empty()) return T(0);
-  const double km = to_double(law_.stiffness) / to_double(mass_);
+  const double km = math::to_double(law_.stiffness) / math::to_double(mass_);
   std::vector<double> x(3 * n_), y(3 * n_);
   std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
   for (auto& v : x) {
@@ -105,7 +105,7 @@ T Engine<T>::highest_mode_frequency() const {
   for (int it = 0; it < 2000; ++it) {
     std::fill(y.begin(), y.end(), 0.0);
     for (const auto& c : cs) {
-      const double n[3] = {to_double(c.normal[0]), to_double(c.normal[1]), to_double(c.normal[2])};
+      const double n[3] = {math::to_double(c.normal[0]), math::to_double(c.normal[1]), math::to_double(c.normal[2])};
       const std::size_t i = c.i;
       if (c.j >= 0) {
         const std::size_t j = static_cast<std::size_t>(c.j);
@@ -160,7 +160,7 @@ Engine<T>::Engine(SystemSpec spec) : spec_(std::move(spec)) {
   two_a_ = T(2) * a_;
   l_ = two_a_ - delta_;
   c0_nn_ = delta_ * (T(4) * a_ - delta_);  // (2a)^2 - l^2 without cancellation
-  mass_ = T(spec_.material.density) * T(4) / T(3) * pi<T>() * a_ * a_ * a_;
+  mass_ = T(spec_.material.density) * T(4) / T(3) * math::pi<T>() * a_ * a_ * a_;
   inv_mass_ = T(1) / mass_;
   law_ = {T(spec_.material.stiffness), T(spec_.material.dashpot)};
   gamma_b_ = T(spec_.material.background_damping);
@@ -193,8 +193,8 @@ Engine<T>::Engine(SystemSpec spec) : spec_(std::move(spec)) {
     for (std::size_t k = 0; k < 3; ++k)
       if (!(L0_[k] > T(2) * (two_a_ + skin_)))
         throw std::invalid_argument("packing: periodic box edge " + std::string(1, "xyz"[k]) + " = " +
-                                    detail::num(to_double(L0_[k])) + " m must exceed twice the neighbour cutoff 2a + skin = " +
-                                    detail::num(to_double(two_a_ + skin_)) + " m (minimum image)");
+                                    detail::num(math::to_double(L0_[k])) + " m must exceed twice the neighbour cutoff 2a + skin = " +
+                                    detail::num(math::to_double(two_a_ + skin_)) + " m (minimum image)");
   validate_loads();
   deforming_ = periodic_ && !spec_.loads.empty();
 
@@ -219,11 +219,11 @@ Engine<T>::Engine(SystemSpec spec) : spec_(std::move(spec)) {
     if (!(dt_ < T(2) / omega))
       throw std::invalid_argument(
           "run.dt = " + detail::num(spec_.dt) + " s: exceeds the velocity Verlet stability limit dt < 2/omega_max = " +
-          detail::num(to_double(T(2) / omega)) + " s (omega_max = " + detail::num(to_double(omega)) +
+          detail::num(math::to_double(T(2) / omega)) + " s (omega_max = " + detail::num(math::to_double(omega)) +
           " rad/s, the highest normal mode of the scene's contact network; a single sphere-sphere contact has omega0 = "
-          "sqrt(k/m12) = " + detail::num(to_double(omega0)) + " rad/s)");
+          "sqrt(k/m12) = " + detail::num(math::to_double(omega0)) + " rad/s)");
   }
-  energy_bound_ = to_double(T(n_) * law_.energy(a_)) + 10.0 * to_double(kinetic_energy() + potential_energy());
+  energy_bound_ = math::to_double(T(n_) * law_.energy(a_)) + 10.0 * math::to_double(kinetic_energy() + potential_energy());
 }
 
 template <class T>
@@ -239,7 +239,7 @@ void Engine<T>::validate_loads() const {
     if (periodic_ && ld.side < 0)
       throw std::invalid_argument("load.boundary = \"" + b +
                                   "\": a periodic box is deformed through its high faces x+, y+, z+ (the low faces stay at 0)");
-    if (periodic_ && !(std::abs(ld.amplitude) < 0.5 * to_double(L0_[static_cast<std::size_t>(ld.axis)])))
+    if (periodic_ && !(std::abs(ld.amplitude) < 0.5 * math::to_double(L0_[static_cast<std::size_t>(ld.axis)])))
       detail::bad_value("load.amplitude", ld.amplitude, "must be smaller than half the box edge");
   }
 
@@ -407,8 +407,8 @@ T Engine<T>::load_displacement(const Load& ld, const T& t) const {
   using std::sin;
   const T tau = t - T(ld.start);
   if (!(tau > T(0))) return T(0);
-  const T theta = T(2) * pi<T>() / T(ld.period) * tau;  // omega (t - start), omega = 2 pi / period
-  if (theta >= pi<T>()) return T(ld.amplitude);
+  const T theta = T(2) * math::pi<T>() / T(ld.period) * tau;  // omega (t - start), omega = 2 pi / period
+  if (theta >= math::pi<T>()) return T(ld.amplitude);
   // eq. 119: z0 - z(t) = (z0 - zf)/2 (1 - cos omega t), written as A sin^2(omega t / 2) (no cancellation)
   const T s = sin(theta / T(2));
   return T(ld.amplitude) * s * s;
@@ -419,9 +419,9 @@ T Engine<T>::load_velocity(const Load& ld, const T& t) const {
   using std::sin;
   const T tau = t - T(ld.start);
   if (!(tau > T(0))) return T(0);
-  const T omega = T(2) * pi<T>() / T(ld.period);
+  const T omega = T(2) * math::pi<T>() / T(ld.period);
   const T theta = omega * tau;
-  if (theta >= pi<T>()) return T(0);
+  if (theta >= math::pi<T>()) return T(0);
   return T(ld.amplitude) / T(2) * omega * sin(theta);  // d/dt of eq. 119
 }
 
@@ -473,7 +473,7 @@ void Engine<T>::step() {
       if (remap && scale[k] != T(0)) d[m] += (origin_[k] + T(site_[m]) * wl_[k] + d[m]) * scale[k];
       if (vp) vp[m] = v[m] + hk;  // v* = v(t) + dt a(t): the predicted v(t + dt) for the dashpot
       f[m] = T(0);
-      const double x = to_double(d[m]) - d_build_[m];
+      const double x = math::to_double(d[m]) - d_build_[m];
       r2 += x * x;
     }
     md2 = std::max(md2, r2);
@@ -484,16 +484,16 @@ void Engine<T>::step() {
     refresh_kinds();
   }
   double boundary_change = 0.0;
-  for (std::size_t k = 0; k < 3; ++k) boundary_change = std::max(boundary_change, std::abs(to_double(dL_[k]) - dL_build_[k]));
+  for (std::size_t k = 0; k < 3; ++k) boundary_change = std::max(boundary_change, std::abs(math::to_double(dL_[k]) - dL_build_[k]));
   for (std::size_t w = 0; w < 6; ++w)
-    boundary_change = std::max(boundary_change, std::abs(to_double(wall_u_[w]) - wall_u_build_[w]));
-  if (2.0 * max_disp_ + 2.0 * boundary_change > to_double(skin_)) rebuild();
+    boundary_change = std::max(boundary_change, std::abs(math::to_double(wall_u_[w]) - wall_u_build_[w]));
+  if (2.0 * max_disp_ + 2.0 * boundary_change > math::to_double(skin_)) rebuild();
   external_forces();
   double v2 = 0.0;
   if (law_.velocity_dependent()) pair_forces<true, true>(&v2);
   else pair_forces<false, true>(&v2);
   if constexpr (std::is_same_v<T, double>) {
-    if (!(0.5 * to_double(mass_) * v2 <= energy_bound_)) check_energy();  // every step: one fused sum in double
+    if (!(0.5 * math::to_double(mass_) * v2 <= energy_bound_)) check_energy();  // every step: one fused sum in double
   } else {
     if (step_ % 64 == 0) check_energy();
   }
@@ -501,9 +501,9 @@ void Engine<T>::step() {
 
 template <class T>
 void Engine<T>::check_energy() const {
-  const double ke = to_double(kinetic_energy());
+  const double ke = math::to_double(kinetic_energy());
   if (!(ke <= energy_bound_) || !std::isfinite(ke)) {
-    throw std::runtime_error("energy blow-up at step " + std::to_string(step_) + ", t = " + detail::num(to_double(time())) +
+    throw std::runtime_error("energy blow-up at step " + std::to_string(step_) + ", t = " + detail::num(math::to_double(time())) +
                              " s: kinetic energy " + detail::num(ke) + " J exceeds N k a^2/2 + 10 E(0) = " +
                              detail::num(energy_bound_) + " J (is the time step too large for this packing?)");
   }
@@ -517,15 +517,15 @@ void Engine<T>::advance(std::int64_t steps) {
 template <class T>
 void Engine<T>::rebuild() {
   const auto& pk = spec_.packing;
-  const double cut = to_double(two_a_ + skin_);
+  const double cut = math::to_double(two_a_ + skin_);
   std::vector<double> x(3 * n_);
   for (std::size_t i = 0; i < n_; ++i)
-    for (std::size_t k = 0; k < 3; ++k) x[3 * i + k] = to_double(origin_[k] + T(site_[3 * i + k]) * wl_[k] + d_[3 * i + k]);
+    for (std::size_t k = 0; k < 3; ++k) x[3 * i + k] = math::to_double(origin_[k] + T(site_[3 * i + k]) * wl_[k] + d_[3 * i + k]);
   std::array<double, 3> lo{}, ext{}, L{};
   std::array<int, 3> nc{};
   for (std::size_t k = 0; k < 3; ++k) {
     if (periodic_) {
-      L[k] = to_double(L0_[k] + dL_[k]);
+      L[k] = math::to_double(L0_[k] + dL_[k]);
       lo[k] = 0.0;
       ext[k] = L[k];
     } else {
@@ -648,9 +648,9 @@ void Engine<T>::rebuild() {
           wall_candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), c0});
       }
   }
-  for (std::size_t k = 0; k < 3 * n_; ++k) d_build_[k] = to_double(d_[k]);
-  for (std::size_t k = 0; k < 3; ++k) dL_build_[k] = to_double(dL_[k]);
-  for (std::size_t w = 0; w < 6; ++w) wall_u_build_[w] = to_double(wall_u_[w]);
+  for (std::size_t k = 0; k < 3 * n_; ++k) d_build_[k] = math::to_double(d_[k]);
+  for (std::size_t k = 0; k < 3; ++k) dL_build_[k] = math::to_double(dL_[k]);
+  for (std::size_t w = 0; w < 6; ++w) wall_u_build_[w] = math::to_double(wall_u_[w]);
   max_disp_ = 0.0;
   ++stats_.rebuilds;
   stats_.pairs = pairs_.size();
@@ -832,7 +832,7 @@ template <class T>
 void Engine<T>::save(std::ostream& os) const {
   const char magic[8] = {'G', 'P', 'C', 'K', 'P', 'T', '0', '2'};
   os.write(magic, 8);
-  detail::write_pod(os, static_cast<std::int32_t>(ScalarTraits<T>::precision));
+  detail::write_pod(os, static_cast<std::int32_t>(math::ScalarTraits<T>::precision));
   detail::write_pod(os, static_cast<std::uint64_t>(n_));
   detail::write_pod(os, step_);
   auto vec = [&](const std::vector<T>& x) {
@@ -881,9 +881,9 @@ void Engine<T>::load(std::istream& is) {
   std::uint64_t n = 0;
   detail::read_pod(is, prec);
   detail::read_pod(is, n);
-  if (prec != static_cast<std::int32_t>(ScalarTraits<T>::precision))
-    throw std::runtime_error("checkpoint: written in precision " + std::string(precision_name(static_cast<Precision>(prec))) +
-                             ", the scene asks for " + precision_name(ScalarTraits<T>::precision));
+  if (prec != static_cast<std::int32_t>(math::ScalarTraits<T>::precision))
+    throw std::runtime_error("checkpoint: written in precision " + std::string(math::precision_name(static_cast<math::Precision>(prec))) +
+                             ", the scene asks for " + math::precision_name(math::ScalarTraits<T>::precision));
   if (n != n_) throw std::runtime_error("checkpoint: " + std::to_string(n) + " spheres, the scene has " + std::to_string(n_));
   detail::read_pod(is, step_);
   auto vec = [&](std::vector<T>& x) {

@@ -2,5 +2,5 @@
 #include "lib/dem/engine_impl.hpp"
 
 namespace grainproof::dem {
-template class Engine<mpfr50>;
+template class Engine<math::mpfr50>;
 }  // namespace grainproof::dem

@@ -2,5 +2,5 @@
 #include "lib/dem/engine_impl.hpp"
 
 namespace grainproof::dem {
-template class Engine<quad>;
+template class Engine<math::quad>;
 }  // namespace grainproof::dem

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "lib/analysis/bagi.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/math/vec.hpp"
 #include "theory/hcp/lattice.hpp"
@@ -28,7 +28,7 @@
 namespace grainproof::explain {
 
 using analysis::BagiSystem;
-using analysis::PointSet;
+using core::PointSet;
 using analysis::SatakeSystem;
 
 // A snapshot that is an exact HCP lattice about one of its spheres.
@@ -42,15 +42,15 @@ struct ExactLattice {
 // The exact lattice about sphere `centre` (index), or nullopt when some position is further than
 // rel_tol l from an HCP site (A site at `centre`, or `centre` a B site) or a periodic box length is not a
 // lattice translation.
-std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& frame, const PointSet<double>& ps,
+std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& frame, const core::PointSet<double>& ps,
                                               std::size_t centre, double rel_tol = 1e-12);
 
-std::string explain_bagi_edge(const BagiSystem<double>& system, const PointSet<double>& reference,
+std::string explain_bagi_edge(const BagiSystem<double>& system, const core::PointSet<double>& reference,
                               const tessellation::Displacement<double>& u, long m, long n,
                               const std::string& split = "cgal");
-std::string explain_satake_edge(const SatakeSystem<double>& system, const PointSet<double>& reference,
+std::string explain_satake_edge(const SatakeSystem<double>& system, const core::PointSet<double>& reference,
                                 const tessellation::Displacement<double>& u, long m, long n);
-std::string explain_bestfit_sphere(const PointSet<double>& reference, const std::vector<math::Vec3<double>>& u,
+std::string explain_bestfit_sphere(const core::PointSet<double>& reference, const std::vector<math::Vec3<double>>& u,
                                    const std::vector<char>& in, long id);
 
 }  // namespace grainproof::explain

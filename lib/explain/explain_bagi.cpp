@@ -16,7 +16,7 @@
 namespace grainproof::explain {
 
 using namespace detail;
-using analysis::Boundary;
+using core::Boundary;
 using analysis::sphere_index;
 
 namespace {
@@ -33,7 +33,7 @@ struct ExplainedCell {
 // The edge m-n of the explanation and what every step of it reads.
 struct BagiEdge {
   const BagiSystem<double>& sys;
-  const PointSet<double>& ps;
+  const core::PointSet<double>& ps;
   long id_m = 0, id_n = 0;
   std::size_t M = 0;     // sphere index of m
   std::size_t best = 0;  // the edge (shortest image if several)
@@ -80,7 +80,7 @@ NodeRef node_at(const BagiEdge& be, const V3& site, const std::string& split) {
   for (std::size_t p = 0; p < be.ps.size(); ++p) {
     D3 d = world - f.x[p];
     tessellation::Image im{0, 0, 0};
-    if (be.ps.boundary == Boundary::periodic)
+    if (be.ps.boundary == core::Boundary::periodic)
       for (std::size_t a = 0; a < 3; ++a) {
         const double r = std::round(d[a] / f.length[a]);
         im[a] = static_cast<std::int8_t>(r);
@@ -232,7 +232,7 @@ std::string contribution_section(const BagiEdge& be, const tessellation::Displac
 
 }  // namespace
 
-std::string explain_bagi_edge(const BagiSystem<double>& sys, const PointSet<double>& ps,
+std::string explain_bagi_edge(const BagiSystem<double>& sys, const core::PointSet<double>& ps,
                               const tessellation::Displacement<double>& u, long id_m, long id_n, const std::string& split) {
   BagiEdge be{sys, ps, id_m, id_n, 0, 0, true, std::nullopt};
   be.M = sphere_index(ps, id_m);

@@ -15,7 +15,7 @@ namespace grainproof::explain {
 using namespace detail;
 using analysis::sphere_index;
 
-std::string explain_bestfit_sphere(const PointSet<double>& ps, const std::vector<D3>& u, const std::vector<char>& in, long id) {
+std::string explain_bestfit_sphere(const core::PointSet<double>& ps, const std::vector<D3>& u, const std::vector<char>& in, long id) {
   const std::size_t p = sphere_index(ps, id);
   const auto r = analysis::bestfit_translations(ps, u, in);
   D3 xm{}, um{};

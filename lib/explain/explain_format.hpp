@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/math/vec.hpp"
 #include "lib/tessellation/frame.hpp"
 #include "theory/hcp/lattice.hpp"
@@ -59,7 +59,7 @@ struct NodeRef {  // a node of the periodic system: snapshot sphere and image
   tessellation::Image image{0, 0, 0};
 };
 
-inline std::string node_name(const analysis::PointSet<double>& ps, const NodeRef& n) {
+inline std::string node_name(const core::PointSet<double>& ps, const NodeRef& n) {
   std::string s = std::to_string(ps.id.empty() ? long(n.sphere + 1) : ps.id[n.sphere]);
   if (n.image != tessellation::Image{0, 0, 0}) s += fmt::format("[{},{},{}]", int(n.image[0]), int(n.image[1]), int(n.image[2]));
   return s;

@@ -13,10 +13,10 @@
 namespace grainproof::explain {
 
 using namespace detail;
-using analysis::Boundary;
+using core::Boundary;
 using analysis::Cell;
 
-std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& f, const PointSet<double>& ps,
+std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& f, const core::PointSet<double>& ps,
                                               std::size_t centre, double rel_tol) {
   const std::size_t N = ps.size();
   if (N < 2) return std::nullopt;
@@ -35,7 +35,7 @@ std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>&
       if (!s) ok = false;
       else e.site.push_back(*s);
     }
-    if (ok && ps.boundary == Boundary::periodic)
+    if (ok && ps.boundary == core::Boundary::periodic)
       for (std::size_t a = 0; a < 3 && ok; ++a) {
         D3 v{};
         v[a] = f.length[a] / l;

@@ -32,7 +32,7 @@ struct Face {
   bool exact_ok = false;
 };
 
-Face power_face(const SatakeSystem<double>& sys, const PointSet<double>& ps, std::size_t e, bool forward,
+Face power_face(const SatakeSystem<double>& sys, const core::PointSet<double>& ps, std::size_t e, bool forward,
                 const std::optional<ExactLattice>& lat) {
   const auto& f = sys.frame();
   const auto& edges = sys.edges();
@@ -101,7 +101,7 @@ void sort_cyclic(std::vector<FaceVertex>& face, const D3& l) {
 
 }  // namespace
 
-std::string explain_satake_edge(const SatakeSystem<double>& sys, const PointSet<double>& ps,
+std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::PointSet<double>& ps,
                                 const tessellation::Displacement<double>& u, long id_m, long id_n) {
   const auto& f = sys.frame();
   const auto& edges = sys.edges();

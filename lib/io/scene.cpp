@@ -283,7 +283,7 @@ Scene parse_scene(std::string_view text, const std::string& name) {
     }
   }
   const std::string prec = get_string(cx, run, "run", "precision", {"double", "quad", "mpfr50"}, "double");
-  sc.precision = prec == "double" ? dem::Precision::double_ : prec == "quad" ? dem::Precision::quad : dem::Precision::mpfr50;
+  sc.precision = prec == "double" ? math::Precision::double_ : prec == "quad" ? math::Precision::quad : math::Precision::mpfr50;
   sc.system.skin = run.get("skin") ? positive(cx, run, "run", "skin", false, 0, false) : -1.0;
   sc.system.gravity = get_vec3(cx, run, "run", "gravity");
   if (const toml::node* r = run.get("remap")) {

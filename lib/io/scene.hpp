@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/dem/system.hpp"
 
 namespace grainproof::io {
@@ -36,7 +36,7 @@ struct Scene {
   std::string description;
   std::string lattice = "hcp";
   std::string boundary = "periodic";
-  dem::Precision precision = dem::Precision::double_;
+  math::Precision precision = math::Precision::double_;
   dem::SystemSpec system;
   double duration = 0.0;  // s of the run phase (after the relaxation, if any)
   bool dt_auto = true;

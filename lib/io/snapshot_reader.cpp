@@ -64,7 +64,7 @@ std::size_t pick(const std::string& which, const std::vector<double>& times, con
 }
 
 // "walls" / "box" in a summary.json, if there is one.
-std::optional<analysis::Boundary> boundary_from_summary(const fs::path& summary) {
+std::optional<core::Boundary> boundary_from_summary(const fs::path& summary) {
   std::ifstream in(summary);
   if (!in) return std::nullopt;
   nlohmann::json j;
@@ -73,12 +73,12 @@ std::optional<analysis::Boundary> boundary_from_summary(const fs::path& summary)
   } catch (const std::exception& e) {
     throw std::runtime_error(summary.string() + ": not valid JSON (" + e.what() + ")");
   }
-  if (j.contains("walls")) return analysis::Boundary::walls;
-  if (j.contains("box")) return analysis::Boundary::periodic;
+  if (j.contains("walls")) return core::Boundary::walls;
+  if (j.contains("box")) return core::Boundary::periodic;
   throw std::runtime_error(summary.string() + ": expected a \"box\" (periodic) or \"walls\" entry");
 }
 
-Snapshot from_data(const std::string& file, const std::string& which, std::optional<analysis::Boundary> boundary,
+Snapshot from_data(const std::string& file, const std::string& which, std::optional<core::Boundary> boundary,
                    const std::string& format) {
   std::vector<DataSnapshot> all;
   try {
@@ -98,7 +98,7 @@ Snapshot from_data(const std::string& file, const std::string& which, std::optio
   out.count = all.size();
   out.time = d.time;
   auto& ps = out.points;
-  ps.boundary = boundary.value_or(analysis::Boundary::periodic);
+  ps.boundary = boundary.value_or(core::Boundary::periodic);
   for (std::size_t a = 0; a < 3; ++a) {
     ps.box_low[a] = d.box[a];
     ps.box_length[a] = d.box[3 + a] - d.box[a];
@@ -131,9 +131,9 @@ Snapshot from_dump(const std::string& file, const std::string& which, const Snap
   if (o.boundary) {
     ps.boundary = *o.boundary;
   } else if (pp == 3) {
-    ps.boundary = analysis::Boundary::periodic;
+    ps.boundary = core::Boundary::periodic;
   } else if (pp == 0) {
-    ps.boundary = analysis::Boundary::walls;
+    ps.boundary = core::Boundary::walls;
   } else {
     throw std::runtime_error(file + ": BOX BOUNDS periodic on some axes only (grainproof needs pp pp pp or none; give --boundary)");
   }

@@ -1,5 +1,5 @@
 // One snapshot of sphere positions for `grainproof analyze --ref A --cur B`, from any of the formats the
-// project reads, as an analysis::PointSet<double>.
+// project reads, as an core::PointSet<double>.
 //
 // A snapshot is named "PATH" or "PATH:WHICH":
 //   PATH   a grainproof run directory (DIR/summary.json and the run's one DIR/<name>.data file), a MercuryDPM
@@ -26,19 +26,19 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 
 namespace grainproof::io {
 
 struct SnapshotOptions {
   std::string default_which = "last";             // used when the name has no ":WHICH"
-  std::optional<analysis::Boundary> boundary;     // overrides what the files say
+  std::optional<core::Boundary> boundary;     // overrides what the files say
   std::optional<double> radius;                   // for dumps without a radius column (and overrides none else)
   std::string walls;                              // wall file of a wall dump; empty: grainproof.walls beside it, if any
 };
 
 struct Snapshot {
-  analysis::PointSet<double> points;
+  core::PointSet<double> points;
   std::string source;       // the file read
   std::string format;       // "grainproof-run", "mercury-data", "lammps-dump"
   std::size_t index = 0;    // which snapshot of the file (0-based)

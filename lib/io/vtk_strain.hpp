@@ -31,7 +31,7 @@ void add_vtk_strain(std::vector<VtkField>& out, const analysis::ParticleStrains<
 // Throws std::invalid_argument naming an unknown definition, or what displacement_to throws.
 template <class T>
 void add_vtk_strains(std::vector<VtkField>& out, const analysis::ParticleStrainSystem<T>& system,
-                     const analysis::PointSet<T>& current, const std::vector<std::string>& names) {
+                     const core::PointSet<T>& current, const std::vector<std::string>& names) {
   if (names.empty()) return;
   const auto u = system.displacement_to(current);
   for (const auto& n : names) {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 
 namespace grainproof::physics {
 
@@ -30,9 +30,9 @@ T contact_time(const T& stiffness, const T& dashpot, const T& m12) {
   using std::sqrt;
   const T omega2 = damped_frequency_squared(stiffness, dashpot, m12);
   if (!(omega2 > T(0)))
-    throw std::invalid_argument("material.dashpot = " + std::to_string(dem::to_double(dashpot)) +
+    throw std::invalid_argument("material.dashpot = " + std::to_string(math::to_double(dashpot)) +
                                 ": the contact is overdamped (k/m12 - eta0^2 <= 0 in eq. 117), it has no contact time");
-  return dem::pi<T>() / sqrt(omega2);
+  return math::pi<T>() / sqrt(omega2);
 }
 
 // Undamped contact frequency omega0 = sqrt(k / m12) (eq. 117 with eta0 = 0)

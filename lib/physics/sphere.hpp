@@ -1,14 +1,14 @@
 // Volume and mass of one sphere (3D) or disk (2D), the one place these are written.
 #pragma once
 
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 
 namespace grainproof::physics {
 
 // V = (4/3) pi r^3
 template <class T>
 T sphere_volume(const T& r) {
-  return T(4) / T(3) * dem::pi<T>() * r * r * r;
+  return T(4) / T(3) * math::pi<T>() * r * r * r;
 }
 
 // m = rho (4/3) pi r^3 (sec. 4.1: density rho, radius a)

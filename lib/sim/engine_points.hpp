@@ -2,18 +2,18 @@
 // (what a snapshot file of the same state holds).
 #pragma once
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/dem/engine.hpp"
 
 namespace grainproof::sim {
 
 template <class T>
-analysis::PointSet<T> engine_points(const dem::Engine<T>& engine) {
-  analysis::PointSet<T> ps;
+core::PointSet<T> engine_points(const dem::Engine<T>& engine) {
+  core::PointSet<T> ps;
   const auto kind = engine.spec().packing.boundary;
-  ps.boundary = kind == packing::BoundaryKind::periodic ? analysis::Boundary::periodic
-                : kind == packing::BoundaryKind::walls  ? analysis::Boundary::walls
-                                                        : analysis::Boundary::open;
+  ps.boundary = kind == packing::BoundaryKind::periodic ? core::Boundary::periodic
+                : kind == packing::BoundaryKind::walls  ? core::Boundary::walls
+                                                        : core::Boundary::open;
   const auto lo = engine.box_low(), hi = engine.box_high();
   for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
   ps.position.reserve(engine.size());

@@ -124,8 +124,8 @@ std::string deck_setup(const Scene& sc, const LammpsMapping& m, const LammpsExpo
   std::string in;
   in += fmt::format("# LAMMPS input written by grainproof export lammps (lib/sim/lammps_export.hpp documents the mapping)\n");
   in += fmt::format("# scene: {}\n# {}\n", sc.path, sc.description);
-  if (sc.precision != dem::Precision::double_)
-    in += fmt::format("# note: the scene asks for precision {}; LAMMPS runs in double\n", dem::precision_name(sc.precision));
+  if (sc.precision != math::Precision::double_)
+    in += fmt::format("# note: the scene asks for precision {}; LAMMPS runs in double\n", math::precision_name(sc.precision));
   in += "units si\natom_style sphere\natom_modify map array\n";
   in += pk.boundary == packing::BoundaryKind::periodic ? "boundary p p p\n" : pk.boundary == packing::BoundaryKind::walls ? "boundary f f f\n" : "boundary s s s\n";
   in += "comm_modify vel yes\n";

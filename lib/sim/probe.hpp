@@ -14,7 +14,7 @@ namespace grainproof::sim {
 
 enum class Event { start, relax_check, relaxed, run_start, step, end };
 
-using EngineRef = std::variant<const dem::Engine<double>*, const dem::Engine<dem::quad>*, const dem::Engine<dem::mpfr50>*>;
+using EngineRef = std::variant<const dem::Engine<double>*, const dem::Engine<math::quad>*, const dem::Engine<math::mpfr50>*>;
 using Probe = std::function<void(Event, EngineRef)>;
 
 // The observer that calls a probe at every event and after every step.

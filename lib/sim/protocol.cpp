@@ -10,7 +10,7 @@ Protocol<T>::Protocol(const io::Scene& scene) : loads_(scene.system.loads), rela
   dem::SystemSpec spec = scene.system;
   if (relax_.enabled) spec.loads.clear();  // the loads start after the relaxation
   engine_ = std::make_unique<dem::Engine<T>>(std::move(spec));
-  schedule_ = sim::schedule(scene, dem::to_double(engine_->dt()));
+  schedule_ = sim::schedule(scene, math::to_double(engine_->dt()));
   phase_.relaxing = relax_.enabled;
 }
 
@@ -24,7 +24,7 @@ typename Protocol<T>::Check Protocol<T>::relaxation_check() const {
   if (s > 0 && (s % schedule_.relax_check == 0 || limit)) {
     c.checked = true;
     c.kinetic_energy = engine_->kinetic_energy();
-    c.calm = dem::to_double(c.kinetic_energy) < relax_.kinetic_energy_below;
+    c.calm = math::to_double(c.kinetic_energy) < relax_.kinetic_energy_below;
   }
   c.over = limit || c.calm;
   return c;
@@ -54,7 +54,7 @@ template <class T>
 void Protocol<T>::end_relaxation(const std::vector<Observer<T>*>& observers, bool calm) {
   phase_.relaxing = false;
   phase_.relax_end = engine_->steps();
-  phase_.relaxed_at = dem::to_double(engine_->time());
+  phase_.relaxed_at = math::to_double(engine_->time());
   for (auto* o : observers) o->on_relaxed(*engine_, calm);
   set_loads();
   for (auto* o : observers) o->on_run_start(*engine_, phase_);
@@ -101,7 +101,7 @@ bool Protocol<T>::run(const std::vector<Observer<T>*>& observers, bool resumed) 
 }
 
 template class Protocol<double>;
-template class Protocol<dem::quad>;
-template class Protocol<dem::mpfr50>;
+template class Protocol<math::quad>;
+template class Protocol<math::mpfr50>;
 
 }  // namespace grainproof::sim

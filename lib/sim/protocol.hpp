@@ -88,7 +88,7 @@ class Protocol {
 };
 
 extern template class Protocol<double>;
-extern template class Protocol<dem::quad>;
-extern template class Protocol<dem::mpfr50>;
+extern template class Protocol<math::quad>;
+extern template class Protocol<math::mpfr50>;
 
 }  // namespace grainproof::sim

@@ -15,7 +15,7 @@
 
 namespace grainproof::sim::outputs {
 
-using dem::to_double;
+using math::to_double;
 
 template <class T>
 nlohmann::json vec(const math::Vec3<T>& v) {

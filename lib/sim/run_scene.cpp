@@ -26,7 +26,7 @@ namespace grainproof::sim {
 namespace {
 
 using nlohmann::json;
-using dem::to_double;
+using math::to_double;
 
 constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '3'};  // 003: + the relaxed strain reference
 constexpr char kMagic002[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '2'};  // 002: + the VTK file list (still read)
@@ -113,7 +113,7 @@ class SceneWriter final : public Observer<T> {
   std::string summary_path() const { return (std::filesystem::path(opt_.out_dir) / "summary.json").string(); }
 
   // output.vtk_strain_reference = "relaxed": the current state (the end of the relaxation) becomes the reference.
-  void set_relaxed_reference(analysis::PointSet<T> points) {
+  void set_relaxed_reference(core::PointSet<T> points) {
     strain_ref_.emplace(points);
     strain_ref_points_ = std::move(points);
   }
@@ -131,7 +131,7 @@ class SceneWriter final : public Observer<T> {
   json vtk_ = json::array();  // per VTK output time: {time, particles, contacts}
   std::optional<analysis::ParticleStrainSystem<T>> strain_ref_;  // output.vtk_strain: the reference state
   bool strain_relaxed_ = false;                                    // output.vtk_strain_reference = "relaxed"
-  analysis::PointSet<T> strain_ref_points_;                        // "relaxed": the reference's points (for the checkpoint)
+  core::PointSet<T> strain_ref_points_;                        // "relaxed": the reference's points (for the checkpoint)
   std::map<std::string, io::GrowingFile> files_;
 };
 
@@ -238,7 +238,7 @@ json SceneWriter<T>::summary_json(double wall_seconds) const {
   j["steps"] = e.steps();
   j["dt"] = protocol_.schedule().dt;
   j["wall_seconds"] = wall_seconds;
-  j["precision"] = dem::precision_name(sc_.precision);
+  j["precision"] = math::precision_name(sc_.precision);
   const double relaxed_at = protocol_.phase().relaxed_at;
   if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at;
   if (sc_.output.writes("vtk")) j["vtk"] = {{"pvd", sc_.output.name + ".pvd"}, {"outputs", vtk_.size()}};
@@ -385,9 +385,9 @@ RunResult run_scene(const io::Scene& scene, const RunOptions& options) {
     }
   };
   switch (scene.precision) {
-    case dem::Precision::double_: return wrap(run_in<double>);
-    case dem::Precision::quad: return wrap(run_in<dem::quad>);
-    case dem::Precision::mpfr50: return wrap(run_in<dem::mpfr50>);
+    case math::Precision::double_: return wrap(run_in<double>);
+    case math::Precision::quad: return wrap(run_in<math::quad>);
+    case math::Precision::mpfr50: return wrap(run_in<math::mpfr50>);
   }
   throw std::logic_error("run_scene: unknown precision");
 }

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/math/vec.hpp"
 #include "lib/tessellation/tessellation.hpp"
 
@@ -27,11 +27,11 @@ struct Frame {
 };
 
 template <class T>
-Frame<T> make_frame(const analysis::PointSet<T>& ps) {
+Frame<T> make_frame(const core::PointSet<T>& ps) {
   ps.validate();
   Frame<T> f;
   f.x = ps.position;
-  if (ps.boundary != analysis::Boundary::periodic) return f;
+  if (ps.boundary != core::Boundary::periodic) return f;
   f.low = ps.box_low;
   f.length = ps.box_length;
   using std::floor;
@@ -49,7 +49,7 @@ Frame<T> make_frame(const analysis::PointSet<T>& ps) {
 
 // The combinatorial input: wrapped positions relative to the box's low corner, as doubles.
 template <class T>
-Input combinatorial_input(const analysis::PointSet<T>& ps, const Frame<T>& f) {
+Input combinatorial_input(const core::PointSet<T>& ps, const Frame<T>& f) {
   Input in;
   in.boundary = ps.boundary;
   in.position.resize(f.x.size());
@@ -58,7 +58,7 @@ Input combinatorial_input(const analysis::PointSet<T>& ps, const Frame<T>& f) {
     for (std::size_t a = 0; a < 3; ++a) in.position[i][a] = static_cast<double>(f.x[i][a] - f.low[a]);
     in.radius[i] = static_cast<double>(ps.radius[i]);
   }
-  if (ps.boundary == analysis::Boundary::periodic)
+  if (ps.boundary == core::Boundary::periodic)
     for (std::size_t a = 0; a < 3; ++a) in.box_length[a] = static_cast<double>(ps.box_length[a]);
   return in;
 }
@@ -92,8 +92,8 @@ Displacement<T> affine_displacement(const Frame<T>& f, const math::Mat3<T>& E) {
 // nearest, in fractional box coordinates, to its reference position. Throws std::invalid_argument if the
 // snapshots differ in size or boundary kind.
 template <class T>
-Displacement<T> displacement_between(const analysis::PointSet<T>& ref, const Frame<T>& f,
-                                     const analysis::PointSet<T>& cur) {
+Displacement<T> displacement_between(const core::PointSet<T>& ref, const Frame<T>& f,
+                                     const core::PointSet<T>& cur) {
   if (cur.size() != ref.size())
     throw std::invalid_argument("displacement: current snapshot has " + std::to_string(cur.size()) +
                                 " spheres, reference " + std::to_string(ref.size()) + " (must be the same spheres)");
@@ -101,7 +101,7 @@ Displacement<T> displacement_between(const analysis::PointSet<T>& ref, const Fra
     throw std::invalid_argument("displacement: current and reference snapshots have different boundary kinds");
   Displacement<T> d;
   d.u.resize(ref.size());
-  if (ref.boundary != analysis::Boundary::periodic) {
+  if (ref.boundary != core::Boundary::periodic) {
     for (std::size_t i = 0; i < ref.size(); ++i) d.u[i] = cur.position[i] - ref.position[i];
     return d;
   }

@@ -58,7 +58,7 @@ struct Binned {
 std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, double rel_tol) {
   const std::size_t nc = t.cells.size();
   if (nc < 4) return 0;
-  const bool periodic = in.boundary == analysis::Boundary::periodic;
+  const bool periodic = in.boundary == core::Boundary::periodic;
   WorkVector<D3> centre(nc);
   WorkVector<double> radius(nc);
   double rmean = 0;

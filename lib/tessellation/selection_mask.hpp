@@ -1,4 +1,4 @@
-// Which spheres a Selection (lib/analysis/point_set.hpp) picks, as a mask (1 = selected).
+// Which spheres a Selection (lib/core/point_set.hpp) picks, as a mask (1 = selected).
 //   all        every sphere
 //   centre:N   the N spheres nearest the centre (periodic and walls: of the box; open: of the bounding box),
 //              distances by minimum image; ties broken by sphere index
@@ -13,16 +13,16 @@
 #include <utility>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/tessellation/frame.hpp"
 
 namespace grainproof::tessellation {
 
 template <class T>
-std::vector<char> selection_mask(const analysis::PointSet<T>& ps, const Frame<T>& f, const analysis::Selection& sel) {
+std::vector<char> selection_mask(const core::PointSet<T>& ps, const Frame<T>& f, const core::Selection& sel) {
   const std::size_t n = f.x.size();
-  std::vector<char> mask(n, sel.kind == analysis::Selection::Kind::all ? 1 : 0);
-  if (sel.kind == analysis::Selection::Kind::box) {
+  std::vector<char> mask(n, sel.kind == core::Selection::Kind::all ? 1 : 0);
+  if (sel.kind == core::Selection::Kind::box) {
     for (std::size_t a = 0; a < 3; ++a)
       if (!(sel.box[2 * a] <= sel.box[2 * a + 1]))
         throw std::invalid_argument("selection box: " + std::string(1, "xyz"[a]) + "0 = " + std::to_string(sel.box[2 * a]) +
@@ -36,12 +36,12 @@ std::vector<char> selection_mask(const analysis::PointSet<T>& ps, const Frame<T>
       }
       mask[i] = in;
     }
-  } else if (sel.kind == analysis::Selection::Kind::centre) {
+  } else if (sel.kind == core::Selection::Kind::centre) {
     if (sel.centre_count == 0 || sel.centre_count > n)
       throw std::invalid_argument("selection centre:" + std::to_string(sel.centre_count) + ": must be 1.." +
                                   std::to_string(n) + " (the number of spheres)");
     math::Vec3<T> centre;
-    if (ps.boundary == analysis::Boundary::open) {
+    if (ps.boundary == core::Boundary::open) {
       math::Vec3<T> lo = f.x[0], hi = f.x[0];
       for (const auto& x : f.x)
         for (std::size_t a = 0; a < 3; ++a) {
@@ -53,7 +53,7 @@ std::vector<char> selection_mask(const analysis::PointSet<T>& ps, const Frame<T>
       centre = ps.box_low + ps.box_length / T(2);
     }
     std::vector<std::pair<T, std::size_t>> dist(n);
-    for (std::size_t i = 0; i < n; ++i) dist[i] = {math::norm2(analysis::minimum_image(ps, f.x[i] - centre)), i};
+    for (std::size_t i = 0; i < n; ++i) dist[i] = {math::norm2(core::minimum_image(ps, f.x[i] - centre)), i};
     std::nth_element(dist.begin(), dist.begin() + std::ptrdiff_t(sel.centre_count - 1), dist.end());
     for (std::size_t k = 0; k < sel.centre_count; ++k) mask[dist[k].second] = 1;
   }

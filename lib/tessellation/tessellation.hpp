@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 
 namespace grainproof::tessellation {
 
@@ -52,7 +52,7 @@ using Cell = std::array<Node, 4>;  // positively oriented (CGAL's vertex order o
 struct Input {
   std::vector<std::array<double, 3>> position;
   std::vector<double> radius;  // used by Kind::regular only (weight r^2)
-  analysis::Boundary boundary = analysis::Boundary::open;
+  core::Boundary boundary = core::Boundary::open;
   std::array<double, 3> box_length{0, 0, 0};  // periodic only
 };
 
@@ -69,7 +69,7 @@ struct Options {
 
 struct Tessellation {
   Kind kind = Kind::delaunay;
-  analysis::Boundary boundary = analysis::Boundary::open;
+  core::Boundary boundary = core::Boundary::open;
   std::size_t spheres = 0;
   std::vector<Cell> cells;               // each cell once (periodic: one per translation class), by smallest sphere
   std::vector<std::uint8_t> hull_faces;  // per cell, bit k: the face opposite node k lies on the convex hull

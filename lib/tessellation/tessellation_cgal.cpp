@@ -286,7 +286,7 @@ Tessellation run(const Input& in, const Options& opt, Tessellation t) {
     order.resize(n);
     std::iota(order.begin(), order.end(), 0u);
   }
-  if (in.boundary != analysis::Boundary::periodic) {
+  if (in.boundary != core::Boundary::periodic) {
     std::vector<Site> sites;
     sites.reserve(n);
     for (const auto i : order) {
@@ -326,12 +326,12 @@ Tessellation tessellate(const Input& in, Kind kind, const Options& opt) {
       if (!std::isfinite(x))
         throw std::invalid_argument("tessellate: position " + axis_name(a) + " of sphere " + std::to_string(i + 1) +
                                     " is " + std::to_string(x) + " (must be finite)");
-      if (in.boundary == analysis::Boundary::periodic && !(x >= 0 && x <= in.box_length[a]))
+      if (in.boundary == core::Boundary::periodic && !(x >= 0 && x <= in.box_length[a]))
         throw std::invalid_argument("tessellate: position " + axis_name(a) + " = " + std::to_string(x) + " of sphere " +
                                     std::to_string(i + 1) + " is outside the periodic box [0, " +
                                     std::to_string(in.box_length[a]) + "] (wrap positions first)");
     }
-  if (in.boundary == analysis::Boundary::periodic)
+  if (in.boundary == core::Boundary::periodic)
     for (std::size_t a = 0; a < 3; ++a)
       if (!(in.box_length[a] > 0) || !std::isfinite(in.box_length[a]))
         throw std::invalid_argument("tessellate: box length along " + axis_name(a) + " is " +

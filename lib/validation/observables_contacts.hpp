@@ -73,7 +73,7 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
   const std::size_t N = engine.size();
   const auto cs = engine.contacts();
   const T V = engine.volume(), k = T(engine.spec().material.stiffness), delta = T(engine.spec().overlap);
-  const nlohmann::json& doc = theory_for(dem::to_double(engine.radius()), engine.spec().overlap);
+  const nlohmann::json& doc = theory_for(math::to_double(engine.radius()), engine.spec().overlap);
   const auto nA = theory_normals(doc, "normals_A"), nB = theory_normals(doc, "normals_B");
   std::vector<std::vector<std::array<double, 3>>> normals(N);  // from the sphere towards its neighbour
   std::vector<std::vector<T>> overlaps(N);
@@ -90,7 +90,7 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
     if (ct.j >= 0) {
       const auto j = static_cast<std::size_t>(ct.j);
       net[j] -= f_on_i;
-      const std::array<double, 3> n{dem::to_double(ct.normal[0]), dem::to_double(ct.normal[1]), dem::to_double(ct.normal[2])};
+      const std::array<double, 3> n{math::to_double(ct.normal[0]), math::to_double(ct.normal[1]), math::to_double(ct.normal[2])};
       normals[ct.i].push_back(n);
       normals[j].push_back({-n[0], -n[1], -n[2]});
       overlaps[ct.i].push_back(ct.overlap), overlaps[j].push_back(ct.overlap);
@@ -130,7 +130,7 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
   }
   const auto s = vars.find("sphere");
   if (s != vars.end()) {
-    const double id = dem::to_double(s->second);
+    const double id = math::to_double(s->second);
     if (!(id >= 1 && id <= static_cast<double>(N)) || id != std::floor(id))
       throw std::invalid_argument(c.path + ": run variable sphere = " + digits_of(id) + ": must be a sphere number 1.." + std::to_string(N) + " (the thesis' numbering)");
     const auto i = static_cast<std::size_t>(id) - 1;

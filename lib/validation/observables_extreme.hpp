@@ -15,7 +15,7 @@
 #include <string>
 
 #include "lib/analysis/bagi.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/validation/case.hpp"
 #include "lib/validation/runner.hpp"
@@ -43,7 +43,7 @@ inline double peak_rss_bytes() {
 // reference: the state before the first step (null when the case asked for no strain); current(): the final
 // state as a point set (a callable, so the conversion is the runner's own).
 template <class T, class Current>
-void extreme_observables(const Case& c, const analysis::PointSet<T>* reference, Current&& current, std::map<std::string, T>& vars,
+void extreme_observables(const Case& c, const core::PointSet<T>* reference, Current&& current, std::map<std::string, T>& vars,
                          RunRecord& rec) {
   using Clock = std::chrono::steady_clock;
   if (c.measure_tessellation_saving) {
@@ -51,7 +51,7 @@ void extreme_observables(const Case& c, const analysis::PointSet<T>* reference, 
       throw std::invalid_argument(c.path + ": setup.measure_tessellation_saving = true: the case asks for a Bagi or Satake strain, so the tessellation is not left out (nothing to save)");
     if (!reference)
       throw std::invalid_argument(c.path + ": setup.measure_tessellation_saving = true needs a strain observable (e.g. strain_bestfit_11): it times the tessellations of the strain's reference state");
-    const analysis::PointSet<T> cur = current();
+    const core::PointSet<T> cur = current();
     auto t = Clock::now();
     {
       const analysis::BagiSystem<T> bagi(*reference);  // eq. (21): Delaunay cells through the periodic images

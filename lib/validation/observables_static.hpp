@@ -121,9 +121,9 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
   const bool want_rows = sd::names(c, {"sphere_row_"});
   if (!want_ma && !want_emt && !want_rows) return;
   vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
-  const analysis::PointSet<T> ps = sim::engine_points(engine);
+  const core::PointSet<T> ps = sim::engine_points(engine);
   const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
-  const T ball = T(4) / T(3) * dem::pi<T>() * a * a * a;
+  const T ball = T(4) / T(3) * math::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);
 
   if (want_ma) {  // sec. 4.4.2, Fig. 25, Table 7

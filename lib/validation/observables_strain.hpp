@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "lib/analysis/bagi.hpp"
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/strain_bestfit.hpp"
@@ -49,13 +49,13 @@ inline StrainWants strain_wants(const Case& c) {
 // a2 = (l/2, sqrt3 l/2). An HCP has two classes c and c + 1 (mod 3): the second is B. Throws if the reference
 // is not such a crystal (then the best-fit lever has no meaning).
 template <class T>
-std::vector<char> b_sublattice(const analysis::PointSet<T>& ps, double l) {
+std::vector<char> b_sublattice(const core::PointSet<T>& ps, double l) {
   const std::size_t N = ps.size();
   std::vector<int> cls(N);
   bool seen[3] = {false, false, false};
   const double s3 = std::sqrt(3.0);
   for (std::size_t p = 0; p < N; ++p) {
-    const auto d = analysis::minimum_image(ps, math::Vec3<T>(ps.position[p] - ps.position[0]));
+    const auto d = core::minimum_image(ps, math::Vec3<T>(ps.position[p] - ps.position[0]));
     const double y = static_cast<double>(d[1]) / l, x = static_cast<double>(d[0]) / l;
     const double beta = 2 * y / s3, alpha = x - beta / 2;
     const double c3 = 3 * alpha;
@@ -76,8 +76,8 @@ std::vector<char> b_sublattice(const analysis::PointSet<T>& ps, double l) {
 
 // The strain observables of one selection (suffix "" or "_center").
 template <class T>
-void strain_observables(const StrainWants& w, const analysis::PointSet<T>& ref, const analysis::PointSet<T>& cur,
-                        const analysis::Selection& sel, const std::string& suffix, const T& l, std::map<std::string, T>& vars,
+void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, const core::PointSet<T>& cur,
+                        const core::Selection& sel, const std::string& suffix, const T& l, std::map<std::string, T>& vars,
                         RunRecord& rec) {
   static const char* kk[3] = {"11", "22", "33"};
   auto put = [&](const std::string& name, const math::Mat3<T>& e) {

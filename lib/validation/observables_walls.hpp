@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/validation/case.hpp"
 #include "lib/validation/runner.hpp"
@@ -55,12 +55,12 @@ inline bool wants_wall_observables(const Case& c) {
 
 // ref: the sphere centres and walls of the reference state (before the load); engine: the final state.
 template <class T>
-void wall_observables(const Case& c, const analysis::PointSet<T>* ref, const dem::Engine<T>& engine,
+void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::Engine<T>& engine,
                       std::map<std::string, T>& vars, RunRecord& rec) {
   if (!wants_wall_observables(c)) return;
   using std::abs;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!ref || ref->boundary != analysis::Boundary::walls || engine.spec().packing.boundary != packing::BoundaryKind::walls)
+  if (!ref || ref->boundary != core::Boundary::walls || engine.spec().packing.boundary != packing::BoundaryKind::walls)
     throw std::invalid_argument(c.path + ": wall observables (wall_*, strain_layers_*) need a scene with packing.boundary = \"walls\"");
   const std::size_t N = engine.size();
   const T a = engine.radius();

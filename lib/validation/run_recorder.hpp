@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/sim/engine_points.hpp"
 #include "lib/sim/protocol.hpp"
@@ -55,7 +55,7 @@ class RunRecorder final : public sim::Observer<T> {
   void on_run_start(const dem::Engine<T>& e, const sim::Phase& ph) override {
     running_ = true;
     relax_end_ = ph.relax_end;
-    t_run0_ = dem::to_double(e.time());  // 0 without [relax]
+    t_run0_ = math::to_double(e.time());  // 0 without [relax]
     if (load_axis_ >= 0) {
       const auto& ld = sc_.system.loads[0];
       L0_ = T(e.box_high()[load_axis_] - e.box_low()[load_axis_]);
@@ -78,7 +78,7 @@ class RunRecorder final : public sim::Observer<T> {
     if (!eps_.empty()) {
       Series ss{{"strain", "sigma_11", "sigma_22", "sigma_33"}, {}};
       for (std::size_t i = 0; i < eps_.size(); ++i)
-        ss.rows.push_back({dem::to_double(eps_[i]), dem::to_double(sxx_[i]), dem::to_double(syy_[i]), dem::to_double(szz_[i])});
+        ss.rows.push_back({math::to_double(eps_[i]), math::to_double(sxx_[i]), math::to_double(syy_[i]), math::to_double(szz_[i])});
       rec_.series.emplace_back("stress_strain", thinned(std::move(ss)));
     }
   }
@@ -91,7 +91,7 @@ class RunRecorder final : public sim::Observer<T> {
   double load_end() const { return load_end_; }
   const std::vector<T>& strains() const { return eps_; }
   std::array<const std::vector<T>*, 3> stresses() const { return {&sxx_, &syy_, &szz_}; }
-  const analysis::PointSet<T>* reference() const { return reference_ ? &*reference_ : nullptr; }
+  const core::PointSet<T>* reference() const { return reference_ ? &*reference_ : nullptr; }
 
  private:
   // the run-phase step of sample i
@@ -100,14 +100,14 @@ class RunRecorder final : public sim::Observer<T> {
     for (; next_ < ns_ && target(next_) == run_step; ++next_) sample(e);
   }
   void relax_row(const dem::Engine<T>& e) {
-    relaxation_.rows.push_back({dem::to_double(e.time()), dem::to_double(e.kinetic_energy()), dem::to_double(e.potential_energy())});
+    relaxation_.rows.push_back({math::to_double(e.time()), math::to_double(e.kinetic_energy()), math::to_double(e.potential_energy())});
   }
   void sample(const dem::Engine<T>& e) {
     const T ep = e.potential_energy(), ek = e.kinetic_energy();
-    if (ns_ > 1) energies_.rows.push_back({dem::to_double(e.time()), dem::to_double(ek), dem::to_double(ep)});
+    if (ns_ > 1) energies_.rows.push_back({math::to_double(e.time()), math::to_double(ek), math::to_double(ep)});
     if (ep > T(0) && ek / ep > ke_over_pe_) ke_over_pe_ = ek / ep;
     if (load_axis_ < 0) return;
-    const double t = dem::to_double(e.time());
+    const double t = math::to_double(e.time());
     if (t >= t_run0_ + sc_.system.loads[0].start - 1e-15 && t <= load_end_ * (1 + 1e-12)) {
       const T L = e.box_high()[load_axis_] - e.box_low()[load_axis_];
       const auto s = e.stress();
@@ -128,7 +128,7 @@ class RunRecorder final : public sim::Observer<T> {
   Clock::time_point tr_, t1_;
   Series relaxation_{{"t", "E_kin", "E_pot"}, {}}, energies_{{"t", "E_kin", "E_pot"}, {}};
   std::vector<T> eps_, sxx_, syy_, szz_;
-  std::optional<analysis::PointSet<T>> reference_;
+  std::optional<core::PointSet<T>> reference_;
 };
 
 }  // namespace grainproof::validation

@@ -104,13 +104,13 @@ void strain_measurements(const Case& c, const io::Scene& sc, const dem::Engine<T
   if (r.run_start_time() + sc.duration < r.load_end() * (1 - 1e-12))
     throw std::invalid_argument(c.path + ": strain observables: run.duration = " + digits_of(sc.duration) + " ends before the load's half period (" +
                                 digits_of(r.load_end() - r.run_start_time()) + " s): the imposed strain is not reached");
-  const analysis::PointSet<T> cur = sim::engine_points(engine);
+  const core::PointSet<T> cur = sim::engine_points(engine);
   const T l = engine.branch();
-  strain_observables(sw, *r.reference(), cur, analysis::Selection{}, "", l, vars, rec);
+  strain_observables(sw, *r.reference(), cur, core::Selection{}, "", l, vars, rec);
   const auto centre = vars.find("center");  // run variable center = N: also the N spheres nearest the box centre
   if (centre == vars.end()) return;
-  analysis::Selection sel;
-  sel.kind = analysis::Selection::Kind::centre;
+  core::Selection sel;
+  sel.kind = core::Selection::Kind::centre;
   const double n = static_cast<double>(centre->second);
   if (!(n >= 4) || n != std::floor(n))
     throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) + ": must be an integer >= 4 (spheres of the centre selection)");
@@ -150,7 +150,7 @@ void run_in(const Case& c, const io::Scene& sc, const sim::Probe& probe, RunReco
   const auto& engine = protocol.engine();
   rec.stages.push_back({"engine setup (packing, neighbour list, initial forces)", since(t0), 0});
   rec.N = static_cast<long long>(engine.size());
-  rec.dt = dem::to_double(engine.dt());
+  rec.dt = math::to_double(engine.dt());
   run_variables(engine, vars);
   if (!c.dynamics) return static_run(c, protocol, rec, vars);
   const StrainWants sw = strain_wants(c);
@@ -242,9 +242,9 @@ io::Scene case_scene(const Case& c, const CaseRun& run, double sweep_value, cons
   }
   if (c.dt_factor > 0) {
     spec.dt = c.dt_factor * (c.dt_limit == "two_body" ? two_body_stability_limit(spec)
-                                                      : dem::to_double(dem::Engine<double>::stability_limit(spec)));
+                                                      : math::to_double(dem::Engine<double>::stability_limit(spec)));
   }
-  rec.precision = dem::precision_name(sc.precision);
+  rec.precision = math::precision_name(sc.precision);
   return sc;
 }
 
@@ -266,9 +266,9 @@ void run_and_judge(const Case& c, const io::Scene& sc, const CaseRun& run, const
     judge<T>(c, vars, rec.label, res, spread);
   };
   switch (sc.precision) {
-    case dem::Precision::double_: go(double{}); break;
-    case dem::Precision::quad: go(dem::quad{}); break;
-    case dem::Precision::mpfr50: go(dem::mpfr50{}); break;
+    case math::Precision::double_: go(double{}); break;
+    case math::Precision::quad: go(math::quad{}); break;
+    case math::Precision::mpfr50: go(math::mpfr50{}); break;
   }
   if (c.expect_error.empty()) return;
   if (rec.error.empty()) res.failure += rec.label + ": the run completed, but it must be refused or stopped with \"" + c.expect_error + "\"; ";

@@ -23,7 +23,7 @@ using mp50 = boost::multiprecision::mpfr_float_50;
 namespace {
 // Largest |coordinate| of a snapshot: the scale of the rounding of its positions.
 template <class T>
-double max_coordinate(const ga::PointSet<T>& ps) {
+double max_coordinate(const grainproof::core::PointSet<T>& ps) {
   double m = 0;
   for (const auto& x : ps.position)
     for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(ga::as_double(x[k])));
@@ -59,7 +59,7 @@ TEST(Stress, TwoSpheresByHand) {
   const double a = 1.07e-3, delta = 1e-6, k = 1e5, V = 1e-6;
   const Vec3<double> n0{2.0, -1.0, 0.5};
   const Vec3<double> n = n0 / std::sqrt(grainproof::math::dot(n0, n0));
-  ga::PointSet<double> ps;
+  grainproof::core::PointSet<double> ps;
   ps.position = {{0.01, 0.02, 0.03}, Vec3<double>{0.01, 0.02, 0.03} + n * (2 * a - delta)};
   ps.radius = {a, a};
   const auto net = ga::find_contacts(ps, k);
@@ -229,13 +229,13 @@ TEST(Contacts, BadInputNamesTheRule) {
 }
 
 TEST(Selection, ParseAcceptsTheDocumentedForms) {
-  EXPECT_EQ(ga::Selection::parse("all").kind, ga::Selection::Kind::all);
-  const auto c = ga::Selection::parse("center:27");
-  EXPECT_EQ(c.kind, ga::Selection::Kind::centre);
+  EXPECT_EQ(grainproof::core::Selection::parse("all").kind, grainproof::core::Selection::Kind::all);
+  const auto c = grainproof::core::Selection::parse("center:27");
+  EXPECT_EQ(c.kind, grainproof::core::Selection::Kind::centre);
   EXPECT_EQ(c.centre_count, 27u);
-  EXPECT_EQ(ga::Selection::parse("centre:5").centre_count, 5u);
-  const auto b = ga::Selection::parse("box:0,1,-2,2.5,1e-3,2e-3");
-  EXPECT_EQ(b.kind, ga::Selection::Kind::box);
+  EXPECT_EQ(grainproof::core::Selection::parse("centre:5").centre_count, 5u);
+  const auto b = grainproof::core::Selection::parse("box:0,1,-2,2.5,1e-3,2e-3");
+  EXPECT_EQ(b.kind, grainproof::core::Selection::Kind::box);
   EXPECT_DOUBLE_EQ(b.box[2], -2.0);
   EXPECT_DOUBLE_EQ(b.box[5], 2e-3);
 }
@@ -244,7 +244,7 @@ TEST(Selection, ParseRejectsBadTextNamingIt) {
   for (const char* bad : {"", "center", "center:", "center:0", "center:-3", "center:2x", "box:1,2,3", "box:0,1,0,1,1,0",
                           "box:0,1,0,1,0,zz", "ball:3"}) {
     try {
-      ga::Selection::parse(bad);
+      grainproof::core::Selection::parse(bad);
       ADD_FAILURE() << "accepted \"" << bad << "\"";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(std::string("\"") + bad + "\""), std::string::npos) << e.what();
@@ -254,9 +254,9 @@ TEST(Selection, ParseRejectsBadTextNamingIt) {
 
 TEST(Selection, BoxCentreAndDivisions) {
   const auto hcp = perfect_hcp<double>(6, 4, 4);
-  const auto sel = ga::select(hcp.ps, ga::Selection::parse("center:13"));
+  const auto sel = ga::select(hcp.ps, grainproof::core::Selection::parse("center:13"));
   EXPECT_EQ(std::count(sel.begin(), sel.end(), 1), 13);
-  EXPECT_EQ(sel, ga::select(hcp.ps, ga::Selection::parse("center:13")));  // deterministic
+  EXPECT_EQ(sel, ga::select(hcp.ps, grainproof::core::Selection::parse("center:13")));  // deterministic
   // divisions 0: the whole box; 2: the middle third along every axis (Table 14, Table 7)
   const auto whole = ga::division_cell(hcp.ps, 0);
   const auto wsel = ga::select(hcp.ps, whole);
@@ -269,8 +269,8 @@ TEST(Selection, BoxCentreAndDivisions) {
   }
   EXPECT_NEAR(*ga::selection_volume(hcp.ps, third), hcp.ps.box_length[0] * hcp.ps.box_length[1] * hcp.ps.box_length[2] / 27, 1e-22);
   EXPECT_THROW(ga::division_cell(hcp.ps, -1), std::invalid_argument);
-  EXPECT_FALSE(ga::selection_volume(hcp.ps, ga::Selection::parse("center:3")).has_value());
+  EXPECT_FALSE(ga::selection_volume(hcp.ps, grainproof::core::Selection::parse("center:3")).has_value());
   // a box selection counts the centres inside, half-open
-  const auto box = ga::select(hcp.ps, ga::Selection::parse("box:-1,1,-1,1,-1,1"));
+  const auto box = ga::select(hcp.ps, grainproof::core::Selection::parse("box:-1,1,-1,1,-1,1"));
   EXPECT_EQ(std::count(box.begin(), box.end(), 1), 96);
 }

@@ -47,7 +47,7 @@ Mat3<T> random_gradient(unsigned seed) {
 // The Delaunay edges of a test: the contacts plus extra nearby pairs (1.2 l .. 1.5 l apart) -- the
 // definition takes the edge list as input, so any pair list must give E back for an affine field.
 template <class T>
-std::vector<std::pair<std::size_t, std::size_t>> test_edges(const ga::PointSet<T>& ps, const ga::ContactNetwork<T>& net, const T& l) {
+std::vector<std::pair<std::size_t, std::size_t>> test_edges(const grainproof::core::PointSet<T>& ps, const ga::ContactNetwork<T>& net, const T& l) {
   std::vector<std::pair<std::size_t, std::size_t>> e;
   for (const auto& c : net.contacts) e.emplace_back(c.i, c.j);
   const auto cell = ga::Cell<T>::of(ps);
@@ -269,7 +269,7 @@ TEST(BestFit, BadInputNamesTheRule) {
 
 namespace {
 // Index of the sphere nearest (minimum image) to the point x.
-std::size_t nearest(const ga::PointSet<double>& ps, const Vec3<double>& x) {
+std::size_t nearest(const grainproof::core::PointSet<double>& ps, const Vec3<double>& x) {
   const auto cell = ga::Cell<double>::of(ps);
   std::size_t best = 0;
   double bd = 1e300;

@@ -14,7 +14,7 @@ using gp::testing::test_gradient;
 namespace {
 
 template <class T>
-std::vector<gp::analysis::PointSet<T>> lattices() {
+std::vector<gp::core::PointSet<T>> lattices() {
   return {gp::testing::periodic_hcp<T>(4, 2, 2),         // perfect (degenerate) HCP, 64 spheres
           gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2),   // randomly perturbed HCP
           gp::testing::periodic_cubic<T>(3, true),       // FCC, 108 spheres
@@ -42,7 +42,7 @@ void affine_recovered(const T& tol) {
 }  // namespace
 
 TEST(Bagi, AffineFieldRecoveredDouble) { affine_recovered<double>(1e-13); }
-TEST(Bagi, AffineFieldRecoveredQuad) { affine_recovered<gp::dem::quad>(gp::dem::quad(1e-28)); }
+TEST(Bagi, AffineFieldRecoveredQuad) { affine_recovered<gp::math::quad>(gp::math::quad(1e-28)); }
 
 // An infinitesimal rigid rotation u = W x (W antisymmetric) has a zero symmetric part (round-off of the
 // antisymmetric part |W| = 1e-3: 1e-13 relative, as above); a translation gives exactly zero (every
@@ -66,11 +66,11 @@ TEST(Bagi, RotationAndTranslation) {
 TEST(Bagi, SelectionsKeepTheIdentity) {
   const auto ps = gp::testing::periodic_hcp<double>(6, 3, 3, 1e-2);
   const Mat3<double> E = test_gradient<double>();
-  gp::analysis::Selection centre;
-  centre.kind = gp::analysis::Selection::Kind::centre;
+  gp::core::Selection centre;
+  centre.kind = gp::core::Selection::Kind::centre;
   centre.centre_count = 60;
-  gp::analysis::Selection box;
-  box.kind = gp::analysis::Selection::Kind::box;
+  gp::core::Selection box;
+  box.kind = gp::core::Selection::Kind::box;
   box.box = {0.0, 0.5 * ps.box_length[0], 0.0, ps.box_length[1], 0.2 * ps.box_length[2], 0.9 * ps.box_length[2]};
   const BagiSystem<double> all(ps);
   for (const auto& sel : {centre, box}) {
@@ -81,7 +81,7 @@ TEST(Bagi, SelectionsKeepTheIdentity) {
     EXPECT_LT(max_abs<double>(b.strain(b.affine(E)).gradient - E) / max_abs(E), 1e-13);
     EXPECT_LT(max_abs<double>(b.edge_identity() * (1 / b.volume()) - Mat3<double>::identity()), 1e-13);
   }
-  gp::analysis::Selection none = box;
+  gp::core::Selection none = box;
   none.box = {-1, -0.5, -1, -0.5, -1, -0.5};
   EXPECT_THROW(BagiSystem<double>(ps, none), std::invalid_argument);
 }
@@ -89,7 +89,7 @@ TEST(Bagi, SelectionsKeepTheIdentity) {
 // A walled (non-periodic) packing: all finite cells of the convex hull; affine exact.
 TEST(Bagi, WalledPacking) {
   auto ps = gp::testing::periodic_hcp<double>(5, 3, 2, 1e-2);
-  ps.boundary = gp::analysis::Boundary::walls;
+  ps.boundary = gp::core::Boundary::walls;
   const BagiSystem<double> b(ps);
   const Mat3<double> E = test_gradient<double>();
   EXPECT_LT(max_abs<double>(b.strain(b.affine(E)).gradient - E) / max_abs(E), 1e-13);

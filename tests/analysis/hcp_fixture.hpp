@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 #include "theory/hcp/lattice.hpp"
 
@@ -55,7 +55,7 @@ inline std::vector<ExactSite> exact_hcp_sites(int nx, int ny, int nz) {
 
 template <class T>
 struct HcpSnapshot {
-  PointSet<T> ps;
+  core::PointSet<T> ps;
   std::vector<theory::Layer> layer;
   std::vector<math::Vec3<Q23>> exact;  // positions in units of l
   T a, delta, k, l;
@@ -79,7 +79,7 @@ HcpSnapshot<T> perfect_hcp(int nx, int ny, int nz) {
     s.layer.push_back(site.layer);
     s.exact.push_back(site.x);
   }
-  s.ps.boundary = Boundary::periodic;
+  s.ps.boundary = core::Boundary::periodic;
   const T quarter = s.l / T(4);
   s.ps.box_low = {-quarter, -quarter, -quarter};
   const Q23 r3 = Q23::sqrt3(), h = (Q23::rational(2, 3)).sqrt().value();

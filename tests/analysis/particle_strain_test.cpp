@@ -20,9 +20,9 @@ using gp::testing::test_gradient;
 namespace {
 
 template <class T>
-std::vector<gp::analysis::PointSet<T>> packings() {
+std::vector<gp::core::PointSet<T>> packings() {
   auto walls = gp::testing::periodic_hcp<T>(5, 3, 2, 1e-2, 7);
-  walls.boundary = gp::analysis::Boundary::walls;  // all finite cells of the hull: surface spheres included
+  walls.boundary = gp::core::Boundary::walls;  // all finite cells of the hull: surface spheres included
   return {gp::testing::periodic_hcp<T>(4, 2, 2),        // perfect (degenerate) periodic HCP, 64 spheres
           gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2),  // perturbed periodic HCP
           walls};
@@ -107,11 +107,11 @@ void identity_with_global_bagi(const T& rel) {
 }  // namespace
 
 TEST(ParticleStrain, AffineFieldAtEverySphereDouble) { affine_everywhere<double>(1e-13); }
-TEST(ParticleStrain, AffineFieldAtEverySphereMpfr50) { affine_everywhere<gp::dem::mpfr50>(gp::dem::mpfr50("1e-47")); }
+TEST(ParticleStrain, AffineFieldAtEverySphereMpfr50) { affine_everywhere<gp::math::mpfr50>(gp::math::mpfr50("1e-47")); }
 
 TEST(ParticleStrain, TributaryVolumesSumToTheBagiVolumeDouble) { identity_with_global_bagi<double>(1e-14); }
 TEST(ParticleStrain, TributaryVolumesSumToTheBagiVolumeMpfr50) {
-  identity_with_global_bagi<gp::dem::mpfr50>(gp::dem::mpfr50("1e-48"));
+  identity_with_global_bagi<gp::math::mpfr50>(gp::math::mpfr50("1e-48"));
 }
 
 // A translation gives exactly zero at every sphere (every Delta u is exactly 0); an infinitesimal rigid
@@ -198,9 +198,9 @@ TEST(ParticleStrain, SnapshotPairWithScaledBox) {
 // strain), and every computable one still gives E to round-off (1e-13, as above).
 TEST(ParticleStrain, SpheresOutsideTheSelectionAreNotComputable) {
   auto ps = gp::testing::periodic_hcp<double>(5, 3, 2, 1e-2, 7);
-  ps.boundary = gp::analysis::Boundary::walls;
-  gp::analysis::Selection box;
-  box.kind = gp::analysis::Selection::Kind::box;
+  ps.boundary = gp::core::Boundary::walls;
+  gp::core::Selection box;
+  box.kind = gp::core::Selection::Kind::box;
   box.box = {0.0, 0.6 * ps.box_length[0], 0.0, ps.box_length[1], 0.0, ps.box_length[2]};
   const ParticleStrainSystem<double> sys(ps, box);
   const Mat3<double> E = test_gradient<double>();
@@ -239,7 +239,7 @@ TEST(ParticleStrain, LocalFitNeedsNeighboursSpanning3D) {
   for (const Vec3<double>& l : {Vec3<double>{1, 0, 0}, Vec3<double>{0, 1, 0}, Vec3<double>{0, 0, 1}}) accumulate(F3, D3, l, E * l);
   ASSERT_TRUE(gp::analysis::local_best_fit(F3, D3, L));
   EXPECT_EQ(L, E);
-  using M = gp::dem::mpfr50;
+  using M = gp::math::mpfr50;
   auto tilted = [](auto one, auto tilt) {
     using S = decltype(one);
     Mat3<S> Ft, Dt;

@@ -107,7 +107,7 @@ TEST(Pipeline, StressAndEmtAreTheDirectCalls) {
   const auto net = ga::find_contacts(C, hcp.k);
   const double Vc = C.box_length[0] * C.box_length[1] * C.box_length[2];
   ASSERT_TRUE(r.stress && r.emt && r.contacts && r.current_volume);
-  EXPECT_EQ(*r.current_volume, *ga::selection_volume(C, ga::Selection{}));
+  EXPECT_EQ(*r.current_volume, *ga::selection_volume(C, grainproof::core::Selection{}));
   EXPECT_TRUE(*r.stress == ga::stress(net, *r.current_volume));
   EXPECT_TRUE(r.emt->emt.C == ga::emt_static(net, *r.current_volume, ga::EmtConvention::canonical).C);
   EXPECT_NEAR(*r.current_volume, Vc, 1e-12 * Vc);

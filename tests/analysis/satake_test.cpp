@@ -22,7 +22,7 @@ T abs_of(const T& x) {
 }
 
 template <class T>
-std::vector<gp::analysis::PointSet<T>> lattices() {
+std::vector<gp::core::PointSet<T>> lattices() {
   auto poly = gp::testing::periodic_hcp<T>(4, 2, 2, 5e-2, 5);  // perturbed HCP with unequal radii
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> r(0.8, 1.0);
@@ -50,7 +50,7 @@ void affine_recovered(const T& tol) {
 }  // namespace
 
 TEST(Satake, AffineFieldAndIdentitiesDouble) { affine_recovered<double>(1e-13); }
-TEST(Satake, AffineFieldAndIdentitiesQuad) { affine_recovered<gp::dem::quad>(gp::dem::quad(1e-28)); }
+TEST(Satake, AffineFieldAndIdentitiesQuad) { affine_recovered<gp::math::quad>(gp::math::quad(1e-28)); }
 
 TEST(Satake, RotationAndTranslation) {
   for (const auto& ps : lattices<double>()) {
@@ -132,8 +132,8 @@ TEST(Satake, SelectionUsesWholeFaces) {
   const Mat3<double> E = test_gradient<double>();
   double previous = 1e9;
   for (const std::size_t n : {30u, 100u, 216u}) {
-    gp::analysis::Selection centre;
-    centre.kind = gp::analysis::Selection::Kind::centre;
+    gp::core::Selection centre;
+    centre.kind = gp::core::Selection::Kind::centre;
     centre.centre_count = n;
     const SatakeSystem<double> s(ps, centre);
     const Mat3<double> M = s.branch_dual_sum() * (1 / s.volume());
@@ -148,7 +148,7 @@ TEST(Satake, SelectionUsesWholeFaces) {
 // Open packing: contacts on the convex hull are left out (their faces are unbounded).
 TEST(Satake, OpenPackingSkipsHullContacts) {
   auto ps = gp::testing::periodic_hcp<double>(5, 3, 2, 1e-2);
-  ps.boundary = gp::analysis::Boundary::open;
+  ps.boundary = gp::core::Boundary::open;
   const SatakeSystem<double> s(ps);
   std::size_t hull = 0;
   for (const auto h : s.edges().on_hull) hull += h;

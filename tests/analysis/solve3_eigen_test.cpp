@@ -16,7 +16,7 @@
 #include "lib/analysis/cell.hpp"
 #include "lib/analysis/dense.hpp"
 #include "lib/analysis/scalar_ops.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 
 namespace {
 
@@ -73,8 +73,8 @@ void agrees_with_eigen(int systems) {
 }  // namespace
 
 TEST(Solve3, AgreesWithEigenPartialPivLUInDouble) { agrees_with_eigen<double>(2000); }
-TEST(Solve3, AgreesWithEigenPartialPivLUInQuad) { agrees_with_eigen<grainproof::dem::quad>(300); }
-TEST(Solve3, AgreesWithEigenPartialPivLUInMpfr50) { agrees_with_eigen<grainproof::dem::mpfr50>(50); }
+TEST(Solve3, AgreesWithEigenPartialPivLUInQuad) { agrees_with_eigen<grainproof::math::quad>(300); }
+TEST(Solve3, AgreesWithEigenPartialPivLUInMpfr50) { agrees_with_eigen<grainproof::math::mpfr50>(50); }
 
 // inverse3 (dense.hpp, Eigen's LU): A A^-1 = I to round-off in every precision -- 16 eps per entry covers the
 // ~10 operations of each product entry for these well-conditioned cells (condition ~2) -- and a singular
@@ -98,5 +98,5 @@ void inverse_is_inverse() {
 }
 
 TEST(Inverse3, EigenInverseOfAShearedCellInDouble) { inverse_is_inverse<double>(); }
-TEST(Inverse3, EigenInverseOfAShearedCellInQuad) { inverse_is_inverse<grainproof::dem::quad>(); }
-TEST(Inverse3, EigenInverseOfAShearedCellInMpfr50) { inverse_is_inverse<grainproof::dem::mpfr50>(); }
+TEST(Inverse3, EigenInverseOfAShearedCellInQuad) { inverse_is_inverse<grainproof::math::quad>(); }
+TEST(Inverse3, EigenInverseOfAShearedCellInMpfr50) { inverse_is_inverse<grainproof::math::mpfr50>(); }

@@ -476,7 +476,7 @@ TEST(VolumeFraction, BoxWithWholeSpheresOnlyGivesTheirVolume) {
   // Random non-overlapping spheres; the box keeps those wholly inside and those wholly outside, drops the rest:
   // the fraction is sum (4/3) pi r^3 / V. Tolerance 1e-15: each term rounds a few u, the sum is compensated.
   Rng rng{17};
-  analysis::PointSet<double> ps;
+  core::PointSet<double> ps;
   const auto box = make_box(0.0, 10.0, -1.0, 7.0, 2.0, 9.5);
   long double expect = 0;
   while (ps.size() < 150) {
@@ -620,7 +620,7 @@ TEST(VolumeFraction, TinyBoxesStayWithinOneOrTwoSpheres) {
     if (it % 2 == 0) {  // near a contact point of sphere 0 with a random neighbour
       const V3 c0 = s.ps.position[0];
       const V3 c1 = s.ps.position[1 + static_cast<std::size_t>(rng() * 5)];
-      V3 d = analysis::minimum_image(s.ps, c1 - c0);
+      V3 d = core::minimum_image(s.ps, c1 - c0);
       if (math::dot(d, d) > 1.01 * l * l) d = V3{l, 0, 0};
       p = c0 + 0.5 * d + V3{(rng() - 0.5) * 2e-3 * a, (rng() - 0.5) * 2e-3 * a, (rng() - 0.5) * 2e-3 * a};
     } else {
@@ -636,7 +636,7 @@ TEST(VolumeFraction, TinyBoxesStayWithinOneOrTwoSpheres) {
     ASSERT_LE(v.fraction, 2.0 + 1e-12);
     int covering = 0;  // spheres (images) containing the box centre
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
-      const V3 d = analysis::minimum_image(s.ps, p + V3{w / 2, w / 2, w / 2} - s.ps.position[i]);
+      const V3 d = core::minimum_image(s.ps, p + V3{w / 2, w / 2, w / 2} - s.ps.position[i]);
       covering += math::dot(d, d) < a * a ? 1 : 0;
     }
     if (v.fraction > 1 + 1e-9) {
@@ -665,7 +665,7 @@ TEST(VolumeFraction, RejectsBadBoxesAndOptions) {
   analysis::VolumeFractionOptions bad;
   bad.rel_tol = 0;
   EXPECT_NE(message(make_box(0, 1, 0, 1, 0, 1), bad).find("rel_tol"), std::string::npos);
-  analysis::PointSet<double> open;
+  core::PointSet<double> open;
   open.position.push_back({0, 0, 0});
   open.radius.push_back(1);
   EXPECT_THROW(analysis::packing_box(open), std::invalid_argument);
@@ -763,18 +763,18 @@ TEST(SubCells, MovingAverageCellsFollowFig25) {
 }
 
 // The thesis' wall HCP (n, p, q) of Table 15's material, as a point set (walls = the box).
-analysis::PointSet<double> wall_hcp(int n, int p, int q) {
+core::PointSet<double> wall_hcp(int n, int p, int q) {
   dem::SystemSpec spec;
   spec.packing = packing::hcp_walls(n, p, q);
   spec.radius = 1.07e-3;
   spec.overlap = 1e-6;
   dem::Engine<double> e(spec);
-  analysis::PointSet<double> ps;
+  core::PointSet<double> ps;
   for (std::size_t i = 0; i < e.size(); ++i) {
     ps.position.push_back(e.position(i));
     ps.radius.push_back(e.radius());
   }
-  ps.boundary = analysis::Boundary::walls;
+  ps.boundary = core::Boundary::walls;
   const auto lo = e.box_low(), hi = e.box_high();
   ps.box_low = {lo[0], lo[1], lo[2]};
   ps.box_length = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};

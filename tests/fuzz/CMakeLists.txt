@@ -20,7 +20,7 @@ if(GRAINPROOF_FUZZ)
     ${PROJECT_SOURCE_DIR}/lib/packing/close_packed.cpp ${PROJECT_SOURCE_DIR}/lib/packing/cubic.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/hcp.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice_frame.cpp)
   target_include_directories(grainproof_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR})
-  # lib/dem/scalar.hpp uses Boost's float128, whose <quadmath.h> is GCC's: clang does not search GCC's private
+  # lib/math/scalar.hpp uses Boost's float128, whose <quadmath.h> is GCC's: clang does not search GCC's private
   # include folder, and must not take its other headers, so copy just the two quadmath headers.
   file(GLOB GP_QUADMATH_H /usr/lib/gcc/${CMAKE_LIBRARY_ARCHITECTURE}/*/include/quadmath.h)
   if(NOT GP_QUADMATH_H)

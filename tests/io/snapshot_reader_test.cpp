@@ -89,7 +89,7 @@ TEST(SnapshotReader, MercuryDataRoundTripPicksFirstLastIndexAndTime) {
     EXPECT_EQ(mid.points.radius[i], want.particles[i][6]);
     EXPECT_EQ(mid.points.id[i], long(i + 1));
   }
-  EXPECT_EQ(mid.points.boundary, analysis::Boundary::periodic);  // a lone .data file
+  EXPECT_EQ(mid.points.boundary, core::Boundary::periodic);  // a lone .data file
   EXPECT_EQ(mid.points.box_length[2], 3.0);
   EXPECT_THROW(io::read_snapshot(f + ":#3"), std::invalid_argument);
   EXPECT_THROW(io::read_snapshot(f + ":0.15"), std::invalid_argument);
@@ -123,7 +123,7 @@ files = ["data"]
   ASSERT_TRUE(res.completed);
   const auto s0 = io::read_snapshot(d.string() + ":first"), s1 = io::read_snapshot(d.string());
   EXPECT_EQ(s0.format, "grainproof-run");
-  EXPECT_EQ(s0.points.boundary, analysis::Boundary::walls);  // from summary.json
+  EXPECT_EQ(s0.points.boundary, core::Boundary::walls);  // from summary.json
   EXPECT_EQ(s0.points.size(), res.summary["N"].get<std::size_t>());
   EXPECT_EQ(s1.index, s1.count - 1);
   EXPECT_EQ(s0.points.radius[0], 1.07e-3);
@@ -164,7 +164,7 @@ TEST(LammpsDump, ShuffledColumnsAndIdsComeBackSortedById) {
   EXPECT_EQ(snap.format, "lammps-dump");
   EXPECT_TRUE(snap.orientation.empty());  // a dump carries no orientation here
   EXPECT_FALSE(snap.orientation_angles);
-  EXPECT_EQ(snap.points.boundary, analysis::Boundary::periodic);
+  EXPECT_EQ(snap.points.boundary, core::Boundary::periodic);
   EXPECT_EQ(snap.points.id.front(), 10);
   EXPECT_EQ(snap.points.box_low[1], -2.0);
   EXPECT_EQ(snap.points.box_length[2], 5.0);
@@ -196,7 +196,7 @@ TEST(LammpsDump, WithoutRadiusNeedsOne) {
   io::SnapshotOptions o;
   o.radius = 0.05;
   const auto s = io::read_snapshot((d / "a.dump").string(), o);
-  EXPECT_EQ(s.points.boundary, analysis::Boundary::walls);
+  EXPECT_EQ(s.points.boundary, core::Boundary::walls);
   EXPECT_EQ(s.points.position[0][2], 0.9);  // id 1
   fs::remove_all(d);
 }

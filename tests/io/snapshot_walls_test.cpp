@@ -71,7 +71,7 @@ TEST(SnapshotWalls, TheWallFileBesideTheDumpGivesEachSnapshotsWalls) {
   write(d / "grainproof.walls", header + line0 + line500);
   const std::string f = (d / "run.dump").string();
   const auto a = io::read_snapshot(f + ":first"), b = io::read_snapshot(f + ":last"), c = io::read_snapshot(f + ":500");
-  EXPECT_EQ(a.points.boundary, analysis::Boundary::walls);
+  EXPECT_EQ(a.points.boundary, core::Boundary::walls);
   EXPECT_EQ(a.walls, (d / "grainproof.walls").string());
   EXPECT_EQ(b.walls, a.walls);
   EXPECT_TRUE(a.warning.empty()) << a.warning;
@@ -151,7 +151,7 @@ TEST(SnapshotWalls, APeriodicDumpTakesNoWallFile) {
   const std::string f = (d / "run.dump").string();
   // the one beside is not looked for (as import): the box is the dump's, no warning
   const auto b = io::read_snapshot(f + ":last");
-  EXPECT_EQ(b.points.boundary, analysis::Boundary::periodic);
+  EXPECT_EQ(b.points.boundary, core::Boundary::periodic);
   EXPECT_TRUE(b.walls.empty());
   EXPECT_TRUE(b.warning.empty()) << b.warning;
   expect_box(b, 0, 1, 0, 1, 0, 1);

@@ -108,9 +108,9 @@ void expect_zero_strain(const Vtu& v, double valid, const std::string& where) {
 }
 
 // The spheres of a .vtu file in the periodic box of its output, as lib/analysis reads them.
-analysis::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
-  analysis::PointSet<double> ps;
-  ps.boundary = analysis::Boundary::periodic;
+core::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
+  core::PointSet<double> ps;
+  ps.boundary = core::Boundary::periodic;
   for (std::size_t p = 0; p < v.points; ++p) ps.position.push_back({v.xyz[3 * p], v.xyz[3 * p + 1], v.xyz[3 * p + 2]});
   ps.radius.assign(v.points, 1e-3);
   for (std::size_t k = 0; k < 3; ++k) {

@@ -36,7 +36,7 @@ dem::SystemSpec pair_spec(double dashpot) {
 template <class T>
 Measured collide(double dashpot, int steps_per_contact) {
   auto spec = pair_spec(dashpot);
-  spec.dt = dem::to_double(dem::Engine<T>::contact_time(spec)) / steps_per_contact;
+  spec.dt = math::to_double(dem::Engine<T>::contact_time(spec)) / steps_per_contact;
   dem::Engine<T> e(spec);
   const T h = e.dt();
   auto overlap = [&]() -> T {  // -> T: an mpfr expression template must not outlive its operands
@@ -53,7 +53,7 @@ Measured collide(double dashpot, int steps_per_contact) {
       // root of dn + vn tau + acc tau^2 / 2 in (0, h]: the one continuing from dn >= 0 with vn < 0
       const T disc = vn * vn - T(2) * acc * dn;
       const T tau = (T(2) * dn) / (-vn + sqrt(disc));
-      return {dem::to_double(tn + tau), dem::to_double(-(vn + acc * tau) / v0)};
+      return {math::to_double(tn + tau), math::to_double(-(vn + acc * tau) / v0)};
     }
     dn = d1;
     vn = rate();
@@ -97,8 +97,8 @@ void check_second_order(double dashpot) {
 }  // namespace
 
 TEST(DemCollision, DampedContactTimeAndRestitutionAreSecondOrderInDouble) { check_second_order<double>(4e-2); }
-TEST(DemCollision, DampedContactTimeAndRestitutionAreSecondOrderInQuad) { check_second_order<dem::quad>(4e-2); }
-TEST(DemCollision, DampedContactTimeAndRestitutionAreSecondOrderInMpfr50) { check_second_order<dem::mpfr50>(4e-2); }
+TEST(DemCollision, DampedContactTimeAndRestitutionAreSecondOrderInQuad) { check_second_order<math::quad>(4e-2); }
+TEST(DemCollision, DampedContactTimeAndRestitutionAreSecondOrderInMpfr50) { check_second_order<math::mpfr50>(4e-2); }
 TEST(DemCollision, UndampedCollisionIsElastic) {
   check_second_order<double>(0.0);
   EXPECT_NEAR(collide<double>(0.0, 200).restitution, 1.0, std::pow(M_PI / 200, 2));  // (omega dt)^2/2-level error
@@ -106,7 +106,7 @@ TEST(DemCollision, UndampedCollisionIsElastic) {
 
 // The three precisions integrate the same discrete map: they agree to the round-off of double.
 TEST(DemCollision, PrecisionsAgreeToDoubleRoundOff) {
-  const Measured d = collide<double>(4e-2, 50), q = collide<dem::quad>(4e-2, 50), m = collide<dem::mpfr50>(4e-2, 50);
+  const Measured d = collide<double>(4e-2, 50), q = collide<math::quad>(4e-2, 50), m = collide<math::mpfr50>(4e-2, 50);
   EXPECT_NEAR(d.restitution, q.restitution, 1e-12);  // 50 steps of double round-off, amplified < 1e3
   EXPECT_NEAR(q.restitution, m.restitution, 1e-28);  // the same in quad
   EXPECT_NEAR(d.contact_time / q.contact_time, 1.0, 1e-12);

@@ -48,7 +48,7 @@ void check_static(const dem::SystemSpec& spec, int z, T (*density)(const dem::Sy
   e.advance(200);
   EXPECT_LT(rel(e.potential_energy() / e.volume(), density(spec)), tol);
   // At rest: forces cancel to round-off, so the kinetic energy stays at round-off of k delta^2.
-  EXPECT_LT(dem::to_double(e.kinetic_energy()), 1e-20 * dem::to_double(spec.material.stiffness * spec.overlap * spec.overlap));
+  EXPECT_LT(math::to_double(e.kinetic_energy()), 1e-20 * math::to_double(spec.material.stiffness * spec.overlap * spec.overlap));
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ void check_static(const dem::SystemSpec& spec, int z, T (*density)(const dem::Sy
 TEST(DemLattices, StaticFccEnergyDensityIsExact) {
   const auto spec = table15_spec(gp::fcc_periodic(3, 2, 1));  // N = 36
   check_static<double>(spec, 12, fcc_density<double>, 1e-12);
-  check_static<dem::quad>(spec, 12, fcc_density<dem::quad>, dem::quad(1e-30));
+  check_static<math::quad>(spec, 12, fcc_density<math::quad>, math::quad(1e-30));
   const auto big = table15_spec(gp::fcc_periodic(4, 2, 2));  // N = 96
   check_static<double>(big, 12, fcc_density<double>, 1e-12);
 }
@@ -66,7 +66,7 @@ TEST(DemLattices, StaticFccEnergyDensityIsExact) {
 TEST(DemLattices, StaticSimpleCubicEnergyDensityIsExact) {
   const auto spec = table15_spec(gp::sc_periodic(3, 4, 5));  // N = 60
   check_static<double>(spec, 6, sc_density<double>, 1e-12);
-  check_static<dem::quad>(spec, 6, sc_density<dem::quad>, dem::quad(1e-30));
+  check_static<math::quad>(spec, 6, sc_density<math::quad>, math::quad(1e-30));
 }
 
 // The FCC and SC densities differ from each other and the SC one from eq. 114: a wrong coordination or
@@ -86,30 +86,30 @@ TEST(DemLattices, CompressedPeriodicOverlapsMatchAbsolutePositionsInQuad) {
     auto spec = table15_spec(gp::hcp_periodic(3, 2, 2));
     spec.remap = remap;
     spec.initial_velocity = grainproof::testing::random_vectors(48, 1e-4, 7);
-    const double dt = dem::to_double(dem::Engine<double>::contact_time(spec) / 50);
+    const double dt = math::to_double(dem::Engine<double>::contact_time(spec) / 50);
     spec.loads.push_back({0, +1, 2e-6, 400 * dt, 0.0});  // 2e-6 m over 200 steps: overlaps change by ~delta
-    dem::Engine<dem::quad> e(spec);
+    dem::Engine<math::quad> e(spec);
     e.advance(150);
     const auto hi = e.box_high();
-    const dem::quad L0 = dem::quad(spec.packing.box_units[0]) * dem::quad(e.branch()) *
-                         boost::multiprecision::sqrt(dem::quad(spec.packing.frame.unit_sq[0].num) / dem::quad(spec.packing.frame.unit_sq[0].den));
-    EXPECT_LT(hi[0], L0 - dem::quad(1e-7));  // the box was compressed (by ~ 2e-6 sin^2(150/400 pi))
+    const math::quad L0 = math::quad(spec.packing.box_units[0]) * math::quad(e.branch()) *
+                         boost::multiprecision::sqrt(math::quad(spec.packing.frame.unit_sq[0].num) / math::quad(spec.packing.frame.unit_sq[0].den));
+    EXPECT_LT(hi[0], L0 - math::quad(1e-7));  // the box was compressed (by ~ 2e-6 sin^2(150/400 pi))
     std::size_t checked = 0;
-    dem::quad worst = 0;
+    math::quad worst = 0;
     for (const auto& c : e.contacts()) {
       const auto xi = e.wrapped_position(c.i), xj = e.wrapped_position(static_cast<std::size_t>(c.j));
-      dem::quad r2 = 0;
+      math::quad r2 = 0;
       for (std::size_t k = 0; k < 3; ++k) {
-        dem::quad dk = xj[k] - xi[k];
+        math::quad dk = xj[k] - xi[k];
         dk -= boost::multiprecision::round(dk / hi[k]) * hi[k];
         r2 += dk * dk;
       }
-      const dem::quad naive = dem::quad(2) * e.radius() - boost::multiprecision::sqrt(r2);
+      const math::quad naive = math::quad(2) * e.radius() - boost::multiprecision::sqrt(r2);
       worst = std::max(worst, rel(c.overlap, naive));
       ++checked;
     }
     EXPECT_GT(checked, 200u);  // 48 spheres x 12 / 2 = 288 lattice contacts, most still closed
     // quad: cancellation eps_q l / delta ~ 4e-31 relative, the engine's own overlap a few eps_q
-    EXPECT_LT(worst, dem::quad(1e-28));
+    EXPECT_LT(worst, math::quad(1e-28));
   }
 }

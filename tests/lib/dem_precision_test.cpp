@@ -33,16 +33,16 @@ T eq114(const dem::SystemSpec& s) {
 TEST(DemPrecision, StaticEnergyDensityIsEq114In1e25InQuadAnd1e45InMpfr50) {
   auto spec = table15_spec(gp::hcp_periodic(3, 2, 2));
   {
-    dem::Engine<dem::quad> e(spec);
+    dem::Engine<math::quad> e(spec);
     e.advance(100);
     // quad eps 1.9e-34: compensated sum of 288 terms, the volume and eq. 114 a few roundings each.
-    EXPECT_LT(rel(e.potential_energy() / e.volume(), eq114<dem::quad>(spec)), dem::quad(1e-25));
-    EXPECT_LT(rel(e.potential_energy() / e.volume(), eq114<dem::quad>(spec)), dem::quad(1e-31));  // what it achieves
+    EXPECT_LT(rel(e.potential_energy() / e.volume(), eq114<math::quad>(spec)), math::quad(1e-25));
+    EXPECT_LT(rel(e.potential_energy() / e.volume(), eq114<math::quad>(spec)), math::quad(1e-31));  // what it achieves
   }
   {
-    dem::Engine<dem::mpfr50> e(spec);
+    dem::Engine<math::mpfr50> e(spec);
     e.advance(10);
-    EXPECT_LT(rel(dem::mpfr50(e.potential_energy() / e.volume()), eq114<dem::mpfr50>(spec)), dem::mpfr50(1e-45));
+    EXPECT_LT(rel(math::mpfr50(e.potential_energy() / e.volume()), eq114<math::mpfr50>(spec)), math::mpfr50(1e-45));
   }
 }
 
@@ -81,14 +81,14 @@ TEST(DemPrecision, DisplacedOverlapErrorIsEpsTimesDisplacementOverOverlap) {
   for (double frac : {1e-3, 1e-1}) {
     spec.initial_displacement = grainproof::testing::random_vectors(48, frac * spec.overlap, 11);
     dem::Engine<double> ed(spec);
-    dem::Engine<dem::quad> eq(spec);
+    dem::Engine<math::quad> eq(spec);
     const auto cd = ed.contacts();
     const auto cq = eq.contacts();
     ASSERT_EQ(cd.size(), cq.size());
     double worst = 0;
     for (std::size_t c = 0; c < cd.size(); ++c) {
       ASSERT_EQ(cd[c].i, cq[c].i);
-      worst = std::max(worst, std::abs(cd[c].overlap - dem::to_double(cq[c].overlap)) / dem::to_double(cq[c].overlap));
+      worst = std::max(worst, std::abs(cd[c].overlap - math::to_double(cq[c].overlap)) / math::to_double(cq[c].overlap));
     }
     const double eps = 2.220446049250313e-16;
     // bound: eps (1 + 2 |dd| l / (a delta)) with |dd| <= 2 sqrt3 frac delta and l ~ 2a, times 4 roundings

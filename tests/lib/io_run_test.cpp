@@ -211,15 +211,15 @@ TEST(RunScene, MovingWallFollowsEq119) {
   auto sc = io::parse_scene(kScene, "wall.toml");
   sc.system.initial_velocity.clear();
   grainproof::dem::Engine<double> e(sc.system);
-  using M = grainproof::dem::mpfr50;
+  using M = grainproof::math::mpfr50;
   const auto ld = sc.system.loads.at(0);
   const double z0 = e.wall_positions()[5];
-  const M omega = M(2) * grainproof::dem::pi<M>() / M(ld.period);
+  const M omega = M(2) * grainproof::math::pi<M>() / M(ld.period);
   const M zf = M(z0) - M(ld.amplitude);
   for (int block = 0; block < 30; ++block) {
     e.advance(10);
     const M t = M(e.steps()) * M(e.dt());
-    M expected = omega * t >= grainproof::dem::pi<M>() ? zf : zf + (M(z0) - zf) / M(2) * (M(1) + cos(omega * t));
+    M expected = omega * t >= grainproof::math::pi<M>() ? zf : zf + (M(z0) - zf) / M(2) * (M(1) + cos(omega * t));
     // double evaluation of z0 - A sin^2(omega t/2): a few ulps of z0 (8e-3 m): 1e-17 m
     EXPECT_NEAR(e.wall_positions()[5], static_cast<double>(expected), 4 * 2.2e-16 * z0) << "t = " << static_cast<double>(t);
   }

@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 #include "theory/exact/q23.hpp"
 
 namespace grainproof::testing {
@@ -34,12 +34,12 @@ T thesis_branch() {
 // and B sites offset by hcp_b_offset() = (1/2, 1/(2 sqrt3), sqrt(2/3)) -- theory/hcp/lattice.hpp modulo
 // the box. `perturb` moves every coordinate by a uniform random amount in [-perturb, perturb] l.
 template <class T>
-analysis::PointSet<T> periodic_hcp(int ni, int nrow_pairs, int nlayer_pairs, double perturb = 0.0,
+core::PointSet<T> periodic_hcp(int ni, int nrow_pairs, int nlayer_pairs, double perturb = 0.0,
                                    std::uint32_t seed = 1) {
   using exact::Q23;
   const T l = thesis_branch<T>();
-  analysis::PointSet<T> ps;
-  ps.boundary = analysis::Boundary::periodic;
+  core::PointSet<T> ps;
+  ps.boundary = core::Boundary::periodic;
   const Q23 half = Q23::rational(1, 2);
   const Q23 s3h = Q23::sqrt3() * half;                         // sqrt3/2
   const Q23 s6o3 = Q23::sqrt6() * Q23::rational(1, 3);         // sqrt(2/3)
@@ -70,11 +70,11 @@ inline bool hcp_is_b(std::size_t i, int ni, int nrow_pairs) { return (i / std::s
 // Simple cubic (basis 1) or FCC (conventional cubic cell with 4 sites, cube edge sqrt2 l) in a cubic box
 // of n cells per axis, spacing such that nearest neighbours are l apart.
 template <class T>
-analysis::PointSet<T> periodic_cubic(int n, bool fcc, double perturb = 0.0, std::uint32_t seed = 2) {
+core::PointSet<T> periodic_cubic(int n, bool fcc, double perturb = 0.0, std::uint32_t seed = 2) {
   const T l = thesis_branch<T>();
   const T edge = fcc ? l * from_q23<T>(exact::Q23::sqrt2()) : l;
-  analysis::PointSet<T> ps;
-  ps.boundary = analysis::Boundary::periodic;
+  core::PointSet<T> ps;
+  ps.boundary = core::Boundary::periodic;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-perturb, perturb);
   const int basis[4][3] = {{0, 0, 0}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};

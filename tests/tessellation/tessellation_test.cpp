@@ -39,7 +39,7 @@ std::vector<std::array<int, 16>> canonical_cells(const gp::tessellation::Tessell
 }
 
 template <class T>
-double total_volume(const gp::analysis::PointSet<T>& ps, const gp::tessellation::Tessellation& t) {
+double total_volume(const gp::core::PointSet<T>& ps, const gp::tessellation::Tessellation& t) {
   const auto f = gp::tessellation::make_frame(ps);
   double v = 0;
   for (const auto& c : t.cells) {
@@ -51,7 +51,7 @@ double total_volume(const gp::analysis::PointSet<T>& ps, const gp::tessellation:
   return v;
 }
 
-gp::tessellation::Tessellation run(const gp::analysis::PointSet<double>& ps, Kind kind,
+gp::tessellation::Tessellation run(const gp::core::PointSet<double>& ps, Kind kind,
                                    const gp::tessellation::Options& o = {}) {
   const auto f = gp::tessellation::make_frame(ps);
   return gp::tessellation::tessellate(gp::tessellation::combinatorial_input(ps, f), kind, o);
@@ -118,7 +118,7 @@ TEST(Tessellation, InsertionOrderIndependent) {
         o.one_at_a_time = trial % 2 == 0;
         EXPECT_EQ(canonical_cells(run(ps, kind, o)), reference) << "perturb " << perturb << " trial " << trial;
         // Relabelled spheres (the shuffled set as the input order): the same cells after mapping back.
-        gp::analysis::PointSet<double> shuffled = ps;
+        gp::core::PointSet<double> shuffled = ps;
         for (std::size_t i = 0; i < ps.size(); ++i) shuffled.position[i] = ps.position[o.order[i]];
         const auto t = run(shuffled, kind);
         std::vector<std::uint32_t> back(ps.size());
@@ -146,7 +146,7 @@ TEST(Tessellation, InsertionOrderIndependent) {
 
 // An open packing: every finite cell, the convex-hull faces marked, the hull volume tiled.
 TEST(Tessellation, OpenPackingHull) {
-  gp::analysis::PointSet<double> ps;
+  gp::core::PointSet<double> ps;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-0.1, 0.1);
   for (int i = 0; i < 5; ++i)
@@ -180,7 +180,7 @@ TEST(Tessellation, BadInputNamed) {
     EXPECT_NE(std::string(e.what()).find("coplanar"), std::string::npos);
   }
   in.position.back() = {0, 0, 1};
-  in.boundary = gp::analysis::Boundary::periodic;
+  in.boundary = gp::core::Boundary::periodic;
   in.box_length = {0.5, 2, 2};  // x = 1 lies outside [0, 0.5]
   try {
     gp::tessellation::tessellate(in, Kind::delaunay);
@@ -188,7 +188,7 @@ TEST(Tessellation, BadInputNamed) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("outside the periodic box"), std::string::npos) << e.what();
   }
-  in.boundary = gp::analysis::Boundary::open;
+  in.boundary = gp::core::Boundary::open;
   gp::tessellation::Options o;
   o.order = {0, 1, 1, 2};
   EXPECT_THROW(gp::tessellation::tessellate(in, Kind::delaunay, o), std::invalid_argument);

@@ -9,7 +9,7 @@
 
 #include "lib/analysis/bagi.hpp"
 #include "lib/analysis/satake.hpp"
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "tests/tessellation/lattices.hpp"
 
 namespace gp = grainproof;
@@ -31,7 +31,7 @@ T max_diff(const Mat3<T>& a, const Mat3<T>& b) {
 
 // The B layers of periodic_hcp moved by s (units of l), the box unchanged: u = s [p in B], a non-affine field.
 template <class T>
-gp::analysis::PointSet<T> shifted_b(const gp::analysis::PointSet<T>& ps, int ni, int nrow_pairs, const gp::math::Vec3<T>& s) {
+gp::core::PointSet<T> shifted_b(const gp::core::PointSet<T>& ps, int ni, int nrow_pairs, const gp::math::Vec3<T>& s) {
   auto cur = ps;
   const T l = gp::testing::thesis_branch<T>();
   for (std::size_t i = 0; i < cur.size(); ++i)
@@ -80,4 +80,4 @@ void perfect_and_perturbed(const T& tol_affine) {
 // double: E x with |E| ~ 1e-3 over positions ~ 10 l: relative round-off ~ eps x (cell sums) < 1e-13.
 TEST(ExtremeHcp, PerfectAndPerturbedGiveTheSameStrainDouble) { perfect_and_perturbed<double>(1e-13); }
 // quad: the same bound scaled by eps_quad / eps_double ~ 1e-18: 1e-28 leaves a factor ~100.
-TEST(ExtremeHcp, PerfectAndPerturbedGiveTheSameStrainQuad) { perfect_and_perturbed<gp::dem::quad>(gp::dem::quad(1e-28)); }
+TEST(ExtremeHcp, PerfectAndPerturbedGiveTheSameStrainQuad) { perfect_and_perturbed<gp::math::quad>(gp::math::quad(1e-28)); }

@@ -27,9 +27,9 @@ gp::validation::Case wall_case() {
 
 // The engine's state as a wall point set, every centre moved back by E (x - centre), E diagonal: the
 // field from this reference to the engine is u = E (x1 - c) = s (x0 - c) with s = E/(1 - E), affine.
-gp::analysis::PointSet<double> reference(const gp::dem::Engine<double>& e, const std::array<double, 3>& E) {
-  gp::analysis::PointSet<double> ps;
-  ps.boundary = gp::analysis::Boundary::walls;
+gp::core::PointSet<double> reference(const gp::dem::Engine<double>& e, const std::array<double, 3>& E) {
+  gp::core::PointSet<double> ps;
+  ps.boundary = gp::core::Boundary::walls;
   const auto lo = e.box_low(), hi = e.box_high();
   for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
   for (std::size_t i = 0; i < e.size(); ++i) {
@@ -107,8 +107,8 @@ TEST(ObservablesWalls, OneInteriorSphereOffTheFieldIsTheNonAffinePart) {
 
 TEST(ObservablesWalls, RefusesAPeriodicScene) {
   const gp::dem::Engine<double> engine(gp::testing::table15_spec(gp::packing::hcp_periodic(3, 2, 2)));
-  gp::analysis::PointSet<double> ref;
-  ref.boundary = gp::analysis::Boundary::periodic;
+  gp::core::PointSet<double> ref;
+  ref.boundary = gp::core::Boundary::periodic;
   std::map<std::string, double> vars;
   gp::validation::RunRecord rec;
   try {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lib/dem/scalar.hpp"
+#include "lib/math/scalar.hpp"
 #include "lib/validation/case.hpp"
 #include "lib/validation/expression.hpp"
 #include "lib/validation/runner.hpp"
@@ -36,12 +36,12 @@ TEST(Formula, EvaluatesWithVariablesAndLookups) {
 }
 
 TEST(Formula, QuadLiteralsAreReadInQuad) {
-  std::map<std::string, grainproof::dem::quad> vars;
+  std::map<std::string, grainproof::math::quad> vars;
   gv::Lookup lk = [](const std::string&, const std::string&) { return std::string("0.1"); };
   // 0.1 read in quad differs from the double 0.1 by ~5.5e-18: a double detour would show here
-  const auto q = gv::Formula<grainproof::dem::quad>("theory('x') - 0.1", vars, lk).evaluate();
+  const auto q = gv::Formula<grainproof::math::quad>("theory('x') - 0.1", vars, lk).evaluate();
   EXPECT_EQ(q, 0);
-  const auto d = gv::Formula<grainproof::dem::quad>("theory('x')", vars, lk).evaluate() - grainproof::dem::quad(0.1);
+  const auto d = gv::Formula<grainproof::math::quad>("theory('x')", vars, lk).evaluate() - grainproof::math::quad(0.1);
   EXPECT_GT(abs(d), 1e-18);
 }
 

@@ -13,7 +13,7 @@
 #include "lib/analysis/pipeline.hpp"
 #include "lib/io/snapshot_reader.hpp"
 
-namespace grainproof::io {
+namespace grainproof::sim {
 
 struct ExplainRequest {
   analysis::ExplainKind kind = analysis::ExplainKind::none;
@@ -23,7 +23,7 @@ struct ExplainRequest {
 
 struct AnalyzeFilesRequest {
   std::string reference, current;     // snapshot names PATH[:WHICH]; without WHICH the first and the last
-  SnapshotOptions snapshot;           // boundary, radius and wall file (default_which is set per snapshot)
+  io::SnapshotOptions snapshot;           // boundary, radius and wall file (default_which is set per snapshot)
   analysis::AnalysisRequest analysis;  // what to compute; its snapshots are filled from the files
   std::string vtk_file;               // non-empty: the per-particle strains go there (.vtu)
   std::string volume_fraction_text;   // the volume-fraction box as written, for the report
@@ -32,7 +32,7 @@ struct AnalyzeFilesRequest {
 };
 
 struct AnalyzeFilesResult {
-  Snapshot reference, current;     // the files' snapshots (their points also in `request.analysis`)
+  io::Snapshot reference, current;     // the files' snapshots (their points also in `request.analysis`)
   analysis::AnalysisRequest request;
   analysis::AnalysisResult result;
   std::string explanation;         // Markdown, when an explanation was asked
@@ -49,4 +49,4 @@ nlohmann::json analyze_files_json(const AnalyzeFilesResult& r);
 // The text report of `grainproof analyze` (the explanation instead, when there is one).
 std::string analyze_files_text(const AnalyzeFilesResult& r);
 
-}  // namespace grainproof::io
+}  // namespace grainproof::sim

@@ -1,4 +1,4 @@
-// The scalar types the DEM engine runs in (a scene's `precision`), and the few helpers that differ.
+// The scalar types grainproof computes in (a scene's `precision`), and the few helpers that differ.
 //   double  : IEEE binary64, 53-bit significand (eps 1.1e-16)
 //   quad    : boost::multiprecision::float128 (libquadmath __float128), 113 bits (eps 9.6e-35)
 //   mpfr50  : boost::multiprecision::mpfr_float_50, 50 decimal digits (~168 bits, eps ~1e-50)
@@ -13,7 +13,7 @@
 #include <limits>
 #include <string>
 
-namespace grainproof::dem {
+namespace grainproof::math {
 
 using quad = boost::multiprecision::float128;
 using mpfr50 = boost::multiprecision::mpfr_float_50;
@@ -67,4 +67,4 @@ T epsilon() {
   return std::numeric_limits<T>::epsilon();
 }
 
-}  // namespace grainproof::dem
+}  // namespace grainproof::math

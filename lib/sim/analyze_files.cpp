@@ -1,4 +1,4 @@
-#include "lib/io/analyze_files.hpp"
+#include "lib/sim/analyze_files.hpp"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/vtk_strain.hpp"
 
-namespace grainproof::io {
+namespace grainproof::sim {
 
 namespace {
 
@@ -22,14 +22,14 @@ const char* explain_name(ExplainKind k) {
   return k == ExplainKind::bagi ? "bagi" : k == ExplainKind::satake ? "satake" : "bestfit";
 }
 
-analysis::AnalysisSnapshot analysis_snapshot(const Snapshot& s) {
+analysis::AnalysisSnapshot analysis_snapshot(const io::Snapshot& s) {
   return {s.points, s.orientation, s.orientation_angles};
 }
 
 // The spheres at their current positions with id, radius, displacement and the per-particle strains.
-void write_particle_vtk(const std::string& file, const analysis::PointSet<double>& C, const analysis::ParticleStrainResult& p) {
-  VtkParticles vp;
-  VtkField id{"id", 1, {}, true}, radius{"radius", 1, {}, false}, disp{"displacement", 3, {}, false};
+void write_particle_vtk(const std::string& file, const core::PointSet<double>& C, const analysis::ParticleStrainResult& p) {
+  io::VtkParticles vp;
+  io::VtkField id{"id", 1, {}, true}, radius{"radius", 1, {}, false}, disp{"displacement", 3, {}, false};
   for (std::size_t i = 0; i < C.size(); ++i) {
     vp.points.push_back({C.position[i][0], C.position[i][1], C.position[i][2]});
     id.values.push_back(static_cast<double>(analysis::sphere_id(C, i)));
@@ -37,11 +37,11 @@ void write_particle_vtk(const std::string& file, const analysis::PointSet<double
     for (std::size_t k = 0; k < 3; ++k) disp.values.push_back(p.displacement[i][k]);
   }
   vp.point_data = {id, radius, disp};
-  add_vtk_strain(vp.point_data, p.bagi);
-  add_vtk_strain(vp.point_data, p.best_fit);
+  io::add_vtk_strain(vp.point_data, p.bagi);
+  io::add_vtk_strain(vp.point_data, p.best_fit);
   std::ostringstream os;
-  write_vtu(os, vp);
-  write_file_atomically(file, os.str());
+  io::write_vtu(os, vp);
+  io::write_file_atomically(file, os.str());
 }
 
 std::string explanation(const AnalyzeFilesResult& r, const ExplainRequest& e) {
@@ -52,15 +52,15 @@ std::string explanation(const AnalyzeFilesResult& r, const ExplainRequest& e) {
   return explain::explain_bestfit_sphere(R, a.displacements.u, a.in_reference, r.request.sphere);
 }
 
-json snapshot_json(const Snapshot& s) {
+json snapshot_json(const io::Snapshot& s) {
   json j = {{"source", s.source}, {"format", s.format}, {"index", s.index}, {"snapshots", s.count}, {"time", s.time},
             {"spheres", s.points.size()},
             {"box_low", {s.points.box_low[0], s.points.box_low[1], s.points.box_low[2]}},
             {"box_length", {s.points.box_length[0], s.points.box_length[1], s.points.box_length[2]}},
-            {"boundary", s.points.boundary == analysis::Boundary::periodic ? "periodic"
-                         : s.points.boundary == analysis::Boundary::walls  ? "walls"
+            {"boundary", s.points.boundary == core::Boundary::periodic ? "periodic"
+                         : s.points.boundary == core::Boundary::walls  ? "walls"
                                                                             : "open"}};
-  if (s.format == "lammps-dump" && s.points.boundary == analysis::Boundary::walls)
+  if (s.format == "lammps-dump" && s.points.boundary == core::Boundary::walls)
     j["walls"] = s.walls.empty() ? "the dump's box (no wall file: a moved wall stays at its start)" : s.walls;
   return j;
 }
@@ -81,13 +81,13 @@ AnalyzeFilesResult analyze_files(AnalyzeFilesRequest request) {
     r.stages.push_back(name);
     if (user_stage) user_stage(name);
   };
-  SnapshotOptions so = request.snapshot;
+  io::SnapshotOptions so = request.snapshot;
   so.default_which = "first";
   q.on_stage("read_ref");
-  r.reference = read_snapshot(request.reference, so);
+  r.reference = io::read_snapshot(request.reference, so);
   so.default_which = "last";
   q.on_stage("read_cur");
-  r.current = read_snapshot(request.current, so);
+  r.current = io::read_snapshot(request.current, so);
   if (!so.walls.empty() && r.reference.format != "lammps-dump" && r.current.format != "lammps-dump")
     throw std::invalid_argument(fmt::format("--walls {}: the wall file of a LAMMPS dump, and neither --ref nor --cur is one", so.walls));
   if (request.on_warning) {
@@ -135,4 +135,4 @@ std::string analyze_files_text(const AnalyzeFilesResult& r) {
          explain::analysis_text(r.request, r.result, {r.vtk_file, r.volume_fraction_text});
 }
 
-}  // namespace grainproof::io
+}  // namespace grainproof::sim

@@ -14,7 +14,7 @@
 
 #include "lib/math/vec.hpp"
 
-namespace grainproof::analysis {
+namespace grainproof::core {
 
 enum class Boundary { periodic, walls, open };
 
@@ -66,4 +66,4 @@ struct Selection {
   static Selection parse(const std::string& text);
 };
 
-}  // namespace grainproof::analysis
+}  // namespace grainproof::core

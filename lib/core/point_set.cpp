@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "lib/analysis/point_set.hpp"
+#include "lib/core/point_set.hpp"
 
-namespace grainproof::analysis {
+namespace grainproof::core {
 
 namespace {
 [[noreturn]] void fail(const std::string& text, const std::string& rule) {
@@ -60,4 +60,4 @@ Selection Selection::parse(const std::string& text) {
   fail(text, "unknown kind \"" + kind + "\" (expected all, center, centre or box)");
 }
 
-}  // namespace grainproof::analysis
+}  // namespace grainproof::core
