@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -24,14 +25,25 @@ T damped_frequency_squared(const T& stiffness, const T& dashpot, const T& m12) {
   return stiffness / m12 - eta0 * eta0;
 }
 
-// eq. (117) t_c = pi / omega; throws std::invalid_argument when the contact is overdamped
+// eq. (118) for two equal spheres of mass m: m12 = m / 2 (exactly, unlike reduced_mass(m, m))
+template <class T>
+T reduced_mass_of_equal(const T& m) {
+  return m / T(2);
+}
+
+// eq. (117) t_c = pi / omega; throws std::invalid_argument when the contact is overdamped, naming the scene field
+// material.dashpot with 6 significant digits (the engine's spec messages)
 template <class T>
 T contact_time(const T& stiffness, const T& dashpot, const T& m12) {
   using std::sqrt;
   const T omega2 = damped_frequency_squared(stiffness, dashpot, m12);
-  if (!(omega2 > T(0)))
-    throw std::invalid_argument("material.dashpot = " + std::to_string(dem::to_double(dashpot)) +
+  if (!(omega2 > T(0))) {
+    std::ostringstream value;
+    value.precision(6);
+    value << dem::to_double(dashpot);
+    throw std::invalid_argument("material.dashpot = " + value.str() +
                                 ": the contact is overdamped (k/m12 - eta0^2 <= 0 in eq. 117), it has no contact time");
+  }
   return dem::pi<T>() / sqrt(omega2);
 }
 

@@ -11,10 +11,12 @@ T sphere_volume(const T& r) {
   return T(4) / T(3) * dem::pi<T>() * r * r * r;
 }
 
-// m = rho (4/3) pi r^3 (sec. 4.1: density rho, radius a)
+// m = rho (4/3) pi r^3 (sec. 4.1: density rho, radius a). Evaluated left to right as rho 4 / 3 pi r r r, the
+// order the DEM engine has always used (its trajectories stay bit-identical); it may differ from
+// rho * sphere_volume(r) in the last bit.
 template <class T>
 T sphere_mass(const T& density, const T& r) {
-  return density * sphere_volume(r);
+  return density * T(4) / T(3) * dem::pi<T>() * r * r * r;
 }
 
 // Sum of the sphere volumes over the box volume, as the thesis' ene files report it (overlaps not subtracted):

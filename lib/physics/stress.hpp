@@ -19,9 +19,15 @@ void add_contact_stress(math::Mat3<T>& sum, const math::Vec3<T>& branch, const m
 // eq. (11): a normal contact of branch length |l|, unit normal n (from sphere 1 to 2) and repulsive force f >= 0
 template <class T>
 void add_normal_contact_stress(math::Mat3<T>& sum, const T& branch_length, const math::Vec3<T>& normal, const T& repulsive_force) {
+  // (n_p n_q) (|l| f), each product rounded on its own (also for MPFR, whose expression templates would fuse a
+  // longer expression into an fma): the same roundings as math::outer(n, n) * (|l| f)
   const T s = branch_length * repulsive_force;
   for (std::size_t p = 0; p < 3; ++p)
-    for (std::size_t q = 0; q < 3; ++q) sum(p, q) -= s * normal[p] * normal[q];
+    for (std::size_t q = 0; q < 3; ++q) {
+      T term = normal[p] * normal[q];
+      term *= s;
+      sum(p, q) -= term;
+    }
 }
 
 // eq. (11): the sum over the contacts divided by the volume

@@ -1,0 +1,116 @@
+// The engine's stability, in one place: the time step of eq. 117 ("auto" = t_c / 50), the velocity Verlet
+// limit dt < 2/omega_max from the highest normal mode of the contact network, the check of an explicit time
+// step against it, and the energy blow-up check of a running simulation.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lib/dem/contact.hpp"
+#include "lib/dem/scalar.hpp"
+#include "lib/dem/spec_check.hpp"
+#include "lib/physics/contact_time.hpp"
+
+namespace grainproof::dem {
+
+// The highest normal-mode frequency (rad/s) of the linearised network of `contacts` between n spheres of
+// mass m, springs of stiffness k (k_over_m = k/m): power iteration on the mass-weighted stiffness matrix.
+// 0 without contacts.
+template <class T>
+T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n, double k_over_m) {
+  using std::sqrt;
+  // y = (K/m) x with K the stiffness of the springs: a pair (i, j, n) adds k n n^T (x_j - x_i) to j and the
+  // opposite to i, a wall contact k n n^T x_i. Rayleigh quotients of the power iteration increase towards
+  // lambda_max; stop when they change by less than 1e-7 relative (or after 2000 iterations).
+  if (contacts.empty()) return T(0);
+  const double km = k_over_m;
+  std::vector<double> x(3 * n), y(3 * n);
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
+  for (auto& v : x) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    v = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  }
+  double lambda = 0;
+  for (int it = 0; it < 2000; ++it) {
+    std::fill(y.begin(), y.end(), 0.0);
+    for (const auto& c : contacts) {
+      const double nv[3] = {to_double(c.normal[0]), to_double(c.normal[1]), to_double(c.normal[2])};
+      const std::size_t i = c.i;
+      if (c.j >= 0) {
+        const std::size_t j = static_cast<std::size_t>(c.j);
+        const double r = km * (nv[0] * (x[3 * j] - x[3 * i]) + nv[1] * (x[3 * j + 1] - x[3 * i + 1]) + nv[2] * (x[3 * j + 2] - x[3 * i + 2]));
+        for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
+      } else {
+        const double r = km * (nv[0] * x[3 * i] + nv[1] * x[3 * i + 1] + nv[2] * x[3 * i + 2]);
+        for (int k = 0; k < 3; ++k) y[3 * i + k] += r * nv[k];
+      }
+    }
+    double xy = 0, xx = 0, yy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) xy += x[k] * y[k], xx += x[k] * x[k], yy += y[k] * y[k];
+    const double next = xy / xx;
+    if (yy == 0) return T(0);
+    const double scale = 1 / std::sqrt(yy);
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = y[k] * scale;
+    if (it > 20 && std::abs(next - lambda) <= 1e-7 * next) {
+      lambda = next;
+      break;
+    }
+    lambda = next;
+  }
+  return sqrt(T(lambda));
+}
+
+// The velocity Verlet limit of a scene: omega_max is the highest normal mode of its contact network and at
+// least that of one sphere-sphere contact, omega0 = sqrt(k/m12), m12 = m/2 (a contact that forms later).
+template <class T>
+struct StabilityLimit {
+  T omega0;     // eq. 117 with eta0 = 0, m12 = m/2
+  T omega_max;  // max(omega0, highest mode of the network)
+  T dt_max;     // 2 / omega_max
+};
+
+template <class T>
+StabilityLimit<T> stability_limit(const T& stiffness, const T& mass, const T& network_frequency) {
+  StabilityLimit<T> s;
+  s.omega0 = physics::undamped_frequency(stiffness, physics::reduced_mass_of_equal(mass));
+  s.omega_max = std::max(s.omega0, network_frequency);
+  s.dt_max = physics::verlet_stability_limit(s.omega_max);
+  return s;
+}
+
+// An explicit time step (run.dt = requested) must lie below the limit.
+template <class T>
+void check_time_step(double requested, const T& dt, const StabilityLimit<T>& s) {
+  if (!(dt < s.dt_max))
+    throw std::invalid_argument(
+        "run.dt = " + detail::num(requested) + " s: exceeds the velocity Verlet stability limit dt < 2/omega_max = " +
+        detail::num(to_double(s.dt_max)) + " s (omega_max = " + detail::num(to_double(s.omega_max)) +
+        " rad/s, the highest normal mode of the scene's contact network; a single sphere-sphere contact has omega0 = "
+        "sqrt(k/m12) = " + detail::num(to_double(s.omega0)) + " rad/s)");
+}
+
+// The energy blow-up check: the kinetic energy may never exceed N k a^2/2 + 10 E(0) (a contact at full
+// overlap a for every sphere, plus ten times the initial energy). Checked every step in double (from the
+// |v|^2 the closing kick sums) and every 64 steps in the slower precisions.
+struct EnergyGuard {
+  double bound = 0.0;  // J
+
+  // Cheap test of a step's summed |v|^2 (double runs): false means check() must look closer.
+  bool plausible(double half_mass_times_v2) const { return half_mass_times_v2 <= bound; }
+  static bool due(std::int64_t step) { return step % 64 == 0; }
+
+  void check(std::int64_t step, double time, double kinetic) const {
+    if (!(kinetic <= bound) || !std::isfinite(kinetic)) {
+      throw std::runtime_error("energy blow-up at step " + std::to_string(step) + ", t = " + detail::num(time) +
+                               " s: kinetic energy " + detail::num(kinetic) + " J exceeds N k a^2/2 + 10 E(0) = " +
+                               detail::num(bound) + " J (is the time step too large for this packing?)");
+    }
+  }
+};
+
+}  // namespace grainproof::dem
