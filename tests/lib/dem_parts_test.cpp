@@ -11,6 +11,8 @@
 #include "lib/dem/engine_impl.hpp"
 #include "lib/dem/stability.hpp"
 #include "lib/packing/packing.hpp"
+#include "lib/physics/sphere.hpp"
+#include "lib/physics/stress.hpp"
 
 namespace dem = grainproof::dem;
 namespace gp = grainproof::packing;
@@ -87,6 +89,20 @@ TEST(DemParts, LoadFollowsEq119) {
   EXPECT_EQ(dem::load_displacement(ld, 1.0), 2e-5);
   EXPECT_NEAR(dem::load_velocity(ld, 0.01 + 0.025), 2e-5 / 2 * (2 * pi / 0.1), 1e-18);  // the peak A omega / 2
   EXPECT_EQ(dem::load_velocity(ld, 1.0), 0.0);
+}
+
+// The engine's formulas come from lib/physics, evaluated in the order the engine always used (bit-identical runs):
+// the mass is rho 4/3 pi a^3 to within the rounding of its 6 operations, and a contact's eq. 11 term is exactly
+// math::outer(n, n) * (|l| f), also in MPFR (whose expression templates could otherwise fuse it into an fma).
+TEST(DemParts, PhysicsFormulasKeepTheEngineRoundings) {
+  const double rho = 2000.0, a = 1.07e-3;
+  EXPECT_NEAR(grainproof::physics::sphere_mass(rho, a) / (rho * grainproof::physics::sphere_volume(a)), 1.0, 8 * 1.1e-16);
+  const grainproof::math::Vec3<dem::mpfr50> n{dem::mpfr50(0.6), dem::mpfr50(0.0), dem::mpfr50(0.8)};
+  const dem::mpfr50 len("2.139e-3"), f("0.1234567");
+  grainproof::math::Mat3<dem::mpfr50> sum, expected;
+  grainproof::physics::add_normal_contact_stress(sum, len, n, f);
+  expected -= grainproof::math::outer(n, n) * dem::mpfr50(len * f);
+  EXPECT_TRUE(sum == expected);
 }
 
 namespace dem_parts_test {  // named (not anonymous): the explicit instantiation below needs external linkage
