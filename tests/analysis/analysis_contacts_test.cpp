@@ -228,7 +228,7 @@ TEST(Contacts, BadInputNamesTheRule) {
   }
 }
 
-TEST(Selection, ParseAcceptsTheDocumentedForms) {
+TEST(core::Selection, ParseAcceptsTheDocumentedForms) {
   EXPECT_EQ(grainproof::core::Selection::parse("all").kind, grainproof::core::Selection::Kind::all);
   const auto c = grainproof::core::Selection::parse("center:27");
   EXPECT_EQ(c.kind, grainproof::core::Selection::Kind::centre);
@@ -240,7 +240,7 @@ TEST(Selection, ParseAcceptsTheDocumentedForms) {
   EXPECT_DOUBLE_EQ(b.box[5], 2e-3);
 }
 
-TEST(Selection, ParseRejectsBadTextNamingIt) {
+TEST(core::Selection, ParseRejectsBadTextNamingIt) {
   for (const char* bad : {"", "center", "center:", "center:0", "center:-3", "center:2x", "box:1,2,3", "box:0,1,0,1,1,0",
                           "box:0,1,0,1,0,zz", "ball:3"}) {
     try {
@@ -252,7 +252,7 @@ TEST(Selection, ParseRejectsBadTextNamingIt) {
   }
 }
 
-TEST(Selection, BoxCentreAndDivisions) {
+TEST(core::Selection, BoxCentreAndDivisions) {
   const auto hcp = perfect_hcp<double>(6, 4, 4);
   const auto sel = ga::select(hcp.ps, grainproof::core::Selection::parse("center:13"));
   EXPECT_EQ(std::count(sel.begin(), sel.end(), 1), 13);
