@@ -1,5 +1,5 @@
 // Volume fraction benchmarks: the sphere-box closed form per call (bare and certified to 1e-13), and the
-// moving average of sec. 4.4.2 (3 x 3 x 3 centre cell, diagonal, K = 11) on the thesis' 1584-sphere wall HCP
+// moving average of sec. 4.4.2 (3 x 3 x 3 center cell, diagonal, K = 11) on the thesis' 1584-sphere wall HCP
 // (Table 7) and on a 10^5-sphere periodic HCP, with and without the lens correction.
 #include <benchmark/benchmark.h>
 

@@ -20,7 +20,8 @@ grainproof_module(packing DIRS packing DEPS math theory
   PUBLIC_HEADERS packing/packing.hpp packing/hcp.hpp packing/cubic.hpp packing/close_packed.hpp packing/lattice_frame.hpp)
 # the DEM engine
 grainproof_module(dem DIRS dem DEPS packing physics math
-  PUBLIC_HEADERS dem/engine.hpp dem/system.hpp dem/contact_law.hpp dem/serialize.hpp)
+  PUBLIC_HEADERS dem/engine.hpp dem/system.hpp dem/contact_law.hpp dem/contact.hpp dem/state.hpp dem/embedding.hpp
+                 dem/neighbor_list.hpp dem/boundaries.hpp dem/spec_check.hpp dem/serialize.hpp)
 # Delaunay / power tessellations through periodic images. CGAL only in *_cgal.cpp, compiled apart: CGAL adds
 # -frounding-math, which must not slow the other kernels.
 file(GLOB TESSELLATION_CGAL_SOURCES CONFIGURE_DEPENDS tessellation/*_cgal.cpp)

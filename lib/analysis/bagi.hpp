@@ -1,6 +1,6 @@
 // Bagi's strain (thesis sec. 2.2.1, eqs. 12-21) over every space cell of a snapshot or those of a selection.
 //
-// Space cells: the Delaunay tetrahedra of the sphere centres (lib/tessellation/tessellation.hpp: CGAL,
+// Space cells: the Delaunay tetrahedra of the sphere centers (lib/tessellation/tessellation.hpp: CGAL,
 // exact predicates; periodic packings through images, each cell once). Geometry in the point set's scalar
 // type: b and a vectors of every cell (eqs. 15-16), the complementary area vector of every edge (eq. 20),
 // and the displacement gradient (eq. 21)

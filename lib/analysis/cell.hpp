@@ -66,7 +66,7 @@ struct Cell {
   }
 
   // The minimum image d + h m of a difference vector d; `m` receives the image.
-  math::Vec3<T> core::minimum_image(const math::Vec3<T>& d, Image* m = nullptr) const {
+  math::Vec3<T> minimum_image(const math::Vec3<T>& d, Image* m = nullptr) const {
     Image img{0, 0, 0};
     if (periodic) {
       const math::Vec3<T> s = h_inv * d;

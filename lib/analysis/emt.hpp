@@ -64,7 +64,7 @@ StaticEmt<T> emt_static(const ContactNetwork<T>& net, const T& volume, EmtConven
 }
 
 // The thesis' density correction (sec. 5.2.4, ch. 7): C * phi_reference / phi_measured, e.g. 0.7405/0.6408
-// for the 900-sphere wall packing, or (ch. 7) the centre volume fraction of the moving-average method over the
+// for the 900-sphere wall packing, or (ch. 7) the center volume fraction of the moving-average method over the
 // whole-packing one. Throws unless 0 < phi <= 1 for both.
 template <class T>
 Voigt<T> density_corrected(const Voigt<T>& C, const T& phi_measured, const T& phi_reference) {

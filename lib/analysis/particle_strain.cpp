@@ -11,14 +11,14 @@
 namespace grainproof::analysis {
 
 template <class T>
-bool local_best_fit(const math::Mat3<T>& F, const math::Mat3<T>& D, math::Mat3<T>& L) {
+bool local_bestfit(const math::Mat3<T>& F, const math::Mat3<T>& D, math::Mat3<T>& L) {
   const T tr = F(0, 0) + F(1, 1) + F(2, 2);
   if (!(tr > T(0))) return false;  // no neighbour
   const T m = tr / T(3);
   // det F <= sqrt(eps) (tr/3)^3: the branch vectors (nearly) coplanar, cond F > 27 / sqrt(eps)
   if (!(math::determinant(F) > sqrt_of(std::numeric_limits<T>::epsilon()) * m * m * m)) return false;
   // L F = D  <=>  F L^T = D^T (F symmetric)
-  L = solve3(F, D.transpose(), "best_fit particle strain").transpose();
+  L = solve3(F, D.transpose(), "bestfit particle strain").transpose();
   return true;
 }
 
@@ -107,7 +107,7 @@ ParticleStrains<T> ParticleStrainSystem<T>::bagi_strain(const tessellation::Disp
 }
 
 template <class T>
-ParticleStrains<T> ParticleStrainSystem<T>::best_fit_strain(const tessellation::Displacement<T>& u) const {
+ParticleStrains<T> ParticleStrainSystem<T>::bestfit_strain(const tessellation::Displacement<T>& u) const {
   check(u);
   const auto& frame = bagi_.frame();
   const auto& edges = bagi_.edges().edges;
@@ -121,14 +121,14 @@ ParticleStrains<T> ParticleStrainSystem<T>::best_fit_strain(const tessellation::
     D[edge.n] += dl;
   }
   ParticleStrains<T> r;
-  r.name = "best_fit";
+  r.name = "bestfit";
   r.n_used = edges_at_;
   r.gradient.assign(N, math::Mat3<T>{});
   r.symmetric.assign(N, math::Mat3<T>{});
   r.valid.assign(N, 0);
   for (std::size_t p = 0; p < N; ++p) {
     math::Mat3<T> L;
-    if (!local_best_fit(lxl_[p], D[p], L)) continue;
+    if (!local_bestfit(lxl_[p], D[p], L)) continue;
     r.gradient[p] = L;
     r.symmetric[p] = math::symmetric_part(L);
     r.valid[p] = 1;
@@ -136,9 +136,9 @@ ParticleStrains<T> ParticleStrainSystem<T>::best_fit_strain(const tessellation::
   return r;
 }
 
-template bool local_best_fit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
-template bool local_best_fit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
-template bool local_best_fit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&, math::Mat3<math::mpfr50>&);
+template bool local_bestfit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
+template bool local_bestfit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
+template bool local_bestfit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&, math::Mat3<math::mpfr50>&);
 template class ParticleStrainSystem<double>;
 template class ParticleStrainSystem<math::quad>;
 template class ParticleStrainSystem<math::mpfr50>;

@@ -9,7 +9,7 @@
 //            that a cell holds two images of one sphere). Identity (sum_p m_pc = 4 for every cell):
 //              sum_p V_p e_p = (1/4) sum_c (sum_p m_pc) V^c e^c = sum_c V^c e^c = V e_Bagi     (eq. 21),
 //            exact in exact arithmetic; tests/analysis/particle_strain_test.cpp checks it to round-off.
-//  best_fit  the local least-squares gradient over the sphere's Delaunay neighbours (the ends of the
+//  bestfit  the local least-squares gradient over the sphere's Delaunay neighbours (the ends of the
 //            tessellation edges at p): minimise sum_j |Delta u_pj - L l_pj|^2, so
 //              L_p = (sum_j Delta u_pj (x) l_pj) (sum_j l_pj (x) l_pj)^-1,
 //            which is Cambou's eq. (41) (thesis sec. 2.3.2, the best-fit over Delaunay edges) restricted to
@@ -24,7 +24,7 @@
 //            writers must carry the flag (never a NaN).
 // The two differ on non-affine fields. Example: the internal relaxation of an HCP under uniaxial load, a shift
 // of the B layers against the A layers, is invisible to the per-sphere bagi mean in the perfect HCP (observed
-// to round-off, tests/analysis/particle_strain_test.cpp) but not to best_fit, whose Delaunay neighbours are
+// to round-off, tests/analysis/particle_strain_test.cpp) but not to bestfit, whose Delaunay neighbours are
 // unbalanced between the sublattices once the octahedra are split (~0.3 sigma/l for a shift sigma). From a
 // perturbed (e.g. relaxed) reference the octahedra split differently and bagi sees the shift per sphere too
 // (~0.016 |eps| in tests/io/vtk_strain_test.cpp); the volume-weighted mean is the box strain either way.
@@ -49,11 +49,11 @@ namespace grainproof::analysis {
 
 template <class T>
 struct ParticleStrains {
-  std::string name;                     // "bagi" or "best_fit"
+  std::string name;                     // "bagi" or "bestfit"
   std::vector<math::Mat3<T>> gradient;  // per sphere, e_ij = du_i/dx_j; zero where !valid
   std::vector<math::Mat3<T>> symmetric;  // (e + e^T) / 2: the strain
   std::vector<char> valid;              // 1: computed; 0: not computable (see above)
-  std::vector<std::size_t> n_used;      // bagi: incident used cells (with multiplicity m_pc); best_fit: neighbours
+  std::vector<std::size_t> n_used;      // bagi: incident used cells (with multiplicity m_pc); bestfit: neighbours
   std::size_t valid_count() const {
     std::size_t n = 0;
     for (char v : valid) n += v != 0;
@@ -64,7 +64,7 @@ struct ParticleStrains {
 // The least-squares gradient L = D F^-1 of one sphere (F = sum l (x) l, D = sum Delta u (x) l), or false when
 // F does not span 3D: det F <= sqrt(eps) (tr F / 3)^3 (see above). Exposed for the rank test.
 template <class T>
-bool local_best_fit(const math::Mat3<T>& F, const math::Mat3<T>& D, math::Mat3<T>& L);
+bool local_bestfit(const math::Mat3<T>& F, const math::Mat3<T>& D, math::Mat3<T>& L);
 
 template <class T>
 class ParticleStrainSystem {
@@ -78,7 +78,7 @@ class ParticleStrainSystem {
   const std::vector<T>& tributary_volume() const { return tributary_; }  // V_p = (1/4) sum_c m_pc V^c
 
   ParticleStrains<T> bagi_strain(const tessellation::Displacement<T>& u) const;      // eq. (14) per cell, mean per sphere
-  ParticleStrains<T> best_fit_strain(const tessellation::Displacement<T>& u) const;  // eq. (41) per sphere
+  ParticleStrains<T> bestfit_strain(const tessellation::Displacement<T>& u) const;  // eq. (41) per sphere
 
   tessellation::Displacement<T> affine(const math::Mat3<T>& E) const { return bagi_.affine(E); }
   tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const { return bagi_.displacement_to(current); }
@@ -93,9 +93,9 @@ class ParticleStrainSystem {
   std::vector<std::size_t> edges_at_;  // per sphere: number of edges (neighbours) at it
 };
 
-extern template bool local_best_fit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
-extern template bool local_best_fit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
-extern template bool local_best_fit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&,
+extern template bool local_bestfit<double>(const math::Mat3<double>&, const math::Mat3<double>&, math::Mat3<double>&);
+extern template bool local_bestfit<math::quad>(const math::Mat3<math::quad>&, const math::Mat3<math::quad>&, math::Mat3<math::quad>&);
+extern template bool local_bestfit<math::mpfr50>(const math::Mat3<math::mpfr50>&, const math::Mat3<math::mpfr50>&,
                                                  math::Mat3<math::mpfr50>&);
 extern template class ParticleStrainSystem<double>;
 extern template class ParticleStrainSystem<math::quad>;

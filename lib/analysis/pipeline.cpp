@@ -146,7 +146,7 @@ void particle_strain_stage(Run& run) {
   p.displacement.reserve(run.C().size());
   for (std::size_t i = 0; i < run.C().size(); ++i) p.displacement.push_back(u.u[i]);
   p.bagi = ps.bagi_strain(u);
-  p.best_fit = ps.best_fit_strain(u);
+  p.bestfit = ps.bestfit_strain(u);
   run.out.particles = std::move(p);
 }
 
@@ -171,7 +171,7 @@ void current_contacts_stage(Run& run) {
   const bool all = run.sel.kind == core::Selection::Kind::all;
   if ((q.stress || q.emt) && !Vc)
     throw std::invalid_argument("--select " + q.selection +
-                                ": a centre:N selection has no volume of its own; use box:... or all for --stress/--emt");
+                                ": a center:N selection has no volume of its own; use box:... or all for --stress/--emt");
   out.current_volume = Vc;
   if (q.stress) {
     run.stage("stress");
@@ -205,7 +205,7 @@ void volume_fraction_stages(Run& run) {
     run.out.volume_fraction = volume_fraction(run.C(), *q.volume_fraction_box, vo);
   }
   if (q.moving_average) {
-    // sec. 4.4.2, Table 7: the 3 x 3 x 3 centre cell shifted along a direction in K steps.
+    // sec. 4.4.2, Table 7: the 3 x 3 x 3 center cell shifted along a direction in K steps.
     run.stage("moving_average");
     MovingAverageOptions mo = *q.moving_average;
     mo.fraction.subtract_lenses = q.subtract_lenses;

@@ -55,7 +55,7 @@ struct AnalysisRequest {
   std::optional<AlignedBox<double>> volume_fraction_box;
   std::optional<MovingAverageOptions> moving_average;  // its fraction.subtract_lenses is set from subtract_lenses
   bool subtract_lenses = false;        // volume fraction and moving average
-  bool particle_strains = false;       // per-sphere bagi and best_fit strains at the current positions
+  bool particle_strains = false;       // per-sphere bagi and bestfit strains at the current positions
   ExplainKind explain = ExplainKind::none;
   std::function<void(const std::string&)> on_stage;  // called as each stage starts (may be empty)
 };
@@ -73,7 +73,7 @@ struct RotationSummary {
 
 struct ParticleStrainResult {
   std::vector<math::Vec3<double>> displacement;  // per sphere, reference -> current
-  ParticleStrains<double> bagi, best_fit;
+  ParticleStrains<double> bagi, bestfit;
 };
 
 struct EmtResult {
@@ -116,7 +116,7 @@ struct AnalysisResult {
   std::optional<tessellation::Displacement<double>> satake_displacement;
 };
 
-// The selection named by `text` (Selection::parse, or division:D: the centre sub-cell of Table 14's division
+// The selection named by `text` (Selection::parse, or division:D: the center sub-cell of Table 14's division
 // D of the reference's box). Throws std::invalid_argument naming the text and the rule.
 core::Selection parse_selection(const std::string& text, const core::PointSet<double>& reference);
 

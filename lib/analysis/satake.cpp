@@ -37,12 +37,12 @@ SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Se
       w[k] = reference_.radius[cell[k].sphere] * reference_.radius[cell[k].sphere];  // eq. (44): weight r^2
     }
     cell_volume.add(tessellation::cell_geometry(x).volume);
-    const math::Vec3<T> D = tessellation::power_centre(x, w);  // eq. (47) Dirichlet centre
-    std::array<math::Vec3<T>, 4> F;  // power centre of the face opposite node k
-    F[0] = tessellation::power_centre(x[1], x[2], x[3], w[1], w[2], w[3]);
-    F[1] = tessellation::power_centre(x[0], x[2], x[3], w[0], w[2], w[3]);
-    F[2] = tessellation::power_centre(x[0], x[1], x[3], w[0], w[1], w[3]);
-    F[3] = tessellation::power_centre(x[0], x[1], x[2], w[0], w[1], w[2]);
+    const math::Vec3<T> D = tessellation::power_center(x, w);  // eq. (47) Dirichlet center
+    std::array<math::Vec3<T>, 4> F;  // power center of the face opposite node k
+    F[0] = tessellation::power_center(x[1], x[2], x[3], w[1], w[2], w[3]);
+    F[1] = tessellation::power_center(x[0], x[2], x[3], w[0], w[2], w[3]);
+    F[2] = tessellation::power_center(x[0], x[1], x[3], w[0], w[1], w[3]);
+    F[3] = tessellation::power_center(x[0], x[1], x[2], w[0], w[1], w[2]);
     for (std::size_t k = 0; k < 6; ++k) {
       const auto [i, j, a, b] = tessellation::cell_edges[k];
       const math::Vec3<T> p = tessellation::power_point(x[i], x[j], w[i], w[j]);

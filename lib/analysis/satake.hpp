@@ -1,6 +1,6 @@
 // Satake's strain (thesis sec. 2.4, eqs. 44-56) over every contact of a snapshot or those of a selection.
 //
-// Cells: the regular triangulation of the sphere centres with weights r^2 (lib/tessellation: CGAL, exact
+// Cells: the regular triangulation of the sphere centers with weights r^2 (lib/tessellation: CGAL, exact
 // predicates; periodic packings through images), dual of the power diagram -- eq. (44) makes the Dirichlet
 // cells of unequal spheres power cells; for equal spheres it is the Delaunay/Voronoi pair. Every edge m -> n
 // of the triangulation is a (real or virtual) contact c with
@@ -9,7 +9,7 @@
 //   V_c = l_c . h_c / 3 (eq. 51): the volume of the contact region R_c (two pyramids on the face).
 // The face is assembled cell by cell (Satake: "a part of R_c belongs to one of such tetrahedrons"): in a
 // cell (i, j, k, l) the part of face i-j is the quadrilateral p_ij, F_ijk, D, F_ijl of the power point on
-// the edge, the power centres of the two faces containing the edge, and the cell's power centre (eq. 47),
+// the edge, the power centers of the two faces containing the edge, and the cell's power center (eq. 47),
 // with signs, so that the pieces of one face add up to its area vector whatever the shape of the cells.
 // Strain, in the gradient convention e_ij = du_i/dx_j (the thesis writes eq. 56 as h u, the transpose):
 //   eps = (1/V) sum_c u_c (x) h_c,  u_c = u_n - u_m,  V = sum_c V_c over the contacts used.

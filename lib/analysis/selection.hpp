@@ -13,7 +13,7 @@
 
 namespace grainproof::analysis {
 
-// The axis-aligned box of the system: the periodic box, the walls, or (open) the bounding box of the centres.
+// The axis-aligned box of the system: the periodic box, the walls, or (open) the bounding box of the centers.
 template <class T>
 std::array<double, 6> system_box(const core::PointSet<T>& ps) {
   std::array<double, 6> b{};
@@ -34,10 +34,10 @@ std::array<double, 6> system_box(const core::PointSet<T>& ps) {
   return b;
 }
 
-// The centre sub-cell of the thesis' Table 14: the system box cut `divisions` times along each axis
+// The center sub-cell of the thesis' Table 14: the system box cut `divisions` times along each axis
 // (divisions + 1 equal pieces per axis; divisions = 0 is the whole box) and the piece of index
-// floor((divisions + 1) / 2) per axis -- the middle piece for even `divisions` (2 -> the centre of 3 x 3 x 3,
-// as in Table 14 and Table 7), the piece whose lower corner is the box centre for odd ones.
+// floor((divisions + 1) / 2) per axis -- the middle piece for even `divisions` (2 -> the center of 3 x 3 x 3,
+// as in Table 14 and Table 7), the piece whose lower corner is the box center for odd ones.
 // Throws for divisions < 0.
 template <class T>
 core::Selection division_cell(const core::PointSet<T>& ps, int divisions) {
@@ -56,8 +56,8 @@ core::Selection division_cell(const core::PointSet<T>& ps, int divisions) {
   return s;
 }
 
-// Membership mask of a selection: box -> centres in [x0, x1) x [y0, y1) x [z0, z1) (a periodic centre is
-// first wrapped into the periodic box); centre:N -> the N centres nearest the box centre (minimum image
+// Membership mask of a selection: box -> centers in [x0, x1) x [y0, y1) x [z0, z1) (a periodic center is
+// first wrapped into the periodic box); center:N -> the N centers nearest the box center (minimum image
 // when periodic; ties broken by index, so the result is deterministic on a perfect lattice).
 template <class T>
 std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel) {
@@ -89,9 +89,9 @@ std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel
     }
     return in;
   }
-  // centre:N
-  if (sel.centre_count > N)
-    throw std::invalid_argument("selection: center:" + std::to_string(sel.centre_count) + " asks for more spheres than the " +
+  // center:N
+  if (sel.center_count > N)
+    throw std::invalid_argument("selection: center:" + std::to_string(sel.center_count) + " asks for more spheres than the " +
                                 std::to_string(N) + " in the snapshot");
   const auto b = system_box(ps);
   const math::Vec3<T> c{T((b[0] + b[1]) / 2), T((b[2] + b[3]) / 2), T((b[4] + b[5]) / 2)};
@@ -100,15 +100,15 @@ std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel
   std::vector<std::size_t> idx(N);
   std::iota(idx.begin(), idx.end(), 0);
   std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b2) { return d2[a] < d2[b2]; });
-  for (std::size_t r = 0; r < sel.centre_count; ++r) in[idx[r]] = 1;
+  for (std::size_t r = 0; r < sel.center_count; ++r) in[idx[r]] = 1;
   return in;
 }
 
 // The volume a selection stands for: `all` -> the system box (periodic: the cell volume), `box` -> the box
-// volume; `centre:N` has none (nullopt: the caller must give one).
+// volume; `center:N` has none (nullopt: the caller must give one).
 template <class T>
 std::optional<T> selection_volume(const core::PointSet<T>& ps, const core::Selection& sel) {
-  if (sel.kind == core::Selection::Kind::centre) return std::nullopt;
+  if (sel.kind == core::Selection::Kind::center) return std::nullopt;
   if (sel.kind == core::Selection::Kind::box)
     return T((sel.box[1] - sel.box[0]) * (sel.box[3] - sel.box[2]) * (sel.box[5] - sel.box[4]));
   if (ps.boundary != core::Boundary::open) return ps.box_length[0] * ps.box_length[1] * ps.box_length[2];

@@ -2,7 +2,7 @@
 // inside a box. These replace the thesis' branch-vector slicing of sec. 4.4.2 (TAV), which only estimates
 // the part of a sphere inside a cell.
 //
-// Sphere and box (closed form, no quadrature). In units of the radius with the centre at the origin, the
+// Sphere and box (closed form, no quadrature). In units of the radius with the center at the origin, the
 // box is clipped to [-1, 1]^3 and every axis interval is split at 0 and reflected into [0, 1]; the volume is
 // then an inclusion-exclusion over the corners of those octant boxes,
 //   V = sum_{i,j,k} w_i w_j w_k Q(x_i, y_j, z_k),   Q(a, b, c) = |{x > a, y > b, z > c} n unit ball|,
@@ -59,7 +59,7 @@ struct AlignedBox {
 
   T width(std::size_t k) const { return high[k] - low[k]; }
   T volume() const { return width(0) * width(1) * width(2); }
-  math::Vec3<T> centre() const { return (low + high) / T(2); }
+  math::Vec3<T> center() const { return (low + high) / T(2); }
 
   // Throws std::invalid_argument naming `what`, the axis, the values and the rule.
   void validate(const std::string& what) const {
@@ -191,7 +191,7 @@ constexpr int cap_error_constant = 16;      // relative error of one cap term in
 // The closed form evaluated in T (see the header comment), with its rounding-error bound.
 // Throws std::invalid_argument for a radius that is not positive and finite or a box with low > high.
 template <class T>
-VolumeBound<T> sphere_box_volume_in(const math::Vec3<T>& centre, const T& radius, const AlignedBox<T>& box) {
+VolumeBound<T> sphere_box_volume_in(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box) {
   using std::abs;
   using std::max;
   using std::min;
@@ -206,8 +206,8 @@ VolumeBound<T> sphere_box_volume_in(const math::Vec3<T>& centre, const T& radius
   T far2(0);
   for (std::size_t k = 0; k < 3; ++k) {
     if (!(box.high[k] > box.low[k])) return {T(0), T(0)};  // zero width
-    lo[k] = (box.low[k] - centre[k]) / radius;
-    hi[k] = (box.high[k] - centre[k]) / radius;
+    lo[k] = (box.low[k] - center[k]) / radius;
+    hi[k] = (box.high[k] - center[k]) / radius;
     if (!(lo[k] < T(1)) || !(hi[k] > T(-1))) return {T(0), T(0)};  // disjoint or tangent
     sphere_inside = sphere_inside && lo[k] <= T(-1) && hi[k] >= T(1);
     far2 += max(T(lo[k] * lo[k]), T(hi[k] * hi[k]));
@@ -243,7 +243,7 @@ VolumeBound<T> sphere_box_volume_in(const math::Vec3<T>& centre, const T& radius
 // ---------------------------------------------------------------------------------------------------------
 // Lens of two overlapping spheres, and its part inside a box.
 
-// Volume of the lens B_i n B_j of spheres with radii ri, rj at centre distance d: two caps of heights
+// Volume of the lens B_i n B_j of spheres with radii ri, rj at center distance d: two caps of heights
 // h_i = delta (d + r_j - r_i) / (2 d), h_j = delta (d + r_i - r_j) / (2 d), delta = r_i + r_j - d (no cancellation
 // in r_i - x_i); the smaller sphere when one contains the other; 0 for d >= r_i + r_j.
 template <class T>
@@ -294,7 +294,7 @@ T disk_triangle_area(const Pt2<T>& p, const Pt2<T>& q, const T& rho) {
   return sector(p, P1) + cross(P1, P2) / T(2) + sector(P2, q);
 }
 
-// Area of the disk with centre o and radius rho in the plane spanned by the orthonormal e1, e2, inside the box.
+// Area of the disk with center o and radius rho in the plane spanned by the orthonormal e1, e2, inside the box.
 template <class T>
 T disk_box_area(const math::Vec3<T>& o, const T& rho, const math::Vec3<T>& e1, const math::Vec3<T>& e2,
                 const AlignedBox<T>& box) {

@@ -5,7 +5,7 @@
 //     relative to their means: e = B A^-1, A = sum_p x x^T, B = sum_p u x^T;
 //   Liao, on contact deformations, eq. (39): minimise sum_c |Delta^c - e l^c|^2: e = D F^-1,
 //     F = sum_c l l^T, D = sum_c Delta l^T, Delta the relative displacement of the contact point;
-//   Cambou, eq. (40): the same with Delta u^c = u_j - u_i, the relative displacement of the centres;
+//   Cambou, eq. (40): the same with Delta u^c = u_j - u_i, the relative displacement of the centers;
 //   Cambou on Delaunay edges, eq. (41): eq. (40) over the edges of a Delaunay tessellation (an input here);
 //   rotational part, eq. (42)-(43): e_rot = (sum_c (Delta^c - Delta u^c) l^T) F^-1 = Liao - Cambou, with
 //     Delta - Delta u = (Q_j - I)(x_c - x_j) - (Q_i - I)(x_c - x_i) for the spheres' rotation matrices Q

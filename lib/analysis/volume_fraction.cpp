@@ -1,4 +1,4 @@
-// Volume fraction of a box, centre sub-cells and the moving average (volume_fraction.hpp), and the
+// Volume fraction of a box, center sub-cells and the moving average (volume_fraction.hpp), and the
 // precision escalation of the sphere-box closed form.
 #include "lib/analysis/volume_fraction.hpp"
 
@@ -79,13 +79,13 @@ std::string num(const T& x) {
 }  // namespace
 
 template <class T>
-VolumeBound<T> sphere_box_volume(const math::Vec3<T>& centre, const T& radius, const AlignedBox<T>& box, const T& rel_tol,
+VolumeBound<T> sphere_box_volume(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box, const T& rel_tol,
                                  const T& abs_tol) {
   VolumeBound<T> out;
-  if (evaluate_in<T>(centre, radius, box, rel_tol, abs_tol, out)) return out;
+  if (evaluate_in<T>(center, radius, box, rel_tol, abs_tol, out)) return out;
   if constexpr (std::is_same_v<T, double>)
-    if (evaluate_in<quad>(centre, radius, box, rel_tol, abs_tol, out)) return out;
-  evaluate_in<mpfr100>(centre, radius, box, rel_tol, abs_tol, out);
+    if (evaluate_in<quad>(center, radius, box, rel_tol, abs_tol, out)) return out;
+  evaluate_in<mpfr100>(center, radius, box, rel_tol, abs_tol, out);
   return out;
 }
 
@@ -94,7 +94,7 @@ namespace {
 // A sphere or periodic image that reaches into the box.
 template <class T>
 struct Piece {
-  math::Vec3<T> centre;
+  math::Vec3<T> center;
   T radius;
 };
 
@@ -146,10 +146,10 @@ void for_each_overlapping_pair(const std::vector<Piece<T>>& pieces, const Aligne
            static_cast<std::uint64_t>(c[2]);
   };
   std::vector<std::pair<std::uint64_t, std::size_t>> order(pieces.size());
-  for (std::size_t i = 0; i < pieces.size(); ++i) order[i] = {key(cell(pieces[i].centre)), i};
+  for (std::size_t i = 0; i < pieces.size(); ++i) order[i] = {key(cell(pieces[i].center)), i};
   std::sort(order.begin(), order.end());
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const auto ci = cell(pieces[i].centre);
+    const auto ci = cell(pieces[i].center);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dz = -1; dz <= 1; ++dz) {
@@ -160,7 +160,7 @@ void for_each_overlapping_pair(const std::vector<Piece<T>>& pieces, const Aligne
           for (; it != order.end() && it->first == kj; ++it) {
             const std::size_t j = it->second;
             if (j <= i) continue;
-            const math::Vec3<T> d = pieces[j].centre - pieces[i].centre;
+            const math::Vec3<T> d = pieces[j].center - pieces[i].center;
             const T s = pieces[i].radius + pieces[j].radius;
             if (math::dot(d, d) < s * s) f(i, j);
           }
@@ -228,7 +228,7 @@ VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<
   const T abs_tol = T(options.rel_tol) * out.box_volume / T(2 * std::max<std::size_t>(1, cut.size()));
   T err(0);
   for (const auto& pc : cut) {
-    const VolumeBound<T> v = sphere_box_volume<T>(pc.centre, pc.radius, box, T(0), abs_tol);
+    const VolumeBound<T> v = sphere_box_volume<T>(pc.center, pc.radius, box, T(0), abs_tol);
     if (!(v.volume > T(0))) continue;
     solid.add(v.volume);
     spheres.add(v.volume / (four_thirds_pi * pc.radius * pc.radius * pc.radius));
@@ -250,7 +250,7 @@ VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<
       const Piece<T>& a = touching[i];
       const Piece<T>& b = touching[j];
       const VolumeBound<T> v =
-          lens_box_volume(a.centre, a.radius, b.centre, b.radius, box, T(0), lens_abs_tol);
+          lens_box_volume(a.center, a.radius, b.center, b.radius, box, T(0), lens_abs_tol);
       if (!(v.volume > T(0))) continue;
       lens.add(v.volume);
       err += v.error_bound;
@@ -281,14 +281,14 @@ void check_divisions(int divisions) {
 }  // namespace
 
 template <class T>
-AlignedBox<T> centre_cell(const AlignedBox<T>& whole, int divisions, EvenCentre rule) {
+AlignedBox<T> center_cell(const AlignedBox<T>& whole, int divisions, EvenCenter rule) {
   check_divisions(divisions);
-  validate_cell_box(whole, "centre cell: packing box");
+  validate_cell_box(whole, "center cell: packing box");
   const long m = divisions + 1;
   AlignedBox<T> c;
   for (std::size_t k = 0; k < 3; ++k) {
     const T L = whole.width(k);
-    if (m % 2 == 0 && rule == EvenCentre::upper) {
+    if (m % 2 == 0 && rule == EvenCenter::upper) {
       c.low[k] = whole.low[k] + L / T(2);
       c.high[k] = whole.low[k] + L * T(m + 2) / T(2 * m);
     } else {
@@ -327,7 +327,7 @@ AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverag
   if (sample < 0 || sample >= options.samples)
     throw std::invalid_argument("moving average: sample = " + std::to_string(sample) + " (need 0 <= sample < " +
                                 std::to_string(options.samples) + ")");
-  AlignedBox<T> c = centre_cell(whole, options.divisions, EvenCentre::centred);
+  AlignedBox<T> c = center_cell(whole, options.divisions, EvenCenter::centered);
   if (options.samples == 1) return c;
   const long m = options.divisions + 1;
   const long K = options.samples;
@@ -367,7 +367,7 @@ MovingAverage<T> moving_average(const core::PointSet<T>& ps, const AlignedBox<T>
                                                const T&);                                                             \
   template VolumeFraction<T> volume_fraction<T>(const core::PointSet<T>&, const AlignedBox<T>&, const VolumeFractionOptions&); \
   template AlignedBox<T> packing_box<T>(const core::PointSet<T>&);                                                          \
-  template AlignedBox<T> centre_cell<T>(const AlignedBox<T>&, int, EvenCentre);                                       \
+  template AlignedBox<T> center_cell<T>(const AlignedBox<T>&, int, EvenCenter);                                       \
   template AlignedBox<T> moving_average_cell<T>(const AlignedBox<T>&, const MovingAverageOptions&, int);             \
   template MovingAverage<T> moving_average<T>(const core::PointSet<T>&, const AlignedBox<T>&, const MovingAverageOptions&);
 

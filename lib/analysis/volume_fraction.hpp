@@ -1,4 +1,4 @@
-// The volume fraction of any axis-aligned box of a packing (issue 4, item 5), the thesis' centre sub-cell
+// The volume fraction of any axis-aligned box of a packing (issue 4, item 5), the thesis' center sub-cell
 // of a d-cut division (Table 14, "divisions 0..8") and its moving-average method (sec. 4.4.2, Fig. 25,
 // Table 7), from the exact part of every sphere inside the box (sphere_box_volume.hpp), not the thesis'
 // branch-vector slicing.
@@ -17,7 +17,7 @@
 // Accuracy (double): each cut sphere is evaluated with an absolute tolerance rel_tol |box| / (2 n_cut),
 // escalating its precision when needed (sphere_box_volume below), so the spheres contribute at most
 // rel_tol/2 to the fraction's error; each lens cut by the box to rel_tol |box| / (2 n_lenses) by its
-// quadrature estimate; error_bound adds these, the round-off of the whole spheres and of the sums. Image positions are formed in T (p + m L): a perturbation of a centre by u |p + m L|.
+// quadrature estimate; error_bound adds these, the round-off of the whole spheres and of the sums. Image positions are formed in T (p + m L): a perturbation of a center by u |p + m L|.
 #pragma once
 
 #include <cstddef>
@@ -34,7 +34,7 @@ namespace grainproof::analysis {
 // exactly converted inputs. Instantiated for double, boost float128 and mpfr_float_50 (volume_fraction.cpp).
 // The returned bound meets the tolerance unless V < ~1e-80 r^3 (then it is the 100-digit bound).
 template <class T>
-VolumeBound<T> sphere_box_volume(const math::Vec3<T>& centre, const T& radius, const AlignedBox<T>& box,
+VolumeBound<T> sphere_box_volume(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box,
                                  const T& rel_tol = T(1e-13), const T& abs_tol = T(0));
 
 struct VolumeFractionOptions {
@@ -67,28 +67,28 @@ VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<
 template <class T>
 AlignedBox<T> packing_box(const core::PointSet<T>& ps);
 
-// Centre sub-cell of the division of `whole` by d cuts per axis into m = d + 1 cells per axis (Table 14:
-// d = 0 is the whole box, d = 2 the centre of 3 x 3 x 3). The cell has the grid's edge L/m. For odd m it is
+// Center sub-cell of the division of `whole` by d cuts per axis into m = d + 1 cells per axis (Table 14:
+// d = 0 is the whole box, d = 2 the center of 3 x 3 x 3). The cell has the grid's edge L/m. For odd m it is
 // the middle grid cell; for even m (odd d) there is no middle grid cell and
-//   centred: the cell of edge L/m centred on the box centre, [low + L (m-1)/(2m), low + L (m+1)/(2m)]
+//   centered: the cell of edge L/m centered on the box center, [low + L (m-1)/(2m), low + L (m+1)/(2m)]
 //            (straddling the 2 x 2 x 2 middle grid cells; the same formula as for odd m), or
-//   upper:   the grid cell just above the centre, [low + L/2, low + L/2 + L/m].
-enum class EvenCentre { centred, upper };
+//   upper:   the grid cell just above the center, [low + L/2, low + L/2 + L/m].
+enum class EvenCenter { centered, upper };
 template <class T>
-AlignedBox<T> centre_cell(const AlignedBox<T>& whole, int divisions, EvenCentre rule = EvenCentre::centred);
+AlignedBox<T> center_cell(const AlignedBox<T>& whole, int divisions, EvenCenter rule = EvenCenter::centered);
 
 // The moving average of sec. 4.4.2 / Fig. 25 / Table 7. Reading of Fig. 25 ("shifted from the
 // bottom-left-front part (the red box) to the top-right-back part (blue box) of the packing in e.g. ten
 // steps"): the cell has the grid's edge L/m (m = divisions + 1 = 3 in the thesis) and slides along the
 // chosen direction from the first grid cell to the last in K - 1 equal steps of L (m - 1) / (m (K - 1)):
 //   sample s = 0..K-1, on every shifted axis: low_s = low + L (m - 1) s / (m (K - 1)), high_s = low_s + L/m;
-// on an axis that is not shifted the cell stays the centre cell. So sample 0 is the bottom-left-front grid
+// on an axis that is not shifted the cell stays the center cell. So sample 0 is the bottom-left-front grid
 // cell (for x: the left cell of the middle row), sample K-1 the top-right-back one, and for odd K the middle
-// sample is the centre cell itself for every direction (Table 7's shift 6 of 11 is the same 0.761 in all four
-// columns, which supports this reading). K = 1 is the centre cell alone. Table 7's end samples (0.758, 0.742
+// sample is the center cell itself for every direction (Table 7's shift 6 of 11 is the same 0.761 in all four
+// columns, which supports this reading). K = 1 is the center cell alone. Table 7's end samples (0.758, 0.742
 // diagonally) show no wall effect, unlike the corner cells (0.64, 0.60 here for its 1584-sphere packing): the
-// thesis may have moved the cell less far; `reach` sets the end samples' distance from the centre cell in cell
-// edges (default (m - 1)/2 = 1: the corner cells), low_s = centre low + (2 s / (K - 1) - 1) reach L/m.
+// thesis may have moved the cell less far; `reach` sets the end samples' distance from the center cell in cell
+// edges (default (m - 1)/2 = 1: the corner cells), low_s = center low + (2 s / (K - 1) - 1) reach L/m.
 enum class ShiftDirection { x, y, z, diagonal };
 ShiftDirection parse_shift_direction(const std::string& text);  // "x", "y", "z", "diagonal"; throws otherwise
 const char* shift_direction_name(ShiftDirection d);
@@ -97,7 +97,7 @@ struct MovingAverageOptions {
   ShiftDirection direction = ShiftDirection::diagonal;
   int samples = 11;   // K (Table 7)
   int divisions = 2;  // cuts per axis (3 x 3 x 3 in the thesis)
-  double reach = -1;  // end samples' offset from the centre cell, in cell edges; < 0: (m - 1)/2 (grid end cells)
+  double reach = -1;  // end samples' offset from the center cell, in cell edges; < 0: (m - 1)/2 (grid end cells)
   VolumeFractionOptions fraction;
 };
 

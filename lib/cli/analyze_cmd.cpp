@@ -168,7 +168,7 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("--ref", o->ref, "reference snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--cur", o->cur, "current snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--select", o->select,
-                  "all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14's centre sub-cell of the box cut D times per "
+                  "all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14's center sub-cell of the box cut D times per "
                   "axis) -- spheres, cells and contacts used");
   cmd->add_option("--strain", o->strain,
                   "comma list of bestfit (eqs. 30-33), liao (eq. 39), cambou (eq. 40), cambou_delaunay (eq. 41), bagi (eqs. 12-21, "
@@ -180,7 +180,7 @@ void register_analyze(CLI::App& app) {
       ->default_str("eq74");
   cmd->add_option("--volume-fraction", o->volume_fraction, "x0,x1,y0,y1,z0,z1: exact volume fraction of that box (current snapshot)");
   cmd->add_option("--moving-average", o->moving_average,
-                  "DIR[:K]: moving-average volume fraction (sec. 4.4.2, Table 7), the 3x3x3 centre cell shifted along x, y, z "
+                  "DIR[:K]: moving-average volume fraction (sec. 4.4.2, Table 7), the 3x3x3 center cell shifted along x, y, z "
                   "or diagonal in K steps (default 11), current snapshot");
   cmd->add_flag("--subtract-lenses", o->subtract_lenses,
                 "--volume-fraction / --moving-average: subtract the overlap lenses of touching spheres inside the box");
@@ -204,7 +204,7 @@ void register_analyze(CLI::App& app) {
                   "walls are its TIMESTEP's line, as in import lammps");
   cmd->add_option("--vtk", o->vtk,
                   "FILE.vtu: the spheres at their current positions with displacement and the per-particle strains bagi_strain, "
-                  "best_fit_strain (9 components) and their NAME_valid flags, for ParaView");
+                  "bestfit_strain (9 components) and their NAME_valid flags, for ParaView");
   cmd->add_flag("--json", o->json_out, "print one JSON object (strain.<name>{gradient, symmetric, volume, n_used}, stress, emt, ...)");
   cmd->add_flag("--log-stages", o->log_stages, "print each computation stage on stderr as it starts");
   cmd->callback([o, cmd] {

@@ -20,16 +20,17 @@ Selection Selection::parse(const std::string& text) {
   if (text == "all") return s;
   const auto colon = text.find(':');
   if (colon == std::string::npos)
-    fail(text, "expected \"all\", \"center:N\", \"centre:N\" or \"box:x0,x1,y0,y1,z0,z1\"");
+    fail(text, "expected \"all\", \"center:N\" or \"box:x0,x1,y0,y1,z0,z1\"");
   const std::string kind = text.substr(0, colon), args = text.substr(colon + 1);
-  if (kind == "center" || kind == "centre") {
+  if (kind == "centre") fail(text, "write \"center:N\" (one spelling, as the thesis writes it)");
+  if (kind == "center") {
     if (args.empty() || args.find_first_not_of("0123456789") != std::string::npos)
       fail(text, "the count \"" + args + "\" must be a positive integer");
     errno = 0;
     const unsigned long long n = std::strtoull(args.c_str(), nullptr, 10);
     if (errno != 0 || n == 0) fail(text, "the count \"" + args + "\" must be a positive integer");
-    s.kind = Kind::centre;
-    s.centre_count = static_cast<std::size_t>(n);
+    s.kind = Kind::center;
+    s.center_count = static_cast<std::size_t>(n);
     return s;
   }
   if (kind == "box") {
@@ -57,7 +58,7 @@ Selection Selection::parse(const std::string& text) {
     for (std::size_t k = 0; k < 6; ++k) s.box[k] = v[k];
     return s;
   }
-  fail(text, "unknown kind \"" + kind + "\" (expected all, center, centre or box)");
+  fail(text, "unknown kind \"" + kind + "\" (expected all, center or box)");
 }
 
 }  // namespace grainproof::core

@@ -1,4 +1,4 @@
-// The input of every analysis: sphere centres and radii in a periodic box or between walls, generic over the
+// The input of every analysis: sphere centers and radii in a periodic box or between walls, generic over the
 // scalar type (double, float128, mpfr, or the exact field for a perfect lattice).
 //
 // A snapshot pair (reference, current) shares ids and order: sphere i of the reference is sphere i of the
@@ -57,12 +57,12 @@ math::Vec3<T> minimum_image(const PointSet<T>& ps, math::Vec3<T> d) {
   return d;
 }
 
-// A selection of spheres (e.g. the thesis' centre selection or an axis-aligned box).
+// A selection of spheres (e.g. the thesis' center selection or an axis-aligned box).
 struct Selection {
-  enum class Kind { all, centre, box } kind = Kind::all;
-  std::size_t centre_count = 0;          // centre:N -- the N spheres nearest the box centre
+  enum class Kind { all, center, box } kind = Kind::all;
+  std::size_t center_count = 0;          // center:N -- the N spheres nearest the box center
   std::array<double, 6> box{};           // box:x0,x1,y0,y1,z0,z1
-  // Parses "all", "center:27" / "centre:27", "box:x0,x1,y0,y1,z0,z1"; throws naming the text and the rule.
+  // Parses "all", "center:27", "box:x0,x1,y0,y1,z0,z1"; throws naming the text and the rule.
   static Selection parse(const std::string& text);
 };
 

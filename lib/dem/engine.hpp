@@ -16,7 +16,7 @@
 // No difference of two nearly equal numbers is ever formed: the overlap carries a relative error of a
 // few eps of T when dd = 0, and an absolute error of about eps (|dd| l / a) otherwise.
 // (Absolute positions would give an absolute error eps l: relative eps l / delta = 1e-4 at delta/a =
-// 1e-12 in double; tests/lib/dem_precision_test.cpp measures both.)
+// 1e-12 in double; tests/dem/precision_test.cpp measures both.)
 #pragma once
 
 #include <array>
@@ -80,7 +80,7 @@ class Engine {
   T potential_energy() const;  // sum of the law's elastic energies (k delta^2 / 2) over sphere pairs and wall contacts (J)
   // Eq. 11, sigma_ij = (1/V) sum_c l_i F_j, read literally: l = x_2 - x_1 and F the force on sphere 1,
   // so tension is positive and a compressed packing has a negative diagonal. Wall contacts enter with
-  // l = contact point - sphere centre and F the wall's force on the sphere. Pa.
+  // l = contact point - sphere center and F the wall's force on the sphere. Pa.
   math::Mat3<T> stress() const;
   T volume() const;  // periodic box or the box between the six walls; open: 0
   std::vector<Contact<T>> contacts() const;
@@ -90,7 +90,7 @@ class Engine {
   Vec wrapped_position(std::size_t i) const;  // periodic: mapped into [0, L)
   Vec velocity(std::size_t i) const;
   Vec displacement(std::size_t i) const;
-  Vec centre_of_mass() const;
+  Vec center_of_mass() const;
   std::array<T, 3> box_low() const;   // periodic: 0; walls: the low walls
   std::array<T, 3> box_high() const;  // periodic: L(t); walls: the high walls
   std::array<T, 6> wall_positions() const;    // walls x-, x+, y-, y+, z-, z+

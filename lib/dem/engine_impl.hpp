@@ -275,7 +275,7 @@ typename Engine<T, Law>::Vec Engine<T, Law>::displacement(std::size_t i) const {
 }
 
 template <class T, class Law>
-typename Engine<T, Law>::Vec Engine<T, Law>::centre_of_mass() const {
+typename Engine<T, Law>::Vec Engine<T, Law>::center_of_mass() const {
   Vec c;
   for (std::size_t i = 0; i < emb_.n; ++i) c += position(i);
   return c / T(emb_.n);

@@ -113,7 +113,7 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
   if (r.rotations) out["rotations"] = rotations_json(*r.rotations);
   if (const auto& p = r.particles)
     out["vtk"] = {{"file", labels.vtk_file}, {"spheres", q.current.points.size()}, {"bagi_valid", p->bagi.valid_count()},
-                  {"best_fit_valid", p->best_fit.valid_count()}};
+                  {"bestfit_valid", p->bestfit.valid_count()}};
   if (r.stress) out["stress"] = matrix_json(*r.stress);
   if (const auto& e = r.emt) {
     out["emt"] = emt_json(e->emt, e->convention);
@@ -138,15 +138,15 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
 std::string analysis_text(const AnalysisRequest& q, const AnalysisResult& r, const ReportLabels& labels) {
   std::string text = strains_text(r);
   if (const auto& p = r.particles)
-    text += fmt::format("\nVTK particles with displacement, bagi_strain and best_fit_strain (per sphere): {} ({} of {} spheres "
-                        "computable for bagi, {} for best_fit)\n",
-                        labels.vtk_file, p->bagi.valid_count(), q.current.points.size(), p->best_fit.valid_count());
+    text += fmt::format("\nVTK particles with displacement, bagi_strain and bestfit_strain (per sphere): {} ({} of {} spheres "
+                        "computable for bagi, {} for bestfit)\n",
+                        labels.vtk_file, p->bagi.valid_count(), q.current.points.size(), p->bestfit.valid_count());
   if (r.stress || r.emt || r.contacts) text += current_text(r);
   if (const auto& vf = r.volume_fraction)
     text += fmt::format("\nvolume fraction of box {} (exact sphere-box volumes, current snapshot): {:.15g} (+- {:.1e}), {:.6g} spheres\n",
                         labels.volume_fraction_box, vf->fraction, vf->error_bound, vf->spheres);
   if (const auto& ma = r.moving_average)
-    text += fmt::format("\nmoving average (sec. 4.4.2), centre cell of 3 x 3 x 3 shifted {} in {} steps: {:.15g} (+- {:.1e})\n",
+    text += fmt::format("\nmoving average (sec. 4.4.2), center cell of 3 x 3 x 3 shifted {} in {} steps: {:.15g} (+- {:.1e})\n",
                         analysis::shift_direction_name(q.moving_average->direction), q.moving_average->samples, ma->average,
                         ma->error_bound);
   return text;

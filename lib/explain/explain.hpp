@@ -4,10 +4,10 @@
 //     b^{k(t)} (eq. 15) and a^{k(t)} = -b^{k(t)}/3 (eq. 16) of the two edge nodes, the sum of eq. (20)
 //     d^{mn} = (1/4) sum_t (a^{m(t)} - a^{n(t)}), Delta u^{mn} = u^m - u^n, and the edge's contribution
 //     Delta u^{mn} (x) d^{mn} / V to e-bar (eq. 21, gradient convention e_ij = du_i/dx_j).
-//   Satake (sec. 2.4, eqs. 44-56): the power (Dirichlet) face of contact m-n, its Dirichlet centres (eq. 47),
+//   Satake (sec. 2.4, eqs. 44-56): the power (Dirichlet) face of contact m-n, its Dirichlet centers (eq. 47),
 //     area S_c, dual branch vector h_c (eq. 49), V_c = l.h/3 (eq. 51), u_c, and u_c (x) h_c / V (eq. 56).
 //   Best-fit (eqs. 30-33): the sphere's x - x_mean, u - u_mean, the fitted e (x - x_mean) and the residual.
-// Exact values: when the reference snapshot is a perfect HCP of the thesis' generator (every centre within
+// Exact values: when the reference snapshot is a perfect HCP of the thesis' generator (every center within
 // 1e-12 l of a site of theory/hcp/lattice.hpp about the edge's first sphere, box a lattice vector), each
 // vector is also printed exactly in Q(sqrt2, sqrt3), in units of the branch length l, after the double
 // value computed from the snapshot was matched to it within 1e-12 relative (else the exact column says so).
@@ -39,11 +39,11 @@ struct ExactLattice {
   theory::V3 box;                        // periodic: exact box lengths / l (zero otherwise)
 };
 
-// The exact lattice about sphere `centre` (index), or nullopt when some position is further than
-// rel_tol l from an HCP site (A site at `centre`, or `centre` a B site) or a periodic box length is not a
+// The exact lattice about sphere `center` (index), or nullopt when some position is further than
+// rel_tol l from an HCP site (A site at `center`, or `center` a B site) or a periodic box length is not a
 // lattice translation.
 std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& frame, const core::PointSet<double>& ps,
-                                              std::size_t centre, double rel_tol = 1e-12);
+                                              std::size_t center, double rel_tol = 1e-12);
 
 std::string explain_bagi_edge(const BagiSystem<double>& system, const core::PointSet<double>& reference,
                               const tessellation::Displacement<double>& u, long m, long n,

@@ -17,18 +17,18 @@ using core::Boundary;
 using analysis::Cell;
 
 std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& f, const core::PointSet<double>& ps,
-                                              std::size_t centre, double rel_tol) {
+                                              std::size_t center, double rel_tol) {
   const std::size_t N = ps.size();
   if (N < 2) return std::nullopt;
   const Cell<double> cell = Cell<double>::of(ps);
   double l = INFINITY;
   for (std::size_t p = 0; p < N; ++p)
-    if (p != centre) l = std::min(l, norm(cell.minimum_image(f.x[p] - f.x[centre])));
+    if (p != center) l = std::min(l, norm(cell.minimum_image(f.x[p] - f.x[center])));
   if (!(l > 0) || !std::isfinite(l)) return std::nullopt;
   for (int layer = 0; layer < 2; ++layer) {
     ExactLattice e;
     e.l = l;
-    e.origin = f.x[centre] - (layer ? to_d(theory::hcp_b_offset()) * l : D3{});
+    e.origin = f.x[center] - (layer ? to_d(theory::hcp_b_offset()) * l : D3{});
     bool ok = true;
     for (std::size_t p = 0; p < N && ok; ++p) {
       const auto s = snap((f.x[p] - e.origin) / l, rel_tol);

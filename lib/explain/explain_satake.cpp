@@ -24,7 +24,7 @@ struct FaceVertex {
   double angle = 0;
 };
 
-// The face of edge e: the Dirichlet (power) centres of the cells around it, eq. (47), exact when a lattice,
+// The face of edge e: the Dirichlet (power) centers of the cells around it, eq. (47), exact when a lattice,
 // with the exact dual branch vector h_c summed from the cells' face pieces (satake.cpp).
 struct Face {
   std::vector<FaceVertex> vertex;
@@ -53,7 +53,7 @@ Face power_face(const SatakeSystem<double>& sys, const core::PointSet<double>& p
         x[q] = node_pos(f, NodeRef{cell[q].sphere, cell[q].image}) - xm;
         w[q] = ps.radius[cell[q].sphere] * ps.radius[cell[q].sphere];
       }
-      const D3 D = tessellation::power_centre(x, w);
+      const D3 D = tessellation::power_center(x, w);
       if (!lat) {
         face.vertex.push_back(FaceVertex{c, D, std::nullopt, 0});
         continue;
@@ -67,14 +67,14 @@ Face power_face(const SatakeSystem<double>& sys, const core::PointSet<double>& p
       const V3 em = ex(mref);
       for (std::size_t q = 0; q < 4; ++q) xe[q] = ex(NodeRef{cell[q].sphere, cell[q].image}) - em;
       const std::array<Q23, 4> we{Q23(0), Q23(0), Q23(0), Q23(0)};  // equal spheres: equal weights
-      const V3 De = tessellation::power_centre(xe, we);
+      const V3 De = tessellation::power_center(xe, we);
       face.exact_ok = face.exact_ok && matches(D, De, lat->l);
       // the face piece of this cell (satake.cpp), exact
       std::array<V3, 4> F;
-      F[0] = tessellation::power_centre(xe[1], xe[2], xe[3], we[1], we[2], we[3]);
-      F[1] = tessellation::power_centre(xe[0], xe[2], xe[3], we[0], we[2], we[3]);
-      F[2] = tessellation::power_centre(xe[0], xe[1], xe[3], we[0], we[1], we[3]);
-      F[3] = tessellation::power_centre(xe[0], xe[1], xe[2], we[0], we[1], we[2]);
+      F[0] = tessellation::power_center(xe[1], xe[2], xe[3], we[1], we[2], we[3]);
+      F[1] = tessellation::power_center(xe[0], xe[2], xe[3], we[0], we[2], we[3]);
+      F[2] = tessellation::power_center(xe[0], xe[1], xe[3], we[0], we[1], we[3]);
+      F[3] = tessellation::power_center(xe[0], xe[1], xe[2], we[0], we[1], we[2]);
       const V3 p = tessellation::power_point(xe[i], xe[j], we[i], we[j]);
       const V3 dp = De - p;
       V3 piece = (math::cross(F[b] - p, dp) + math::cross(dp, F[a] - p)) / Q23(2);
@@ -88,7 +88,7 @@ Face power_face(const SatakeSystem<double>& sys, const core::PointSet<double>& p
 
 // The face's vertices in cyclic order (counter-clockwise about +l_c): sorted by the angle of D about the
 // vertices' mean in the plane normal to l_c (a power face is convex; the mean is inside it, the edge's power
-// point need not be, for unequal radii); cells of one degenerate hole share their centre and sit side by side.
+// point need not be, for unequal radii); cells of one degenerate hole share their center and sit side by side.
 void sort_cyclic(std::vector<FaceVertex>& face, const D3& l) {
   const D3 ln = l / norm(l);
   const D3 e1 = std::abs(ln[0]) < 0.9 ? math::cross(ln, D3{1, 0, 0}) : math::cross(ln, D3{0, 1, 0});
@@ -119,7 +119,7 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   std::string out = fmt::format("## Satake: contact {}-{} (thesis sec. 2.4, eqs. 44-56)\n\n", id_m, id_n);
   out += fmt::format("Reference snapshot: {} spheres, {} contacts used, volume V = sum V_c = {}.\n", ps.size(), sys.contacts_used(), num(V));
   out += edges.on_hull[e] ? "The face is open (convex hull): the contact is not used.\n" : "";
-  out += "\n### The power (Dirichlet) face: Dirichlet centres of the cells around the contact (eq. 47)\n\n";
+  out += "\n### The power (Dirichlet) face: Dirichlet centers of the cells around the contact (eq. 47)\n\n";
   Face pf = power_face(sys, ps, e, forward, lat);
   auto& face = pf.vertex;
   sort_cyclic(face, l);

@@ -108,8 +108,8 @@ void write_ene_header(std::ostream& os) {
 
 void write_ene(std::ostream& os, const EneRecord& r, int digits) {
   os << g(r.time, digits) << ' ' << g(r.gravitational, digits) << ' ' << g(r.kinetic, digits) << ' '
-     << g(r.rotational, digits) << ' ' << g(r.elastic, digits) << ' ' << g(r.centre_of_mass[0], digits) << ' '
-     << g(r.centre_of_mass[1], digits) << ' ' << g(r.centre_of_mass[2], digits) << '\n';
+     << g(r.rotational, digits) << ' ' << g(r.elastic, digits) << ' ' << g(r.center_of_mass[0], digits) << ' '
+     << g(r.center_of_mass[1], digits) << ' ' << g(r.center_of_mass[2], digits) << '\n';
 }
 
 std::vector<DataSnapshot> read_data(std::istream& is, const std::string& name) {
@@ -172,7 +172,7 @@ std::vector<FstatSnapshot> read_fstat(std::istream& is, const std::string& name)
       const std::string rest = line->substr(line->find('#') + 1);
       if (header == 0) {
         const auto v = numbers_or_fail(r, rest, 2, "a snapshot header \"# time marker\"");
-        if (v[1] != 0 && v[1] != 1) r.fail("the marker 1 (contact point) or 0 (centre) after the time", *line);
+        if (v[1] != 0 && v[1] != 1) r.fail("the marker 1 (contact point) or 0 (center) after the time", *line);
         out.emplace_back();
         out.back().time = v[0];
         out.back().contact_point = v[1] == 1;

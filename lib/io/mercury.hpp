@@ -10,7 +10,7 @@
 //          The reader maps all three onto the 14 columns of format 14 (missing values 0; 2D angle and
 //          angular velocity into e3 and wz as written, the 2D box z range 0..0).
 //   .fstat per snapshot: "# time marker" (marker 1: columns 4-6 are the contact point; 0: older files,
-//          a centre), "# xmin ymin zmin xmax ymax zmax", "# rmin rmax 0 0 0 0" (nan nan when there are no
+//          a center), "# xmin ymin zmin xmax ymax zmax", "# rmin rmax 0 0 0 0" (nan nan when there are no
 //          particles), then per contact and side "time i j cx cy cz delta deltat fn ft nx ny nz tx ty tz"
 //          (normal from j to i, each sphere pair twice, a wall partner as j = -wallIndex - 1); indices are
 //          0-based (sphere number = index + 1). A restarted run appends further snapshots the same way.
@@ -55,7 +55,7 @@ struct FstatSnapshot {
 
 struct EneRecord {
   double time = 0, gravitational = 0, kinetic = 0, rotational = 0, elastic = 0;
-  std::array<double, 3> centre_of_mass{};
+  std::array<double, 3> center_of_mass{};
 };
 
 void write_data(std::ostream& os, const DataSnapshot& s, int digits = 17);

@@ -1,6 +1,6 @@
 // VTK XML files for ParaView (https://docs.vtk.org/en/latest/design_documents/VTKFileFormats.html), written by a
 // small writer instead of libvtk (libvtk9-dev pulls ~190 Debian packages, ~95 MB download incl. a JDK, MPI/HDF5/GDAL):
-//   .vtu  UnstructuredGrid: one VTK_VERTEX cell per sphere centre, point data per sphere (radius, velocity, ...)
+//   .vtu  UnstructuredGrid: one VTK_VERTEX cell per sphere center, point data per sphere (radius, velocity, ...)
 //   .vtp  PolyData: one line per contact between its two end points, cell data per contact (overlap, force, ...)
 //   .pvd  Collection: the time series, one DataSet per output time (open the .pvd in ParaView).
 // ASCII, every number with 17 significant digits (a double round-trips exactly).

@@ -1,5 +1,5 @@
 // Per-particle strain as VTK point data (lib/io/vtk.hpp, lib/analysis/particle_strain.hpp): for each asked
-// definition NAME (bagi, best_fit) two arrays, "NAME_strain" (the symmetric part of the displacement gradient,
+// definition NAME (bagi, bestfit) two arrays, "NAME_strain" (the symmetric part of the displacement gradient,
 // 9 components row-major) and "NAME_valid" (Int64, 1 computed / 0 not computable). A sphere that is not
 // computable carries zeros and valid = 0, never a NaN (threshold on NAME_valid in ParaView to hide it).
 #pragma once
@@ -27,7 +27,7 @@ void add_vtk_strain(std::vector<VtkField>& out, const analysis::ParticleStrains<
   out.push_back(std::move(v));
 }
 
-// The strains `names` (each "bagi" or "best_fit") of `current` against the system's reference, appended to `out`.
+// The strains `names` (each "bagi" or "bestfit") of `current` against the system's reference, appended to `out`.
 // Throws std::invalid_argument naming an unknown definition, or what displacement_to throws.
 template <class T>
 void add_vtk_strains(std::vector<VtkField>& out, const analysis::ParticleStrainSystem<T>& system,
@@ -36,8 +36,8 @@ void add_vtk_strains(std::vector<VtkField>& out, const analysis::ParticleStrainS
   const auto u = system.displacement_to(current);
   for (const auto& n : names) {
     if (n == "bagi") add_vtk_strain(out, system.bagi_strain(u));
-    else if (n == "best_fit") add_vtk_strain(out, system.best_fit_strain(u));
-    else throw std::invalid_argument("VTK strain \"" + n + "\": must be one of \"bagi\", \"best_fit\"");
+    else if (n == "bestfit") add_vtk_strain(out, system.bestfit_strain(u));
+    else throw std::invalid_argument("VTK strain \"" + n + "\": must be one of \"bagi\", \"bestfit\"");
   }
 }
 

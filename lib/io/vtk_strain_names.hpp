@@ -8,7 +8,7 @@
 namespace grainproof::io {
 
 inline const std::vector<std::string>& vtk_strain_names() {
-  static const std::vector<std::string> names = {"bagi", "best_fit"};  // lib/analysis/particle_strain.hpp
+  static const std::vector<std::string> names = {"bagi", "bestfit"};  // lib/analysis/particle_strain.hpp
   return names;
 }
 

@@ -1,5 +1,5 @@
 // Ordinary least squares of a straight line, the one fit grainproof uses (EMT slopes, stress-strain slopes,
-// report figures). Closed form over centred sums (no normal equations: their condition number is the square).
+// report figures). Closed form over centered sums (no normal equations: their condition number is the square).
 #pragma once
 
 #include <cmath>

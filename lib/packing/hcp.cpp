@@ -3,6 +3,7 @@
 #include <string>
 
 #include "lib/packing/close_packed.hpp"
+#include "theory/hcp/counts.hpp"
 
 namespace grainproof::packing {
 
@@ -40,7 +41,7 @@ Packing hcp_walls(int n, int p, int q) {
       pk.layer.push_back(layer);
     }
   };
-  pk.sites.reserve(static_cast<std::size_t>((4 * n * p - 2 * p - n) * q));
+  pk.sites.reserve(static_cast<std::size_t>(theory::wall_sphere_count({n, p, q})));  // eq. (141)
   for (int k = 0; k < q; ++k) {
     // A layer (Appendix B.2 lines 2-9): eq. 131 odd rows, eq. 132 even rows. Eq. 132 as printed reads
     // (2a - delta)(n - 1) + ...; the sphere index is meant: (2a - delta)(i - 1) + 1/2 (2a - delta) + a - delta.

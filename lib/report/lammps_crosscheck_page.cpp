@@ -97,7 +97,7 @@ void results_section(ReportBuilder& r, const json& rt) {
   r.paragraph("Deviations and where they come from: the two engines integrate the same equations with the same dt, "
               "so the final state agrees to the residual oscillation of the dynamics. What differs: LAMMPS damps with "
               "the half-step velocity (ours with the predicted v(t+dt)); LAMMPS moves its box at the end of a step and "
-              "symmetrically about its centre (a rigid translation of every sphere by half the box change, which no "
+              "symmetrically about its center (a rigid translation of every sphere by half the box change, which no "
               "stress or strain sees); LAMMPS remaps positions in its own lamda coordinates. The slopes agree with "
               "the relaxed theory (the B layers shift internally) in both engines, not with the affine eq. 79.");
 }

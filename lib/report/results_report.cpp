@@ -92,7 +92,7 @@ const PageInfo page_info[] = {
      "sphere volume over box volume; the thesis' 0.7451 is marked where the theory shows it is an erratum."},
     {"table23", "Table 23: strain definitions against the imposed strain",
      "Bagi (eq. 21), best-fit (eqs. 30-33) and Satake (eq. 56) strains of the compressed packings, over all spheres "
-     "and over the thesis' centre selection, against the imposed strain."},
+     "and over the thesis' center selection, against the imposed strain."},
     {"emt-slopes", "Elastic moduli from stress-strain slopes (sec. 5.2.4)",
      "The slope of each stress component against the imposed strain of a periodic or wall-bounded compression, "
      "against the exact relaxed and affine moduli of the prestressed HCP; for the wall packings each check's "
@@ -111,10 +111,10 @@ const PageInfo page_info[] = {
      "Runs just below and just above the Velocity Verlet stability limit: the first runs, the second is refused "
      "or stopped with a clear error."},
     {"table7", "Table 7: moving average of the volume fraction",
-     "The volume fraction of a centre cell shifted 11 times along x, y, z and the diagonal of the wall packing, "
+     "The volume fraction of a center cell shifted 11 times along x, y, z and the diagonal of the wall packing, "
      "against the exact sphere volume inside each cell."},
     {"table14", "Table 14, eqs. 148-151: EMT from a static snapshot of the wall packing",
-     "The elastic modulus tensor of the relaxed wall packing from one snapshot, the whole box and centre "
+     "The elastic modulus tensor of the relaxed wall packing from one snapshot, the whole box and center "
      "sub-cells, with and without the density correction, against the affine theory."},
     {"emt-static", "Eqs. 156-158: EMT from a static snapshot of the periodic packing",
      "The elastic modulus tensor of the static periodic HCP from one snapshot (eq. 74 and the TAV form of eq. "

@@ -44,7 +44,7 @@ void axis_comparison(ReportBuilder& r, const Data& d) {
 void wall_model(ReportBuilder& r, const Data& d) {
   const Study& st = d.st;
   const double l = st.branch();
-  r.paragraph("A 1-D model for every axis: the lattice (C_aa of the theory) between the outermost centre planes, "
+  r.paragraph("A 1-D model for every axis: the lattice (C_aa of the theory) between the outermost center planes, "
               "L_a - 2(a - delta), in series with the two walls' contacts, N_w springs k_w over the wall area A each; "
               "C_aa(walls)/C_aa = L_a / (L_a - 2(a - delta) + C_aa A (1/N_w- + 1/N_w+)/k_w). The wall is a thin soft "
               "layer whose extra thickness is set by the contacts per wall area (eqs. 131-141, counted per wall):");
@@ -104,7 +104,7 @@ void wall_model(ReportBuilder& r, const Data& d) {
 
 void axes_section(ReportBuilder& r, const Data& d) {
   r.heading(1, "Why the axes differ: which walls the layers touch (eqs. 131-141)");
-  r.paragraph("With l = 2a - delta, every sphere whose centre is a - delta from a wall touches it with the lattice overlap "
+  r.paragraph("With l = 2a - delta, every sphere whose center is a - delta from a wall touches it with the lattice overlap "
               "delta; one row spacing (or more) away, it does not touch it.");
   r.bullets({"x (eqs. 131, 132, 138): in every layer the rows alternate n and n - 1 spheres; the n-rows end a - delta from "
              "both x walls, the (n - 1)-rows half a spacing l/2 short of both. Half the rows of every layer, A and B, carry "

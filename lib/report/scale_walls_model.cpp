@@ -138,7 +138,7 @@ std::array<long long, 6> wall_contacts(int n, int p, int q) {
 }
 
 double wall_series_model(const Study& st, int n, int p, int q, int ia, double c_kl, double wall_k_over_k) {
-  // 1-D estimate of C_aa(walls)/C_aa - 1: the lattice between the outermost centre planes, L_a - 2(a - delta), in
+  // 1-D estimate of C_aa(walls)/C_aa - 1: the lattice between the outermost center planes, L_a - 2(a - delta), in
   // series with the N_w wall contacts of the a- and a+ walls (springs k_w over the wall area A each)
   const auto L = wall_lengths(st, n, p, q);
   const auto cnt = wall_contacts(n, p, q);

@@ -95,7 +95,7 @@ void quasi_static_table(ReportBuilder& r, const Data& d) {
 void static_section(ReportBuilder& r, const Data& d) {
   if (d.statics.empty()) return;
   r.heading(1, "The quasi-static limit of the same contact network");
-  r.paragraph("`studies/scale_walls/scale_walls.py static` takes the wall HCP (eqs. 131-140) from grainproof (the sphere centres of a "
+  r.paragraph("`studies/scale_walls/scale_walls.py static` takes the wall HCP (eqs. 131-140) from grainproof (the sphere centers of a "
               "run's .data file, the walls of its box), takes "
               "its contact network (every pair closer than 2a, every sphere closer than a to a wall; the counts agree "
               "with the engine's .fstat at N = 900 and 3840, checked once, and `check` compares them with the wall contacts of "

@@ -263,12 +263,12 @@ void satake(ReportBuilder& r, const json& t) {
               "the same volume $\\sqrt2/12\\,l^3$; their sum over a periodic cell is " + ex(t["satake_representative_volume"]) +
               " $l^3$, the cell volume of eq. 172 (the thesis' eq. 198 gets 1.4428 $l^3$ from the wrong square).");
   std::vector<std::vector<std::string>> crows;
-  for (const auto& [key, c] : t["dirichlet_centres"].items()) crows.push_back({key, vec_ex(c)});
-  r.paragraph("Dirichlet centres (eqs. 44-48) of the Delaunay cells around sphere 1 (sphere numbers of Figs. 14/33; 16-19 "
-              "complete the second shell). For equal radii eq. 47 is the circumcentre: the $r^2$ term multiplies "
-              "$\\sum b^i = 0$. Every tetrahedron of every split of an octahedron has the octahedron's centre as its "
-              "Dirichlet centre, which is a corner of the Dirichlet cell -- contrary to the remark in sec. 5.3.3.");
-  r.table({"Delaunay cell", "Dirichlet centre (units $l$)"}, crows);
+  for (const auto& [key, c] : t["dirichlet_centers"].items()) crows.push_back({key, vec_ex(c)});
+  r.paragraph("Dirichlet centers (eqs. 44-48) of the Delaunay cells around sphere 1 (sphere numbers of Figs. 14/33; 16-19 "
+              "complete the second shell). For equal radii eq. 47 is the circumcenter: the $r^2$ term multiplies "
+              "$\\sum b^i = 0$. Every tetrahedron of every split of an octahedron has the octahedron's center as its "
+              "Dirichlet center, which is a corner of the Dirichlet cell -- contrary to the remark in sec. 5.3.3.");
+  r.table({"Delaunay cell", "Dirichlet center (units $l$)"}, crows);
   const auto& id = t["identities"];
   r.paragraph("Identities over one periodic cell (one A and one B sphere, each contact once), exact: "
               "$\\sum_c l_c\\otimes h_c = " + matrix_latex(id["satake_sum_l_outer_h"]) + "$, $\\sum_c V_c = " +

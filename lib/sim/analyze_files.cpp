@@ -38,7 +38,7 @@ void write_particle_vtk(const std::string& file, const core::PointSet<double>& C
   }
   vp.point_data = {id, radius, disp};
   io::add_vtk_strain(vp.point_data, p.bagi);
-  io::add_vtk_strain(vp.point_data, p.best_fit);
+  io::add_vtk_strain(vp.point_data, p.bestfit);
   std::ostringstream os;
   io::write_vtu(os, vp);
   io::write_file_atomically(file, os.str());

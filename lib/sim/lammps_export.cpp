@@ -62,7 +62,7 @@ LammpsMapping mapping_of(const Scene& sc, const dem::Engine<double>& e) {
   return m;
 }
 
-// The box (xlo xhi ylo yhi zlo zhi): periodic: the engine's; walls: the walls (boundary f: the sphere centres
+// The box (xlo xhi ylo yhi zlo zhi): periodic: the engine's; walls: the walls (boundary f: the sphere centers
 // lie inside; `grainproof import lammps` reads the box of a non-periodic dump as the walls); open: the spheres'
 // extent plus 2a.
 std::array<double, 6> data_box(const dem::Engine<double>& e) {
@@ -266,7 +266,7 @@ std::string deck_run(const Scene& sc, bool walls, const LammpsMapping& m, const 
       in += fmt::format("variable dL{0} equal {1}\nvariable rate{0} equal {2}\n", "xyz"[k], dl[k], rate[k]);
       args += fmt::format(" {0} variable v_dL{0} v_rate{0}", "xyz"[k]);
     }
-    in += fmt::format("# eq. 119: the box edge shortens by A sin^2(omega t/2) (LAMMPS: symmetric about the centre)\n");
+    in += fmt::format("# eq. 119: the box edge shortens by A sin^2(omega t/2) (LAMMPS: symmetric about the center)\n");
     in += fmt::format("fix load all deform 1{} remap {}\n", args, spec.remap ? "x" : "none");
   }
   in += fmt::format("run {}\n", m.run_steps);

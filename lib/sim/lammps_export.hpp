@@ -36,7 +36,7 @@
 //     also in the thermo output so that they are current at the final line.
 //   Periodic loads (eq. 119 on x+/y+/z+): fix deform 1 x variable v_dL v_rate remap x|none, dL(t) = -A sin^2
 //     (omega (t - t0 - start) / 2) for 0 <= omega (t - ...) <= pi, -A afterwards: the same box length as ours.
-//     Difference: LAMMPS changes the box symmetrically about its centre (lo += -dL/2, hi += dL/2), ours keeps
+//     Difference: LAMMPS changes the box symmetrically about its center (lo += -dL/2, hi += dL/2), ours keeps
 //     the low corner; with `remap x` the two differ by a rigid translation dL/2 of every sphere, which changes
 //     no stress and no strain. LAMMPS moves the box at the end of a step (forces of step n see the box of
 //     step n-1); ours before the forces: a lag of one dt, A/(T/2 dt) relative in strain.

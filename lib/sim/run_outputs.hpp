@@ -41,18 +41,18 @@ std::array<double, 6> box6(const dem::Engine<T>& e) {
   return {to_double(lo[0]), to_double(lo[1]), to_double(lo[2]), to_double(hi[0]), to_double(hi[1]), to_double(hi[2])};
 }
 
-// .ene: the energies (the potential energy given, it is not free) and the centre of mass
+// .ene: the energies (the potential energy given, it is not free) and the center of mass
 template <class T>
 io::EneRecord ene_record(const dem::Engine<T>& e, const T& potential, const std::array<double, 3>& gravity) {
   io::EneRecord r;
   r.time = to_double(e.time());
   r.kinetic = to_double(e.kinetic_energy());
   r.elastic = to_double(potential);
-  const auto com = e.centre_of_mass();
+  const auto com = e.center_of_mass();
   T grav(0);
   for (std::size_t k = 0; k < 3; ++k) grav -= e.mass() * T(e.size()) * T(gravity[k]) * com[k];
   r.gravitational = to_double(grav);
-  r.centre_of_mass = {to_double(com[0]), to_double(com[1]), to_double(com[2])};
+  r.center_of_mass = {to_double(com[0]), to_double(com[1]), to_double(com[2])};
   return r;
 }
 
@@ -97,7 +97,8 @@ io::FstatSnapshot fstat_snapshot(const dem::Engine<T>& e) {
   return s;
 }
 
-// The .vtu particles: radius, velocity, displacement, id (the strain arrays are added by the caller)
+// The .vtu particles: radius, velocity, displacement, id (1-based, the thesis' sphere numbers, as every id a user
+// sees; the strain arrays are added by the caller)
 template <class T>
 io::VtkParticles vtk_particles(const dem::Engine<T>& e) {
   io::VtkParticles p;
@@ -106,15 +107,16 @@ io::VtkParticles vtk_particles(const dem::Engine<T>& e) {
     const auto x = e.wrapped_position(i), v = e.velocity(i), d = e.displacement(i);
     p.points.push_back({to_double(x[0]), to_double(x[1]), to_double(x[2])});
     radius.values.push_back(to_double(e.radius()));
-    id.values.push_back(static_cast<double>(i));
+    id.values.push_back(static_cast<double>(i + 1));
     for (std::size_t c = 0; c < 3; ++c) velocity.values.push_back(to_double(v[c])), disp.values.push_back(to_double(d[c]));
   }
   p.point_data = {radius, velocity, disp, id};
   return p;
 }
 
-// The .vtp contacts: one line per contact from the centre of i along the normal by the branch length (the
-// partner's image across a periodic face), with overlap, normal force, normal, i and j
+// The .vtp contacts: one line per contact from the center of i along the normal by the branch length (the
+// partner's image across a periodic face), with overlap, normal force, normal, i and j (1-based sphere ids; a wall's
+// j stays negative, -1 - its index x-, x+, y-, y+, z-, z+)
 template <class T>
 io::VtkLines vtk_contacts(const dem::Engine<T>& e) {
   io::VtkLines l;
@@ -130,8 +132,8 @@ io::VtkLines vtk_contacts(const dem::Engine<T>& e) {
     overlap.values.push_back(to_double(c.overlap));
     force.values.push_back(to_double(c.force));
     for (std::size_t q = 0; q < 3; ++q) normal.values.push_back(to_double(c.normal[q]));
-    ci.values.push_back(static_cast<double>(c.i));
-    cj.values.push_back(static_cast<double>(c.j));
+    ci.values.push_back(static_cast<double>(c.i + 1));
+    cj.values.push_back(static_cast<double>(c.j >= 0 ? c.j + 1 : c.j));
   }
   l.cell_data = {overlap, force, normal, ci, cj};
   return l;

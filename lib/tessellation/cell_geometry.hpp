@@ -1,5 +1,5 @@
 // Geometry of one tetrahedral cell, generic over the scalar type: the face area vectors of Bagi's space
-// cells (eqs. 15-16) and the power (Dirichlet) centres of Satake's construction (eqs. 44-47). All formulas
+// cells (eqs. 15-16) and the power (Dirichlet) centers of Satake's construction (eqs. 44-47). All formulas
 // work on the edge vectors e_k = x_k - x_0, so that a cell far from the origin loses no digits.
 #pragma once
 
@@ -29,12 +29,12 @@ CellGeometry<T> cell_geometry(const std::array<math::Vec3<T>, 4>& x) {
   return g;
 }
 
-// eqs. (44)-(47): the power centre D of a tetrahedron, the point of equal power |D - x_i|^2 - w_i with
-// respect to its 4 nodes (w = r^2; equal weights: the circumcentre). Solved relative to x_0:
+// eqs. (44)-(47): the power center D of a tetrahedron, the point of equal power |D - x_i|^2 - w_i with
+// respect to its 4 nodes (w = r^2; equal weights: the circumcenter). Solved relative to x_0:
 // e_k . (D - x_0) = (|e_k|^2 + w_0 - w_k) / 2, i.e. D - x_0 = sum_k rhs_k (e_l x e_m) / (e_1 . e_2 x e_3),
 // which is eq. (47) D = (1/3V) sum_i c^i b^i written with the b vectors of cell_geometry.
 template <class T>
-math::Vec3<T> power_centre(const std::array<math::Vec3<T>, 4>& x, const std::array<T, 4>& w) {
+math::Vec3<T> power_center(const std::array<math::Vec3<T>, 4>& x, const std::array<T, 4>& w) {
   const math::Vec3<T> e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
   const T r1 = (math::norm2(e1) + w[0] - w[1]) / T(2);
   const T r2 = (math::norm2(e2) + w[0] - w[2]) / T(2);
@@ -44,10 +44,10 @@ math::Vec3<T> power_centre(const std::array<math::Vec3<T>, 4>& x, const std::arr
   return x[0] + (r1 * c23 + r2 * c31 + r3 * c12) / det;
 }
 
-// eq. (44) on a face: the power centre of the triangle (x_0, x_1, x_2) in its plane,
+// eq. (44) on a face: the power center of the triangle (x_0, x_1, x_2) in its plane,
 // D - x_0 = (A (e_2 x n) + B (n x e_1)) / |n|^2 with n = e_1 x e_2, A = (|e_1|^2 + w_0 - w_1)/2, B likewise.
 template <class T>
-math::Vec3<T> power_centre(const math::Vec3<T>& x0, const math::Vec3<T>& x1, const math::Vec3<T>& x2, const T& w0,
+math::Vec3<T> power_center(const math::Vec3<T>& x0, const math::Vec3<T>& x1, const math::Vec3<T>& x2, const T& w0,
                            const T& w1, const T& w2) {
   const math::Vec3<T> e1 = x1 - x0, e2 = x2 - x0;
   const math::Vec3<T> n = math::cross(e1, e2);

@@ -30,7 +30,7 @@ D3 node_position(const Input& in, const Node& n) {
   return p;
 }
 
-// Circumcentre and radius of 4 points (relative to the first, for accuracy).
+// Circumcenter and radius of 4 points (relative to the first, for accuracy).
 std::pair<D3, double> circumsphere(const std::array<D3, 4>& x) {
   const D3 e1 = sub(x[1], x[0]), e2 = sub(x[2], x[0]), e3 = sub(x[3], x[0]);
   const double det = dot(e1, cross(e2, e3));
@@ -59,17 +59,17 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
   const std::size_t nc = t.cells.size();
   if (nc < 4) return 0;
   const bool periodic = in.boundary == core::Boundary::periodic;
-  WorkVector<D3> centre(nc);
+  WorkVector<D3> center(nc);
   WorkVector<double> radius(nc);
   double rmean = 0;
   for (std::size_t c = 0; c < nc; ++c) {
     std::array<D3, 4> x;
     for (std::size_t k = 0; k < 4; ++k) x[k] = node_position(in, t.cells[c][k]);
-    std::tie(centre[c], radius[c]) = circumsphere(x);
+    std::tie(center[c], radius[c]) = circumsphere(x);
     rmean += radius[c];
   }
   rmean /= double(nc);
-  // Bins of width h >> the tolerance: equal centres lie in the same or a neighbouring bin.
+  // Bins of width h >> the tolerance: equal centers lie in the same or a neighbouring bin.
   const double h = 1e-6 * rmean;
   std::array<long, 3> nb{0, 0, 0};
   if (periodic)
@@ -89,14 +89,14 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
   // The bins as one sorted array (a hash map of vectors costs a few cache misses per probe, 27 probes per
   // cell): cells within the tolerance of each other share a bin unless one lies within it of a bin face.
   WorkVector<Binned> bins(nc);
-  WorkVector<char> near(nc);  // near_face of the wrapped centre, at the cell's tolerance
+  WorkVector<char> near(nc);  // near_face of the wrapped center, at the cell's tolerance
   auto bin_range = [&](const Key& k) {
     const auto lo = std::lower_bound(bins.begin(), bins.end(), Binned{k, 0});
     auto hi = lo;
     while (hi != bins.end() && hi->key == k) ++hi;
     return std::pair{lo, hi};
   };
-  // Whether centre w lies within d of a face of its bin (or of the periodic box): only then can a cell within
+  // Whether center w lies within d of a face of its bin (or of the periodic box): only then can a cell within
   // d of it lie in another bin. The slack 2x covers the rounding of w / h (~1e-8 h << d).
   auto near_face = [&](const D3& wc, double d) {
     for (std::size_t a = 0; a < 3; ++a) {
@@ -107,16 +107,16 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
     return false;
   };
   for (std::size_t c = 0; c < nc; ++c) {
-    const D3 wc = wrapped(centre[c]);
+    const D3 wc = wrapped(center[c]);
     bins[c] = Binned{key_of(wc, 0, 0, 0), static_cast<std::uint32_t>(c)};
     near[c] = near_face(wc, rel_tol * radius[c]);
   }
   std::sort(bins.begin(), bins.end());
   WorkVector<std::uint32_t> slot(nc);  // position of each cell in `bins`
   for (std::size_t p = 0; p < nc; ++p) slot[bins[p].cell] = static_cast<std::uint32_t>(p);
-  // Minimum-image offset (in box lengths) that takes centre b onto centre a, and their distance.
+  // Minimum-image offset (in box lengths) that takes center b onto center a, and their distance.
   auto image_shift = [&](std::size_t a, std::size_t b, std::array<int, 3>& shift) {
-    D3 d = sub(centre[a], centre[b]);
+    D3 d = sub(center[a], center[b]);
     shift = {0, 0, 0};
     if (periodic)
       for (std::size_t k = 0; k < 3; ++k) {
@@ -152,7 +152,7 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
       for (long di = -1; di <= 1; ++di)
         for (long dj = -1; dj <= 1; ++dj)
           for (long dk = -1; dk <= 1; ++dk) {
-            const auto [lo, hi] = bin_range(key_of(wrapped(centre[c]), di, dj, dk));
+            const auto [lo, hi] = bin_range(key_of(wrapped(center[c]), di, dj, dk));
             visit(lo, hi);
           }
     }
@@ -181,7 +181,7 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
     const D3 xp = node_position(in, p), xq = node_position(in, q);
     auto opposite = [&](const D3& a, const D3& b) {
       D3 m{};
-      for (std::size_t k = 0; k < 3; ++k) m[k] = 0.5 * (a[k] + b[k]) - centre[c][k];
+      for (std::size_t k = 0; k < 3; ++k) m[k] = 0.5 * (a[k] + b[k]) - center[c][k];
       return std::sqrt(dot(m, m)) <= 1e-6 * radius[c];
     };
     if (!opposite(xp, xq)) continue;

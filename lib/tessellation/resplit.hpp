@@ -3,7 +3,7 @@
 // In a perfect HCP or FCC the six vertices of an octahedral hole are co-spherical; a double-precision
 // snapshot of it is co-spherical only up to rounding, so CGAL's exact predicates split each octahedron
 // along whichever of its 3 diagonals the rounding noise favours -- differently in different layer gaps.
-// This pass finds every group of 4 Delaunay cells with one circumcentre (within 1e-9 of their
+// This pass finds every group of 4 Delaunay cells with one circumcenter (within 1e-9 of their
 // circumradius) and 6 distinct vertices, and re-splits it along the diagonal the exact theory calls "cgal"
 // (theory/hcp/space_cells.hpp): the one joining the 3rd and 4th vertex in x-y-z lexicographic order
 // (coordinates equal within 1e-9 R count as equal, so rounding cannot reorder them). The 4 new cells are

@@ -1,8 +1,8 @@
 // Which spheres a Selection (lib/core/point_set.hpp) picks, as a mask (1 = selected).
 //   all        every sphere
-//   centre:N   the N spheres nearest the centre (periodic and walls: of the box; open: of the bounding box),
+//   center:N   the N spheres nearest the center (periodic and walls: of the box; open: of the bounding box),
 //              distances by minimum image; ties broken by sphere index
-//   box:...    spheres whose (wrapped, for periodic) centre lies in [x0, x1] x [y0, y1] x [z0, z1]
+//   box:...    spheres whose (wrapped, for periodic) center lies in [x0, x1] x [y0, y1] x [z0, z1]
 #pragma once
 
 #include <algorithm>
@@ -36,11 +36,11 @@ std::vector<char> selection_mask(const core::PointSet<T>& ps, const Frame<T>& f,
       }
       mask[i] = in;
     }
-  } else if (sel.kind == core::Selection::Kind::centre) {
-    if (sel.centre_count == 0 || sel.centre_count > n)
-      throw std::invalid_argument("selection centre:" + std::to_string(sel.centre_count) + ": must be 1.." +
+  } else if (sel.kind == core::Selection::Kind::center) {
+    if (sel.center_count == 0 || sel.center_count > n)
+      throw std::invalid_argument("selection center:" + std::to_string(sel.center_count) + ": must be 1.." +
                                   std::to_string(n) + " (the number of spheres)");
-    math::Vec3<T> centre;
+    math::Vec3<T> center;
     if (ps.boundary == core::Boundary::open) {
       math::Vec3<T> lo = f.x[0], hi = f.x[0];
       for (const auto& x : f.x)
@@ -48,14 +48,14 @@ std::vector<char> selection_mask(const core::PointSet<T>& ps, const Frame<T>& f,
           lo[a] = std::min(lo[a], x[a]);
           hi[a] = std::max(hi[a], x[a]);
         }
-      centre = (lo + hi) / T(2);
+      center = (lo + hi) / T(2);
     } else {
-      centre = ps.box_low + ps.box_length / T(2);
+      center = ps.box_low + ps.box_length / T(2);
     }
     std::vector<std::pair<T, std::size_t>> dist(n);
-    for (std::size_t i = 0; i < n; ++i) dist[i] = {math::norm2(core::minimum_image(ps, f.x[i] - centre)), i};
-    std::nth_element(dist.begin(), dist.begin() + std::ptrdiff_t(sel.centre_count - 1), dist.end());
-    for (std::size_t k = 0; k < sel.centre_count; ++k) mask[dist[k].second] = 1;
+    for (std::size_t i = 0; i < n; ++i) dist[i] = {math::norm2(core::minimum_image(ps, f.x[i] - center)), i};
+    std::nth_element(dist.begin(), dist.begin() + std::ptrdiff_t(sel.center_count - 1), dist.end());
+    for (std::size_t k = 0; k < sel.center_count; ++k) mask[dist[k].second] = 1;
   }
   return mask;
 }

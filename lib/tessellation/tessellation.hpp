@@ -13,7 +13,7 @@
 // h/2 ~ 4e-15 L_max; the geometry (lib/analysis/bagi.hpp, satake.hpp) uses the exact positions in the
 // caller's scalar type with these combinatorics.
 // Completeness, checked on every run: a kept cell is a cell of the infinite periodic triangulation if its
-// circumball (regular: the ball of radius sqrt(R_orth^2 + max w) about the orthocentre) lies inside the
+// circumball (regular: the ball of radius sqrt(R_orth^2 + max w) about the orthocenter) lies inside the
 // imaged region [-m, L + m)^3, because every periodic point there is one of the tessellated points. For every
 // kept cell we require that of the cell, of each of its 4 neighbours, and of each neighbour's canonical
 // translate. Then the kept cells are true cells, one per translation class, and the set is closed under

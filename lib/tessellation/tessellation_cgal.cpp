@@ -62,7 +62,7 @@ struct Site {
 
 using D3 = std::array<double, 3>;
 
-// Centre and squared radius of the ball whose emptiness makes a cell a true cell (see the header): the
+// Center and squared radius of the ball whose emptiness makes a cell a true cell (see the header): the
 // circumsphere, or for weights the orthosphere enlarged by the largest weight. In double: it only decides
 // whether to trust the cell, with a slack far above its rounding error.
 std::pair<D3, double> test_ball(const std::array<const Site*, 4>& s, double w_max) {

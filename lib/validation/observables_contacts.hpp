@@ -79,8 +79,8 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
   std::vector<std::vector<T>> overlaps(N);
   std::vector<math::Vec3<T>> net(N);
   const auto lo = engine.box_low(), hi = engine.box_high();
-  math::Vec3<T> centre;
-  for (std::size_t q = 0; q < 3; ++q) centre[q] = (lo[q] + hi[q]) / T(2);
+  math::Vec3<T> center;
+  for (std::size_t q = 0; q < 3; ++q) center[q] = (lo[q] + hi[q]) / T(2);
   math::Mat3<T> pairs, walls;
   T sum_overlap(0);
   long long npairs = 0;
@@ -98,7 +98,7 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
       physics::add_contact_stress(pairs, math::Vec3<T>(ct.normal * ct.branch_length), f_on_i);  // eq. (11): l = x_j - x_i, F on i
     } else {
       // equilibrium: sum_i x_i (x) F_i = 0 gives sum_pairs l (x) F_on_i = sum_wall contacts x_i (x) F_wall on i
-      const math::Vec3<T> x = engine.wrapped_position(ct.i) - centre;
+      const math::Vec3<T> x = engine.wrapped_position(ct.i) - center;
       physics::add_contact_stress(walls, x, f_on_i);
     }
   }

@@ -1,17 +1,17 @@
 // Static-snapshot observables of the validation runner (verify/cases/README.md): the moving average of the
-// volume fraction (sec. 4.4.2, Table 7), the EMT of a static snapshot of the whole packing and of the centre
+// volume fraction (sec. 4.4.2, Table 7), the EMT of a static snapshot of the whole packing and of the center
 // sub-cells of Table 14 (eqs. 74, 147-151, 156-158), and the contact listing of one sphere in the thesis' row
 // order (Tables 9-12). Each family is computed only when a check's formula names one of its variables.
 //
 // Names (T is the run's precision; Voigt indices I, J = 1..6 in the order 11, 22, 33, 23, 13, 12):
 //   moving_average_D, moving_average_D_S, moving_average_D_independent, moving_average_D_slices_error
 //                                                                        D = x, y, z, diagonal; S = 1..K
-//     the mean over the K = 11 shifts (run variable shifts = K) of the centre cell of 3 x 3 x 3
+//     the mean over the K = 11 shifts (run variable shifts = K) of the center cell of 3 x 3 x 3
 //     (volume_fraction.hpp), sample S, and the same mean from an independent integration of every cut
 //     sphere (slices of two hemispheres by Gauss-Kronrod, not the closed form), and the largest difference
 //     of a cell's fraction between the two;
 //   cell_volume_dD, cell_fraction_dD, cell_spheres_dD, cell_wall_spheres_dD         D = 0..8 (divisions)
-//     the centre sub-cell of D cuts per axis (D = 0: the whole box; odd D: the grid piece above the centre,
+//     the center sub-cell of D cuts per axis (D = 0: the whole box; odd D: the grid piece above the center,
 //     selection.hpp's division_cell), sum |B_p n cell| / |cell|, sum w_p with w_p = |B_p n cell| / |B_p|
 //     (Table 14's N; 1 for every sphere when D = 0), and sum w_p over spheres with fewer than 12 contacts;
 //   emt_IJ_dD, emt_corrected_IJ_dD, emt_deviation_dD, emt_corrected_deviation_dD
@@ -171,7 +171,7 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
     affine *= k * l * l / (T(2) * Vp);
     for (int d = 0; d <= 8; ++d) {
       const std::string sfx = "_d" + std::to_string(d);
-      const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::centre_cell(whole, d, analysis::EvenCentre::upper);
+      const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::center_cell(whole, d, analysis::EvenCenter::upper);
       const T V = cell.volume();
       std::vector<T> w(ps.size(), T(1));
       T spheres(0), wall_spheres(0);
@@ -193,7 +193,7 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
       vars["cell_spheres" + sfx] = spheres;
       vars["cell_fraction" + sfx] = fraction;
       vars["cell_wall_spheres" + sfx] = wall_spheres;
-      if (!(spheres > T(0))) throw std::invalid_argument(c.path + ": divisions " + std::to_string(d) + ": the centre cell holds no sphere");
+      if (!(spheres > T(0))) throw std::invalid_argument(c.path + ": divisions " + std::to_string(d) + ": the center cell holds no sphere");
       const analysis::Voigt<T> Cc = analysis::density_corrected(C, fraction, phi_lattice);  // sec. 5.2.4
       for (std::size_t I = 0; I < 6; ++I)
         for (std::size_t J = 0; J < 6; ++J) {
@@ -204,7 +204,7 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
       vars["emt_deviation" + sfx] = analysis::max_deviation(C, affine).relative;
       vars["emt_corrected_deviation" + sfx] = analysis::max_deviation(Cc, affine).relative;
     }
-    rec.stages.push_back({"static EMT (eq. 74) of the whole box and the centre cells of 1..8 divisions", sd::seconds_since(t), 0});
+    rec.stages.push_back({"static EMT (eq. 74) of the whole box and the center cells of 1..8 divisions", sd::seconds_since(t), 0});
   }
 
   if (want_rows) {  // Tables 9-12

@@ -1,5 +1,5 @@
 // Table 23 strain observables of the validation runner (sec. 5.3; verify/cases/README.md): Bagi (eq. 21),
-// Satake (eq. 56) and best-fit (eqs. 30-33) strains of the whole packing or of its centre selection, between
+// Satake (eq. 56) and best-fit (eqs. 30-33) strains of the whole packing or of its center selection, between
 // the state at the start of the run phase and the final state, and the best-fit lever of an HCP's internal shift.
 #pragma once
 

@@ -1,17 +1,17 @@
 // Wall-packing observables (Table 23 W rows, EMT from slopes of the wall packings; sec. 5.3.4, eq. 119):
-// what the strain of the sphere centres is when one wall moves, measured without any strain definition.
+// what the strain of the sphere centers is when one wall moves, measured without any strain definition.
 //
-// The sphere centres of a wall HCP fill a block narrower than the walls: the spheres touching the low and
-// high wall of axis k lie a - delta_w inside them, so the centres' block spans
+// The sphere centers of a wall HCP fill a block narrower than the walls: the spheres touching the low and
+// high wall of axis k lie a - delta_w inside them, so the centers' block spans
 //   span_k = mean x_k of the spheres touching the high wall - that of the spheres touching the low wall
 // (eqs. 131-140: (n - 1) l along x) while the imposed strain of eq. 119 divides the wall displacement by
 // the wall separation L_k = span_k + 2 (a - delta_w). Moving the high wall inward by A changes the span by
 //   Delta span_k = -A + Delta delta_hi + Delta delta_lo      (each touching sphere: x = W -+ (a - delta_w))
 // exactly, the Delta delta being the mean overlap changes of the two walls' contacts (the wall springs are
-// compressed too). The centres' strain between the touching layers is therefore
+// compressed too). The centers' strain between the touching layers is therefore
 //   strain_layers_kk = Delta span_k / span_k = strain_imposed (L_k / span_k) (1 - (Delta delta_hi + Delta delta_lo) / A)
 // and it is what the all-sphere Bagi strain measures (eq. 21 over the Delaunay cells = the mean gradient
-// over the convex hull of the centres, whose k faces are the touching layers).
+// over the convex hull of the centers, whose k faces are the touching layers).
 //
 // Names (kk = 11, 22, 33; all from the reference = the state before the load, and the final state):
 //   wall_span_kk            span_k of the reference (m)
@@ -24,7 +24,7 @@
 //   wall_bestfit_weight_kk  sum over all spheres of |(A^-1 (x - xbar))_k|, A = sum (x - xbar)(x - xbar)^T (1/m): the
 //                           best-fit strain (eqs. 30-33) of u = affine + w is the affine slope plus
 //                           sum w (A^-1 (x - xbar))_k, at most wall_nonaffine_kk times this weight
-//   wall_nonaffine_pair_kk  max over the neighbour pairs of the reference (centre distance < 3a: the contacts and
+//   wall_nonaffine_pair_kk  max over the neighbour pairs of the reference (center distance < 3a: the contacts and
 //                           the octahedron diagonals, every Delaunay edge of the HCP) of the difference of it (m)
 #pragma once
 
@@ -53,7 +53,7 @@ inline bool wants_wall_observables(const Case& c) {
   return false;
 }
 
-// ref: the sphere centres and walls of the reference state (before the load); engine: the final state.
+// ref: the sphere centers and walls of the reference state (before the load); engine: the final state.
 template <class T>
 void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::Engine<T>& engine,
                       std::map<std::string, T>& vars, RunRecord& rec) {
@@ -111,7 +111,7 @@ void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::En
       w[i] = u[i] - (u_lo + strain * (ref->position[i][k] - x_lo));
       worst = std::max(worst, T(abs(w[i])));
     }
-    // neighbours of the reference: centre distance below 1.5 x 2a (the Delaunay edges of an HCP: the contacts at
+    // neighbours of the reference: center distance below 1.5 x 2a (the Delaunay edges of an HCP: the contacts at
     // l and the octahedron diagonals at sqrt2 l, Satake's virtual contacts)
     T worst_pair(0);
     const T reach2 = T(9) * a * a;

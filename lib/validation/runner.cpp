@@ -107,14 +107,14 @@ void strain_measurements(const Case& c, const io::Scene& sc, const dem::Engine<T
   const core::PointSet<T> cur = sim::engine_points(engine);
   const T l = engine.branch();
   strain_observables(sw, *r.reference(), cur, core::Selection{}, "", l, vars, rec);
-  const auto centre = vars.find("center");  // run variable center = N: also the N spheres nearest the box centre
-  if (centre == vars.end()) return;
+  const auto center = vars.find("center");  // run variable center = N: also the N spheres nearest the box center
+  if (center == vars.end()) return;
   core::Selection sel;
-  sel.kind = core::Selection::Kind::centre;
-  const double n = static_cast<double>(centre->second);
+  sel.kind = core::Selection::Kind::center;
+  const double n = static_cast<double>(center->second);
   if (!(n >= 4) || n != std::floor(n))
-    throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) + ": must be an integer >= 4 (spheres of the centre selection)");
-  sel.centre_count = static_cast<std::size_t>(n);
+    throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) + ": must be an integer >= 4 (spheres of the center selection)");
+  sel.center_count = static_cast<std::size_t>(n);
   strain_observables(sw, *r.reference(), cur, sel, "_center", l, vars, rec);
 }
 

@@ -8,7 +8,7 @@ The runs of 2026-12-13 (scene, summary.json with the series, timing.json per siz
 reports/data/scale-walls with the study's parameters (study.json); `grainproof report` writes reports/scale-walls.{md,tex}
 from them (lib/report/scale_walls_page.cpp: the slopes, size fits and models). Sphere counts (eq. 141), walls
 (eqs. 138-140), wall contacts and t_c (eq. 117) come from `grainproof theory --packing n,p,q --json`, the sphere
-centres of the static solve from the .data file of a grainproof run of the packing.
+centers of the static solve from the .data file of a grainproof run of the packing.
 
 Every packing is the thesis wall HCP (eqs. 131-141, N = (4np - 2p - n) q, Table 13 material), relaxed and then
 compressed along one axis a = x, y or z by moving the a+ wall by eq. 119, the other five walls fixed (uniaxial
@@ -162,7 +162,7 @@ def cmd_run(a):
 # only here.
 
 def wall_hcp_positions(grainproof, n, p, q):
-    """Sphere centres of the wall HCP (m, measured from the low walls) and the far wall positions: the .data file of a
+    """Sphere centers of the wall HCP (m, measured from the low walls) and the far wall positions: the .data file of a
     grainproof run of the packing that stops at t = 0 (eqs. 131-140 in lib/packing; 17 digits, a double round-trips)."""
     import numpy as np
     import tempfile

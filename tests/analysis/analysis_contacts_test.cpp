@@ -10,7 +10,7 @@
 #include "lib/analysis/contacts.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/stress.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 #include "theory/hcp/contacts.hpp"
 
 namespace ga = grainproof::analysis;
@@ -177,7 +177,7 @@ TEST(Stress, UniformOverlapOfThePerfectHcpIsHydrostatic) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)  // delta from rounded positions is good to ~4e-12 (see above): 1e-10
         EXPECT_NEAR(s(i, j), i == j ? -p : 0.0, 1e-10 * p) << i << j;
-    // The same through a selection of all spheres (per-sphere shares) and over the centre 3x3x3 sub-cell
+    // The same through a selection of all spheres (per-sphere shares) and over the center 3x3x3 sub-cell
     // (same hydrostatic value only on average; here just that it is finite and compressive).
     const auto all = ga::stress(hcp.ps, net, std::vector<char>(hcp.ps.size(), 1), V);
     for (int i = 0; i < 3; ++i)
@@ -228,19 +228,26 @@ TEST(Contacts, BadInputNamesTheRule) {
   }
 }
 
-TEST(core::Selection, ParseAcceptsTheDocumentedForms) {
+TEST(Selection, ParseAcceptsTheDocumentedForms) {
   EXPECT_EQ(grainproof::core::Selection::parse("all").kind, grainproof::core::Selection::Kind::all);
   const auto c = grainproof::core::Selection::parse("center:27");
-  EXPECT_EQ(c.kind, grainproof::core::Selection::Kind::centre);
-  EXPECT_EQ(c.centre_count, 27u);
-  EXPECT_EQ(grainproof::core::Selection::parse("centre:5").centre_count, 5u);
+  EXPECT_EQ(c.kind, grainproof::core::Selection::Kind::center);
+  EXPECT_EQ(c.center_count, 27u);
+  EXPECT_EQ(grainproof::core::Selection::parse("center:5").center_count, 5u);
+  // one spelling: the British "centre" is refused with the spelling to use
+  try {
+    grainproof::core::Selection::parse("centre:5");
+    ADD_FAILURE() << "accepted centre:5";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("write \"center:N\""), std::string::npos) << e.what();
+  }
   const auto b = grainproof::core::Selection::parse("box:0,1,-2,2.5,1e-3,2e-3");
   EXPECT_EQ(b.kind, grainproof::core::Selection::Kind::box);
   EXPECT_DOUBLE_EQ(b.box[2], -2.0);
   EXPECT_DOUBLE_EQ(b.box[5], 2e-3);
 }
 
-TEST(core::Selection, ParseRejectsBadTextNamingIt) {
+TEST(Selection, ParseRejectsBadTextNamingIt) {
   for (const char* bad : {"", "center", "center:", "center:0", "center:-3", "center:2x", "box:1,2,3", "box:0,1,0,1,1,0",
                           "box:0,1,0,1,0,zz", "ball:3"}) {
     try {
@@ -252,7 +259,7 @@ TEST(core::Selection, ParseRejectsBadTextNamingIt) {
   }
 }
 
-TEST(core::Selection, BoxCentreAndDivisions) {
+TEST(Selection, BoxCenterAndDivisions) {
   const auto hcp = perfect_hcp<double>(6, 4, 4);
   const auto sel = ga::select(hcp.ps, grainproof::core::Selection::parse("center:13"));
   EXPECT_EQ(std::count(sel.begin(), sel.end(), 1), 13);
@@ -270,7 +277,7 @@ TEST(core::Selection, BoxCentreAndDivisions) {
   EXPECT_NEAR(*ga::selection_volume(hcp.ps, third), hcp.ps.box_length[0] * hcp.ps.box_length[1] * hcp.ps.box_length[2] / 27, 1e-22);
   EXPECT_THROW(ga::division_cell(hcp.ps, -1), std::invalid_argument);
   EXPECT_FALSE(ga::selection_volume(hcp.ps, grainproof::core::Selection::parse("center:3")).has_value());
-  // a box selection counts the centres inside, half-open
+  // a box selection counts the centers inside, half-open
   const auto box = ga::select(hcp.ps, grainproof::core::Selection::parse("box:-1,1,-1,1,-1,1"));
   EXPECT_EQ(std::count(box.begin(), box.end(), 1), 96);
 }

@@ -9,7 +9,7 @@
 #include "lib/analysis/emt_slopes.hpp"
 #include "lib/analysis/selection.hpp"
 #include "lib/analysis/stress.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 #include "theory/hcp/contacts.hpp"
 #include "theory/hcp/emt.hpp"
 
@@ -79,9 +79,9 @@ TEST(EmtStatic, PerfectHcpInQuad) {
   EXPECT_LT(max_abs_diff(emt.C, exact), quad("1e-28") * max_abs(exact));  // 113-bit: ~1e-32 per term, margin
 }
 
-TEST(EmtStatic, CentreSubCellsOfTable14) {
+TEST(EmtStatic, CenterSubCellsOfTable14) {
   // For a perfect lattice every sphere has the fabric of eq. (79), so the sub-cell EMT is exactly
-  // (N_cell / V_cell)(k l^2 / 2) F: its error is the number density N_cell/V_cell of centres in the box,
+  // (N_cell / V_cell)(k l^2 / 2) F: its error is the number density N_cell/V_cell of centers in the box,
   // which is what scatters in the thesis' Table 14 (the per-contact fabric does not).
   const auto hcp = perfect_hcp<double>(10, 6, 6);
   const auto net = ga::find_contacts(hcp.ps, hcp.k);

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "lib/analysis/strain_bestfit.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 #include "theory/hcp/emt.hpp"
 
 namespace ga = grainproof::analysis;
@@ -20,7 +20,7 @@ using grainproof::math::Vec3;
 using quad = boost::multiprecision::float128;
 
 namespace {
-// A perturbed periodic HCP: every centre moved by up to 3% of l, so the snapshot is no lattice but keeps
+// A perturbed periodic HCP: every center moved by up to 3% of l, so the snapshot is no lattice but keeps
 // the contact network (the overlap 1e-6 is smaller than the perturbation: contacts are found with radius
 // a + 0.04 l so that every former neighbour pair still overlaps).
 template <class T>

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "lib/analysis/bagi.hpp"
-#include "tests/tessellation/lattices.hpp"
+#include "tests/fixtures/lattices.hpp"
 #include "theory/hcp/space_cells.hpp"
 
 namespace gp = grainproof;
@@ -66,14 +66,14 @@ TEST(Bagi, RotationAndTranslation) {
 TEST(Bagi, SelectionsKeepTheIdentity) {
   const auto ps = gp::testing::periodic_hcp<double>(6, 3, 3, 1e-2);
   const Mat3<double> E = test_gradient<double>();
-  gp::core::Selection centre;
-  centre.kind = gp::core::Selection::Kind::centre;
-  centre.centre_count = 60;
+  gp::core::Selection center;
+  center.kind = gp::core::Selection::Kind::center;
+  center.center_count = 60;
   gp::core::Selection box;
   box.kind = gp::core::Selection::Kind::box;
   box.box = {0.0, 0.5 * ps.box_length[0], 0.0, ps.box_length[1], 0.2 * ps.box_length[2], 0.9 * ps.box_length[2]};
   const BagiSystem<double> all(ps);
-  for (const auto& sel : {centre, box}) {
+  for (const auto& sel : {center, box}) {
     const BagiSystem<double> b(ps, sel);
     EXPECT_GT(b.cells_used(), 10u);
     EXPECT_LT(b.cells_used(), all.cells_used());

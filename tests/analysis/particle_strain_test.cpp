@@ -7,7 +7,7 @@
 #include <set>
 
 #include "lib/analysis/particle_strain.hpp"
-#include "tests/tessellation/lattices.hpp"
+#include "tests/fixtures/lattices.hpp"
 
 namespace gp = grainproof;
 using gp::analysis::ParticleStrains;
@@ -51,7 +51,7 @@ void affine_everywhere(const T& tol) {
     const ParticleStrainSystem<T> sys(ps);
     const auto u = sys.affine(E);
     EXPECT_LT(worst_affine_error(sys.bagi_strain(u), E), tol) << ps.size() << " spheres";
-    EXPECT_LT(worst_affine_error(sys.best_fit_strain(u), E), tol) << ps.size() << " spheres";
+    EXPECT_LT(worst_affine_error(sys.bestfit_strain(u), E), tol) << ps.size() << " spheres";
   }
 }
 
@@ -124,13 +124,13 @@ TEST(ParticleStrain, TranslationAndRigidRotation) {
     const ParticleStrainSystem<double> sys(ps);
     gp::tessellation::Displacement<double> t;
     t.u.assign(ps.size(), {1e-4, -2e-4, 3e-4});
-    for (const auto& s : {sys.bagi_strain(t), sys.best_fit_strain(t)})
+    for (const auto& s : {sys.bagi_strain(t), sys.bestfit_strain(t)})
       for (std::size_t p = 0; p < ps.size(); ++p) {
         ASSERT_TRUE(s.valid[p]);
         EXPECT_EQ(s.gradient[p], Mat3<double>{}) << s.name << " " << p;
       }
     const auto r = sys.affine(W);
-    for (const auto& s : {sys.bagi_strain(r), sys.best_fit_strain(r)})
+    for (const auto& s : {sys.bagi_strain(r), sys.bestfit_strain(r)})
       for (std::size_t p = 0; p < ps.size(); ++p) {
         EXPECT_LT(max_abs(s.symmetric[p]), 1e-13 * 3e-3) << s.name << " " << p;
         EXPECT_LT(max_abs<double>(s.gradient[p] - W), 1e-13 * 3e-3) << s.name << " " << p;
@@ -138,7 +138,7 @@ TEST(ParticleStrain, TranslationAndRigidRotation) {
   }
 }
 
-// One displaced sphere changes exactly the spheres that share a Delaunay cell with it (for best_fit: its
+// One displaced sphere changes exactly the spheres that share a Delaunay cell with it (for bestfit: its
 // Delaunay neighbours, the same set, since any two nodes of a tetrahedron share an edge) and itself; every
 // other sphere gets exactly zero (its Delta u are all exactly 0).
 TEST(ParticleStrain, ADisplacedSphereChangesOnlyItsCellNeighbours) {
@@ -157,7 +157,7 @@ TEST(ParticleStrain, ADisplacedSphereChangesOnlyItsCellNeighbours) {
       gp::tessellation::Displacement<double> u;
       u.u.assign(ps.size(), {});
       u.u[s] = {1e-5, -2e-5, 3e-5};
-      for (const auto& st : {sys.bagi_strain(u), sys.best_fit_strain(u)}) {
+      for (const auto& st : {sys.bagi_strain(u), sys.bestfit_strain(u)}) {
         std::set<std::size_t> changed;
         for (std::size_t p = 0; p < ps.size(); ++p)
           if (st.gradient[p] != Mat3<double>{}) changed.insert(p);
@@ -185,7 +185,7 @@ TEST(ParticleStrain, SnapshotPairWithScaledBox) {
   const auto u = sys.displacement_to(cur);
   Mat3<double> E;
   for (std::size_t a = 0; a < 3; ++a) E(a, a) = e[a];
-  for (const auto& s : {sys.bagi_strain(u), sys.best_fit_strain(u)})
+  for (const auto& s : {sys.bagi_strain(u), sys.bestfit_strain(u)})
     for (std::size_t p = 0; p < ref.size(); ++p) {
       ASSERT_TRUE(s.valid[p]);
       EXPECT_LT(max_abs<double>(s.gradient[p] - E), 2e-15) << s.name << " " << p;
@@ -208,7 +208,7 @@ TEST(ParticleStrain, SpheresOutsideTheSelectionAreNotComputable) {
   for (std::size_t c = 0; c < sys.bagi().tessellation().cells.size(); ++c)
     if (sys.bagi().cell_used()[c])
       for (const auto& n : sys.bagi().tessellation().cells[c]) in_cell[n.sphere] = 1;
-  for (const auto& s : {sys.bagi_strain(sys.affine(E)), sys.best_fit_strain(sys.affine(E))}) {
+  for (const auto& s : {sys.bagi_strain(sys.affine(E)), sys.bestfit_strain(sys.affine(E))}) {
     EXPECT_GT(s.valid_count(), 10u) << s.name;
     EXPECT_LT(s.valid_count(), ps.size()) << s.name;
     for (std::size_t p = 0; p < ps.size(); ++p) {
@@ -233,11 +233,11 @@ TEST(ParticleStrain, LocalFitNeedsNeighboursSpanning3D) {
   Mat3<double> F, D, L;
   for (const Vec3<double>& l : {Vec3<double>{1, 0, 0}, Vec3<double>{0, 1, 0}, Vec3<double>{-1, -1, 0}, Vec3<double>{0.5, -2, 0}})
     accumulate(F, D, l, E * l);
-  EXPECT_FALSE(gp::analysis::local_best_fit(F, D, L));
-  EXPECT_FALSE(gp::analysis::local_best_fit(Mat3<double>{}, Mat3<double>{}, L));  // no neighbour
+  EXPECT_FALSE(gp::analysis::local_bestfit(F, D, L));
+  EXPECT_FALSE(gp::analysis::local_bestfit(Mat3<double>{}, Mat3<double>{}, L));  // no neighbour
   Mat3<double> F3, D3;
   for (const Vec3<double>& l : {Vec3<double>{1, 0, 0}, Vec3<double>{0, 1, 0}, Vec3<double>{0, 0, 1}}) accumulate(F3, D3, l, E * l);
-  ASSERT_TRUE(gp::analysis::local_best_fit(F3, D3, L));
+  ASSERT_TRUE(gp::analysis::local_bestfit(F3, D3, L));
   EXPECT_EQ(L, E);
   using M = gp::math::mpfr50;
   auto tilted = [](auto one, auto tilt) {
@@ -246,7 +246,7 @@ TEST(ParticleStrain, LocalFitNeedsNeighboursSpanning3D) {
     for (const Vec3<S>& l : {Vec3<S>{one, S(0), tilt}, Vec3<S>{S(0), one, -tilt}, Vec3<S>{-one, -one, tilt}})
       accumulate(Ft, Dt, l, l * S(2));
     Mat3<S> Lt;
-    return gp::analysis::local_best_fit(Ft, Dt, Lt);
+    return gp::analysis::local_bestfit(Ft, Dt, Lt);
   };
   EXPECT_FALSE(tilted(1.0, 1e-9));
   EXPECT_TRUE(tilted(M(1), M("1e-9")));
@@ -267,7 +267,7 @@ TEST(ParticleStrain, SublatticeShiftIsInvisibleToThePerSphereBagiMean) {
     u.u.assign(ps.size(), {});
     for (std::size_t p = 0; p < ps.size(); ++p)
       if (gp::testing::hcp_is_b(p, 4, 2)) u.u[p][a] = sigma;
-    const auto b = sys.bagi_strain(u), f = sys.best_fit_strain(u);
+    const auto b = sys.bagi_strain(u), f = sys.bestfit_strain(u);
     double wb = 0, wf = 0;
     for (std::size_t p = 0; p < ps.size(); ++p) wb = std::max(wb, max_abs(b.gradient[p])), wf = std::max(wf, max_abs(f.gradient[p]));
     EXPECT_LT(wb, 1e-14 * sigma / l) << "axis " << a;
@@ -286,5 +286,5 @@ TEST(ParticleStrain, WrongDisplacementCountIsRejected) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("63 displacements for 64 spheres"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(sys.best_fit_strain(u), std::invalid_argument);
+  EXPECT_THROW(sys.bestfit_strain(u), std::invalid_argument);
 }

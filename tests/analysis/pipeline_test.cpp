@@ -8,7 +8,7 @@
 #include "lib/analysis/pipeline.hpp"
 #include "lib/analysis/scalar_ops.hpp"
 #include "lib/analysis/stress.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "lib/analysis/satake.hpp"
-#include "tests/tessellation/lattices.hpp"
+#include "tests/fixtures/lattices.hpp"
 #include "theory/hcp/dirichlet.hpp"
 
 namespace gp = grainproof;
@@ -132,10 +132,10 @@ TEST(Satake, SelectionUsesWholeFaces) {
   const Mat3<double> E = test_gradient<double>();
   double previous = 1e9;
   for (const std::size_t n : {30u, 100u, 216u}) {
-    gp::core::Selection centre;
-    centre.kind = gp::core::Selection::Kind::centre;
-    centre.centre_count = n;
-    const SatakeSystem<double> s(ps, centre);
+    gp::core::Selection center;
+    center.kind = gp::core::Selection::Kind::center;
+    center.center_count = n;
+    const SatakeSystem<double> s(ps, center);
     const Mat3<double> M = s.branch_dual_sum() * (1 / s.volume());
     EXPECT_LT(max_abs<double>(s.strain(s.affine(E)).gradient - E * M) / max_abs(E), 1e-13);
     const double dev = max_abs<double>(M - Mat3<double>::identity());

@@ -1,4 +1,4 @@
-// Sphere-box volume (closed form), lens-box volume, volume fraction of a box, centre sub-cells and the
+// Sphere-box volume (closed form), lens-box volume, volume fraction of a box, center sub-cells and the
 // moving average (lib/analysis/sphere_box_volume.hpp, lib/analysis/volume_fraction.hpp).
 //
 // The independent route for the sphere-box volume: tanh-sinh quadrature in z (long double, float128 or
@@ -22,7 +22,7 @@
 #include "lib/analysis/volume_fraction.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/packing/hcp.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 
 namespace {
 
@@ -252,7 +252,7 @@ TEST(SphereBoxVolume, SpecialCasesWithKnownClosedForms) {
   // Box inside the sphere: its own volume, exactly as computed from its widths.
   const AlignedBox<double> inner = make_box(0.1, 0.9, -1.5, -0.7, 2.0, 3.1);
   EXPECT_EQ(V(inner), inner.volume());
-  // Caps pi h^2 (3r - h)/3, from a face beyond the centre, down to h = 1e-9 r (certified to 1e-13 relative).
+  // Caps pi h^2 (3r - h)/3, from a face beyond the center, down to h = 1e-9 r (certified to 1e-13 relative).
   for (double h : {1.0, 0.5, 0.1, 1e-3, 1e-6, 1e-9}) {
     const double hr = h * r;
     const double cap = pi * hr * hr * (3 * r - hr) / 3;
@@ -332,7 +332,7 @@ TEST(SphereBoxVolume, AgreesWithIndependentQuadratureOnRandomBoxes) {
 }
 
 TEST(SphereBoxVolume, AgreesWithIndependentQuadratureOnAdversarialBoxes) {
-  // Faces within 1e-12 r of tangency or of the centre planes, corners on the sphere, tiny boxes (1e-4 .. 1e-8 r)
+  // Faces within 1e-12 r of tangency or of the center planes, corners on the sphere, tiny boxes (1e-4 .. 1e-8 r)
   // straddling the surface, thin caps and wedges: intersections down to ~1e-24 r^3, where the bare closed form's
   // absolute bound is useless and the certified value comes from float128 or MPFR. Reference in float128.
   const V3 c{0, 0, 0};
@@ -343,7 +343,7 @@ TEST(SphereBoxVolume, AgreesWithIndependentQuadratureOnAdversarialBoxes) {
   cases.push_back({make_box(0.6, 2, 0.6, 2, -2, 2), "two-plane wedge"});
   cases.push_back({make_box(0.7, 2, 0.7, 2, -2, 2), "thin two-plane wedge"});
   cases.push_back({make_box(0.57, 2, 0.57, 2, 0.57, 2), "corner near the surface"});
-  cases.push_back({make_box(1e-12, 2, -1e-12, 2, 0, 2), "faces next to the centre planes"});
+  cases.push_back({make_box(1e-12, 2, -1e-12, 2, 0, 2), "faces next to the center planes"});
   cases.push_back({make_box(-0.3, 0.4, 0.5, 0.5 + 1e-8, -0.2, 0.9), "slab 1e-8 thick"});
   const double s3 = 1 / std::sqrt(3.0);
   for (double w : {1e-4, 1e-6, 1e-8}) {
@@ -403,7 +403,7 @@ TEST(LensBoxVolume, WholeLensAndTwoCapsClosedForm) {
   const V3 n{0.48, 0.6, 0.64};  // unit
   const V3 cj = ci + (2 * a - delta) * n;
   // Equal spheres: two caps of height delta/2: 2 pi (delta/2)^2 (3a - delta/2) / 3, with delta = 2a - d of the
-  // centres as rounded (2a - d is exact in double here; d itself is the rounded 1.999).
+  // centers as rounded (2a - d is exact in double here; d itself is the rounded 1.999).
   const double d = std::sqrt(math::dot(cj - ci, cj - ci)), dl = 2 * a - d;
   const double lens = 2 * pi * (dl / 2) * (dl / 2) * (3 * a - dl / 2) / 3;
   EXPECT_NEAR(analysis::lens_volume(a, a, d), lens, 8 * u * lens);  // a few roundings of the cap formula
@@ -634,7 +634,7 @@ TEST(VolumeFraction, TinyBoxesStayWithinOneOrTwoSpheres) {
     ASSERT_GE(vl.fraction, 0.0);
     ASSERT_LE(vl.fraction, 1.0);
     ASSERT_LE(v.fraction, 2.0 + 1e-12);
-    int covering = 0;  // spheres (images) containing the box centre
+    int covering = 0;  // spheres (images) containing the box center
     for (std::size_t i = 0; i < s.ps.size(); ++i) {
       const V3 d = core::minimum_image(s.ps, p + V3{w / 2, w / 2, w / 2} - s.ps.position[i]);
       covering += math::dot(d, d) < a * a ? 1 : 0;
@@ -674,42 +674,42 @@ TEST(VolumeFraction, RejectsBadBoxesAndOptions) {
 
 // ---- sub-cells and the moving average ---------------------------------------------------------------------
 
-TEST(SubCells, CentreCellOfEveryDivision) {
+TEST(SubCells, CenterCellOfEveryDivision) {
   const auto whole = make_box(0.0, 3.0, -1.0, 5.0, 2.0, 4.4);
-  // d = 0: the box itself; d = 2: the middle of 3 x 3 x 3; even cell counts: centred or the upper grid cell.
-  const auto c0 = analysis::centre_cell(whole, 0);
+  // d = 0: the box itself; d = 2: the middle of 3 x 3 x 3; even cell counts: centered or the upper grid cell.
+  const auto c0 = analysis::center_cell(whole, 0);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(c0.low[k], whole.low[k]);
     EXPECT_EQ(c0.high[k], whole.high[k]);
   }
   for (int d = 0; d <= 8; ++d) {
     const int m = d + 1;
-    const auto c = analysis::centre_cell(whole, d);
-    const auto up = analysis::centre_cell(whole, d, analysis::EvenCentre::upper);
+    const auto c = analysis::center_cell(whole, d);
+    const auto up = analysis::center_cell(whole, d, analysis::EvenCenter::upper);
     for (int k = 0; k < 3; ++k) {
       const double L = whole.width(k), tol = 4 * u * std::abs(whole.high[k]);
       EXPECT_NEAR(c.width(k), L / m, tol);
-      EXPECT_NEAR(c.low[k] + c.high[k], whole.low[k] + whole.high[k], 2 * tol);  // centred
+      EXPECT_NEAR(c.low[k] + c.high[k], whole.low[k] + whole.high[k], 2 * tol);  // centered
       if (m % 2 == 1) {
         EXPECT_NEAR(c.low[k], whole.low[k] + L * (m - 1) / 2 / m, tol);  // the middle grid cell
         EXPECT_EQ(up.low[k], c.low[k]);
       } else {
-        EXPECT_NEAR(up.low[k], whole.low[k] + L / 2, tol);  // the grid cell just above the centre
+        EXPECT_NEAR(up.low[k], whole.low[k] + L / 2, tol);  // the grid cell just above the center
         EXPECT_NEAR(up.width(k), L / m, tol);
       }
     }
   }
-  EXPECT_THROW(analysis::centre_cell(whole, -1), std::invalid_argument);
+  EXPECT_THROW(analysis::center_cell(whole, -1), std::invalid_argument);
 }
 
-TEST(SubCells, PeriodicHcpCentreCellsOfWholeCellsAreExact) {
+TEST(SubCells, PeriodicHcpCenterCellsOfWholeCellsAreExact) {
   // 6 x 6 rows x 6 layers: the box is 6 l x 3 sqrt3 l x 6 sqrt(2/3) l, its third 2 l x sqrt3 l x 2 sqrt(2/3) l is
-  // a whole number of orthorhombic cells, so the centre of 3 x 3 x 3 and every moving-average sample (a third
+  // a whole number of orthorhombic cells, so the center of 3 x 3 x 3 and every moving-average sample (a third
   // of the box at any offset) in each direction give the lattice fraction.
   auto s = analysis::testing::perfect_hcp<double>(6, 6, 6);
   const double phi = static_cast<double>(hcp_fraction(s.a, s.l));
   const auto whole = analysis::packing_box(s.ps);
-  const auto c2 = analysis::volume_fraction(s.ps, analysis::centre_cell(whole, 2));
+  const auto c2 = analysis::volume_fraction(s.ps, analysis::center_cell(whole, 2));
   EXPECT_NEAR(c2.fraction, phi, c2.error_bound + 8 * u);
   EXPECT_NEAR(c2.spheres, 216.0 / 27, 1e-11);
   for (auto dir : {analysis::ShiftDirection::x, analysis::ShiftDirection::y, analysis::ShiftDirection::z,
@@ -729,14 +729,14 @@ TEST(SubCells, MovingAverageCellsFollowFig25) {
   const auto first = analysis::moving_average_cell(whole, opt, 0);
   const auto last = analysis::moving_average_cell(whole, opt, 10);
   const auto mid = analysis::moving_average_cell(whole, opt, 5);
-  const auto centre = analysis::centre_cell(whole, 2);
+  const auto center = analysis::center_cell(whole, 2);
   for (int k = 0; k < 3; ++k) {
     const double L = whole.width(k), tol = 4 * u * std::abs(whole.high[k]);
     EXPECT_NEAR(first.low[k], whole.low[k], tol);  // bottom-left-front grid cell
     EXPECT_NEAR(first.high[k], whole.low[k] + L / 3, tol);
     EXPECT_NEAR(last.high[k], whole.high[k], tol);  // top-right-back grid cell
-    EXPECT_NEAR(mid.low[k], centre.low[k], tol);    // the middle sample is the centre cell
-    EXPECT_NEAR(mid.high[k], centre.high[k], tol);
+    EXPECT_NEAR(mid.low[k], center.low[k], tol);    // the middle sample is the center cell
+    EXPECT_NEAR(mid.high[k], center.high[k], tol);
     for (int smp = 1; smp < 11; ++smp)  // ten equal steps of 2L/30
       EXPECT_NEAR(analysis::moving_average_cell(whole, opt, smp).low[k] -
                       analysis::moving_average_cell(whole, opt, smp - 1).low[k],
@@ -744,8 +744,8 @@ TEST(SubCells, MovingAverageCellsFollowFig25) {
   }
   opt.direction = analysis::ShiftDirection::y;
   const auto y0 = analysis::moving_average_cell(whole, opt, 0);
-  EXPECT_NEAR(y0.low[0], centre.low[0], 1e-15);  // x and z stay at the centre cell
-  EXPECT_NEAR(y0.low[2], centre.low[2], 1e-15);
+  EXPECT_NEAR(y0.low[0], center.low[0], 1e-15);  // x and z stay at the center cell
+  EXPECT_NEAR(y0.low[2], center.low[2], 1e-15);
   EXPECT_NEAR(y0.low[1], whole.low[1], 1e-15);
   // An explicit reach of 1 cell edge is the same path as the default for 3 x 3 x 3; 0.5 stops half-way.
   opt.direction = analysis::ShiftDirection::diagonal;
@@ -804,7 +804,7 @@ TEST(SubCells, WallHcpInteriorSamplesObeyTheLatticeBound) {
   }
   // Division 0 is the box between the walls; the spheres next to a wall poke through it by a cap (height
   // a - distance to the wall), which the box excludes: N(div 0) = sum_i (1 - sum_walls cap / (4/3 pi a^3)).
-  // (Caps beyond two walls never overlap: a sphere touching two walls has its centre sqrt2 (a - delta) > a from
+  // (Caps beyond two walls never overlap: a sphere touching two walls has its center sqrt2 (a - delta) > a from
   // the edge.) Tolerance: the certified solid volume, rel_tol |box| / 2 = 2.4e-10 sphere volumes.
   const auto d0 = analysis::volume_fraction(ps, whole);
   double expect = 0;

@@ -10,7 +10,7 @@ import re
 import sys
 import tempfile
 
-ROW = re.compile(r"^\|\s*(eqs?\.[^|]*?)\s*\|\s*([^|]*?)\s*\|\s*`([^`]+)`\s*\|\s*`([^`]+)`\s*\|\s*$")
+ROW = re.compile(r"^\|\s*((?:eqs?|sec)\.[^|]*?)\s*\|\s*([^|]*?)\s*\|\s*`([^`]+)`\s*\|\s*`([^`]+)`\s*\|\s*$")
 
 
 def rows(architecture_text):
@@ -51,7 +51,11 @@ def check(root):
         name = function.split("::")[-1]
         if not defines(text, name):
             errors.append(f"{eq} ({what}): {file} defines no function {function}")
-        cited = [n for n in equation_numbers(eq) if re.search(r"eqs?\.\s*\(?[\d\s(),/-]*\b" + n + r"\b", text)]
+        if eq.startswith("sec."):
+            section = eq.split()[1]
+            cited = [section] if re.search(r"sec\.\s*" + re.escape(section) + r"\b", text) else []
+        else:
+            cited = [n for n in equation_numbers(eq) if re.search(r"eqs?\.\s*\(?[\d\s(),/-]*\b" + n + r"\b", text)]
         if not cited:
             errors.append(f"{eq} ({what}): {file} does not cite {eq} in a comment")
     return table, errors

@@ -24,8 +24,8 @@ def main():
     vtu = work / "all.vtu"
     out = json.loads(run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--strain", "bagi", "--vtk", str(vtu), "--json"]).stdout)
     n, arr = arrays(vtu)
-    check(out["vtk"]["spheres"] == n and out["vtk"]["bagi_valid"] == n and out["vtk"]["best_fit_valid"] == n, f"vtk summary {out['vtk']}")
-    check(sorted(arr) == ["bagi_strain", "bagi_valid", "best_fit_strain", "best_fit_valid", "displacement", "id", "radius"],
+    check(out["vtk"]["spheres"] == n and out["vtk"]["bagi_valid"] == n and out["vtk"]["bestfit_valid"] == n, f"vtk summary {out['vtk']}")
+    check(sorted(arr) == ["bagi_strain", "bagi_valid", "bestfit_strain", "bestfit_valid", "displacement", "id", "radius"],
           f"arrays {sorted(arr)}")
     E = out["strain"]["bagi"]["symmetric"]
     eps = E[0][0]
@@ -38,11 +38,11 @@ def main():
     # 1e-14 absolute (~1e-10 |eps|). A wrong component order, sign or image would be off by ~|eps|.
     worst = max(abs(e[9 * p + k] - E[k // 3][k % 3]) for p in range(n) for k in range(9))
     check(worst < 1e-14, f"bagi_strain vs the global Bagi strain: worst {worst:.3e} (bound 1e-14)")
-    comp, f = arr["best_fit_strain"]
-    # best_fit sees the B-layer shift through the unbalanced Delaunay neighbours: near eps, not equal to it
+    comp, f = arr["bestfit_strain"]
+    # bestfit sees the B-layer shift through the unbalanced Delaunay neighbours: near eps, not equal to it
     worst_f = max(abs(f[9 * p + k] - E[k // 3][k % 3]) for p in range(n) for k in range(9))
-    check(worst_f < abs(eps), f"best_fit_strain vs the global strain: worst {worst_f:.3e}, should be below |eps| = {abs(eps):.3e}")
-    check(all(v == 1 for v in arr["bagi_valid"][1] + arr["best_fit_valid"][1]), "valid flags: all 1 expected")
+    check(worst_f < abs(eps), f"bestfit_strain vs the global strain: worst {worst_f:.3e}, should be below |eps| = {abs(eps):.3e}")
+    check(all(v == 1 for v in arr["bagi_valid"][1] + arr["bestfit_valid"][1]), "valid flags: all 1 expected")
 
     # 2. a box selection: spheres outside the used cells are not computable -- flag 0 and zeros, never NaN
     ref = json.loads(run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--strain", "bagi", "--json"]).stdout)["ref"]
@@ -51,7 +51,7 @@ def main():
     sel = work / "sel.vtu"
     out = json.loads(run([g, "analyze", "--ref", str(rd), "--cur", str(rd), "--select", box, "--vtk", str(sel), "--json"]).stdout)
     n, arr = arrays(sel)
-    for name in ["bagi", "best_fit"]:
+    for name in ["bagi", "bestfit"]:
         valid = arr[name + "_valid"][1]
         vals = arr[name + "_strain"][1]
         check(0 < sum(valid) < n and sum(valid) == out["vtk"][name + "_valid"], f"{name}: {sum(valid)} of {n} valid with {box}")

@@ -146,7 +146,7 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
   EXPECT_EQ(d.mapping.relax_check, std::lround(1e-3 / e.dt()));
   EXPECT_NE(d.input.find("fix relax all halt " + std::to_string(d.mapping.relax_check) + " v_ke < 1e-24 error continue\n"), std::string::npos)
       << d.input;
-  // the box is the walls (boundary f: the sphere centres lie inside)
+  // the box is the walls (boundary f: the sphere centers lie inside)
   std::istringstream in(d.data);
   const auto data = read_lammps_data(in, "walls.data");
   for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(data.box[k], w[k]);

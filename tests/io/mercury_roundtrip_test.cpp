@@ -142,7 +142,7 @@ TEST(MercuryRoundTrip, EneFileAtEachDigitCount) {
       EXPECT_EQ(out[r].kinetic, rounded(in[r].kinetic, digits));
       EXPECT_EQ(out[r].rotational, rounded(in[r].rotational, digits));
       EXPECT_EQ(out[r].elastic, rounded(in[r].elastic, digits));
-      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(out[r].centre_of_mass[k], rounded(in[r].centre_of_mass[k], digits));
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(out[r].center_of_mass[k], rounded(in[r].center_of_mass[k], digits));
     }
   }
 }

@@ -122,7 +122,7 @@ TEST(MercuryVariants, EneMercuryHeaderAlignedWithLeadingBlanks) {
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].gravitational, -1.0);
   EXPECT_EQ(r[0].elastic, 4.0);
-  EXPECT_EQ(r[0].centre_of_mass[2], 0.125);
+  EXPECT_EQ(r[0].center_of_mass[2], 0.125);
   EXPECT_EQ(r[1].time, 0.01);
 }
 
@@ -137,17 +137,17 @@ TEST(MercuryVariants, EneExtraColumnsPickedByName) {
   EXPECT_EQ(r[0].kinetic, 10.0);
   EXPECT_EQ(r[0].rotational, 11.0);
   EXPECT_EQ(r[0].elastic, 12.0);
-  EXPECT_EQ(r[0].centre_of_mass[2], 15.0);
+  EXPECT_EQ(r[0].center_of_mass[2], 15.0);
 }
 
 TEST(MercuryVariants, EneRepeatedOrMissingHeaderAndNan) {
   const std::string row = mercury_ene_row({0, 0, 0, 0, 0, NAN, NAN, NAN});  // MercuryDPM writes nan for m = 0
   const auto appended = ene(mercury_ene_header(kEne) + row + mercury_ene_header(kEne) + row);
   EXPECT_EQ(appended.size(), 2u);
-  EXPECT_TRUE(std::isnan(appended[1].centre_of_mass[0]));
+  EXPECT_TRUE(std::isnan(appended[1].center_of_mass[0]));
   const auto headerless = ene("0 1 2 3 4 5 6 7\n");  // a restarted (appended) file's own part
   ASSERT_EQ(headerless.size(), 1u);
-  EXPECT_EQ(headerless[0].centre_of_mass[2], 7.0);
+  EXPECT_EQ(headerless[0].center_of_mass[2], 7.0);
   const auto hashed = ene("# time gravitEnergy traKineticEnergy rotKineticEnergy elasticEnergy centerOfMassX centerOfMassY centerOfMassZ\n0 1 2 3 4 5 6 7\n");
   EXPECT_EQ(hashed.size(), 1u);
 }

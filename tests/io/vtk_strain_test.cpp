@@ -1,5 +1,5 @@
 // Per-particle strain in the particle .vtu files (scene key output.vtk_strain, lib/io/vtk_strain.hpp): a slow
-// periodic HCP compression writes bagi_strain / best_fit_strain close to the imposed strain at every sphere,
+// periodic HCP compression writes bagi_strain / bestfit_strain close to the imposed strain at every sphere,
 // exactly zero at t = 0 (the reference), and nothing of it without the key. The files are parsed back with
 // Boost.PropertyTree's XML reader, a parser independent of the writer. Scene-parse errors for bad values.
 // output.vtk_strain_reference = "relaxed" (VtkStrainReference): the same compression after a relaxation of
@@ -26,7 +26,7 @@
 #include "lib/analysis/particle_strain.hpp"
 #include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
-#include "tests/io/vtk_fixtures.hpp"
+#include "tests/fixtures/vtk.hpp"
 
 namespace {
 
@@ -98,7 +98,7 @@ double imposed_strain(const nlohmann::json& boxes) {
 
 // Both definitions' arrays in `v`: 9 components per sphere, every strain value exactly 0 and every flag `valid`.
 void expect_zero_strain(const Vtu& v, double valid, const std::string& where) {
-  for (const char* n : {"bagi", "best_fit"}) {
+  for (const char* n : {"bagi", "bestfit"}) {
     const auto& e = v.arrays.at(std::string(n) + "_strain");
     ASSERT_EQ(e.first, 9) << where << " " << n;
     ASSERT_EQ(e.second.size(), 9 * v.points) << where << " " << n;
@@ -123,18 +123,18 @@ core::PointSet<double> vtu_points(const Vtu& v, const nlohmann::json& box) {
 // The per-sphere strains of `cur` against `ref` (two .vtu files of one run, with the boxes of their outputs)
 // recomputed through lib/analysis/particle_strain.hpp from the files alone.
 struct Recomputed {
-  analysis::ParticleStrains<double> bagi, best_fit;
+  analysis::ParticleStrains<double> bagi, bestfit;
   std::vector<double> tributary;
 };
 Recomputed recompute(const Vtu& ref, const nlohmann::json& ref_box, const Vtu& cur, const nlohmann::json& cur_box) {
   const analysis::ParticleStrainSystem<double> sys(vtu_points(ref, ref_box));
   const auto u = sys.displacement_to(vtu_points(cur, cur_box));
-  return {sys.bagi_strain(u), sys.best_fit_strain(u), sys.tributary_volume()};
+  return {sys.bagi_strain(u), sys.bestfit_strain(u), sys.tributary_volume()};
 }
 
 // The written arrays are exactly the recomputed strains (the same doubles in, 17 digits out).
 void expect_written(const Vtu& v, const Recomputed& r) {
-  for (const auto* s : {&r.bagi, &r.best_fit}) {
+  for (const auto* s : {&r.bagi, &r.bestfit}) {
     const auto& e = v.arrays.at(s->name + "_strain").second;
     const auto& ok = v.arrays.at(s->name + "_valid").second;
     ASSERT_EQ(e.size(), 9 * v.points);
@@ -174,11 +174,11 @@ void expect_run_error(const io::Scene& sc, const sim::RunOptions& o, const std::
 }
 
 TEST(VtkStrain, CompressionWritesTheImposedStrainAtEverySphere) {
-  const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"best_fit\"]\n"), "strain.toml");
+  const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"bestfit\"]\n"), "strain.toml");
   RunDir rd("on");
   const auto r = run_into(sc, rd);
   ASSERT_TRUE(r.completed);
-  EXPECT_EQ(r.summary["vtk"]["strain"]["definitions"], nlohmann::json::array({"bagi", "best_fit"}));
+  EXPECT_EQ(r.summary["vtk"]["strain"]["definitions"], nlohmann::json::array({"bagi", "bestfit"}));
   const auto& boxes = r.summary["series"]["box"];
   const double eps = imposed_strain(boxes);  // -1e-6 / 8e-3
   ASSERT_LT(eps, -1e-4);
@@ -218,12 +218,12 @@ TEST(VtkStrain, CompressionWritesTheImposedStrainAtEverySphere) {
   ASSERT_EQ(eb.size(), 9 * last.points);
   for (std::size_t p = 0; p < last.points; ++p)
     for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(eb[9 * p + k], k == 0 ? eps : 0.0, 2e-15) << p << " " << k;
-  // best_fit sees the shift through the unbalanced Delaunay neighbours (a deviation of order sigma / l from E,
+  // bestfit sees the shift through the unbalanced Delaunay neighbours (a deviation of order sigma / l from E,
   // measured ~0.1 |eps|), so it is checked by recomputing it from the files alone: the reference (first file's
   // points, initial box) and the current state (last file's points, final box) through
   // lib/analysis/particle_strain.hpp give exactly the written numbers, valid at every sphere (bagi too).
   expect_written(last, recompute(first, boxes.front(), last, boxes.back()));
-  const auto& ef = last.arrays.at("best_fit_strain").second;
+  const auto& ef = last.arrays.at("bestfit_strain").second;
   ASSERT_EQ(ef.size(), 9 * last.points);
   double worst = 0;
   for (std::size_t p = 0; p < last.points; ++p)
@@ -249,13 +249,13 @@ TEST(VtkStrain, WithoutTheKeyNoStrainIsComputedOrWritten) {
 
 // One definition only: only its two arrays.
 TEST(VtkStrain, OnlyTheAskedDefinitionIsWritten) {
-  const auto sc = io::parse_scene(scene("vtk_strain = [\"best_fit\"]\n"), "one.toml");
+  const auto sc = io::parse_scene(scene("vtk_strain = [\"bestfit\"]\n"), "one.toml");
   RunDir rd("one");
   const auto r = run_into(sc, rd);
   ASSERT_TRUE(r.completed);
   const Vtu v = read_vtu(rd.dir / fmt_index(0));
-  EXPECT_EQ(v.arrays.count("best_fit_strain"), 1u);
-  EXPECT_EQ(v.arrays.count("best_fit_valid"), 1u);
+  EXPECT_EQ(v.arrays.count("bestfit_strain"), 1u);
+  EXPECT_EQ(v.arrays.count("bestfit_valid"), 1u);
   EXPECT_EQ(v.arrays.count("bagi_strain"), 0u);
   EXPECT_EQ(v.arrays.count("bagi_valid"), 0u);
 }
@@ -263,7 +263,7 @@ TEST(VtkStrain, OnlyTheAskedDefinitionIsWritten) {
 // A run stopped after a checkpoint and resumed writes the same strains, bit for bit, as the uninterrupted run:
 // the reference (the initial state) is rebuilt from the scene, not stored in the checkpoint.
 TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
-  const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"best_fit\"]\n"), "resume.toml");
+  const auto sc = io::parse_scene(scene("vtk_strain = [\"bagi\", \"bestfit\"]\n"), "resume.toml");
   RunDir whole("whole");
   const auto r = run_into(sc, whole);
   ASSERT_TRUE(r.completed);
@@ -275,7 +275,7 @@ TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
   const std::size_t outputs = r.summary["vtk"]["outputs"].get<std::size_t>();
   ASSERT_EQ(rr.summary["vtk"]["outputs"].get<std::size_t>(), outputs);
   const Vtu a = read_vtu(whole.dir / fmt_index(outputs - 1)), b = read_vtu(parts.dir.dir / fmt_index(outputs - 1));
-  for (const char* n : {"bagi_strain", "best_fit_strain", "bagi_valid", "best_fit_valid"}) {
+  for (const char* n : {"bagi_strain", "bestfit_strain", "bagi_valid", "bestfit_valid"}) {
     EXPECT_EQ(a.arrays.at(n).second, b.arrays.at(n).second) << n;
     EXPECT_FALSE(a.arrays.at(n).second.empty()) << n;
   }
@@ -286,7 +286,7 @@ TEST(VtkStrain, ResumedRunWritesTheSameStrains) {
 // first check (every 1e-3 s, the output interval, so the output at that step is the reference itself) where the
 // kinetic energy is below the bound, and the x+ compression starts from there.
 std::string relax_scene(const std::string& output_extra) {
-  std::string s = scene("vtk_strain = [\"bagi\", \"best_fit\"]\n" + output_extra);
+  std::string s = scene("vtk_strain = [\"bagi\", \"bestfit\"]\n" + output_extra);
   s.replace(s.find("[[load]]"), 8, R"([initial]
 random_velocity = 1e-3
 seed = 7
@@ -378,7 +378,7 @@ TEST(VtkStrainReference, RelaxedCountsFromTheEndOfTheRelaxation) {
   expect_written(rl, from_relaxed);
   expect_written(il, from_initial);
   EXPECT_NE(rl.arrays.at("bagi_strain").second, il.arrays.at("bagi_strain").second);
-  EXPECT_NE(rl.arrays.at("best_fit_strain").second, il.arrays.at("best_fit_strain").second);
+  EXPECT_NE(rl.arrays.at("bestfit_strain").second, il.arrays.at("bestfit_strain").second);
   // Both against the imposed strain: the box does not move during the relaxation (the loads start after it),
   // so both references have the initial box and the imposed strain from either is eps = (L1 - L0) / L0. The
   // tributary-volume mean of bagi is the global Bagi strain (eq. 21), which in a periodic box is the box
@@ -511,8 +511,8 @@ void expect_error(const std::string& extra, const std::vector<std::string>& part
 
 TEST(VtkStrain, BadValuesAreRejectedNamingKeyValueAndRule) {
   expect_error("vtk_strain = [\"bagi\", \"satake\"]\n",
-               {"bad.toml", "output.vtk_strain = \"satake\"", "must be one of \"bagi\", \"best_fit\""});
-  expect_error("vtk_strain = [\"bestfit\"]\n", {"output.vtk_strain = \"bestfit\"", "did you mean \"best_fit\""});
+               {"bad.toml", "output.vtk_strain = \"satake\"", "must be one of \"bagi\", \"bestfit\""});
+  expect_error("vtk_strain = [\"bestfit\"]\n", {"output.vtk_strain = \"bestfit\"", "did you mean \"bestfit\""});
   expect_error("vtk_strain = \"bagi\"\n", {"output.vtk_strain = \"bagi\"", "must be an array of strings"});
   expect_error("vtk_strain = [\"bagi\", \"bagi\"]\n", {"output.vtk_strain = \"bagi\"", "listed twice"});
   expect_error("vtk_strain = [\"bagi\"]\n", {"output.vtk_strain", "needs \"vtk\" in output.files"}, "files = [\"data\"]");

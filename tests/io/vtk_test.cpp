@@ -17,7 +17,7 @@
 #include "lib/sim/run_scene.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/io/vtk.hpp"
-#include "tests/io/vtk_fixtures.hpp"
+#include "tests/fixtures/vtk.hpp"
 
 namespace {
 
@@ -210,6 +210,10 @@ TEST(Vtk, SceneWritesASeriesParaViewCanOpen) {
   for (std::size_t i = 0; i < pos.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(pts[3 * i + k], pos[i][k].get<double>());
   for (double a : numbers(array_named(piece->child("PointData"), "radius")->text)) EXPECT_EQ(a, 1e-3);
+  // ids are 1-based everywhere a user sees them (the thesis' sphere numbers, as analyze --vtk writes them)
+  const auto ids = numbers(array_named(piece->child("PointData"), "id")->text);
+  ASSERT_EQ(ids.size(), pos.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(ids[i], static_cast<double>(i + 1));
   // The last contact file: one line per contact, each as long as its branch (2a - overlap) to 1e-12 relative
   // (the end point is x_i + b n in double: a few ulps of the 1e-3 m coordinates).
   const auto vtp = parse_xml(slurp(dir / sets.back()->attr.at("file")));
@@ -219,6 +223,17 @@ TEST(Vtk, SceneWritesASeriesParaViewCanOpen) {
   const auto ov = numbers(array_named(cp->child("CellData"), "overlap")->text);
   ASSERT_EQ(cpts.size(), 6 * ov.size());
   ASSERT_FALSE(ov.empty());
+  // contact ends as sphere ids 1..N (periodic: no walls, so no negative j)
+  const auto ci = numbers(array_named(cp->child("CellData"), "i")->text), cj = numbers(array_named(cp->child("CellData"), "j")->text);
+  ASSERT_EQ(ci.size(), ov.size());
+  ASSERT_EQ(cj.size(), ov.size());
+  for (std::size_t c = 0; c < ov.size(); ++c) {
+    EXPECT_GE(ci[c], 1.0);
+    EXPECT_LE(ci[c], static_cast<double>(pos.size()));
+    EXPECT_GE(cj[c], 1.0);
+    EXPECT_LE(cj[c], static_cast<double>(pos.size()));
+    EXPECT_NE(ci[c], cj[c]);
+  }
   for (std::size_t c = 0; c < ov.size(); ++c) {
     double d2 = 0;
     for (std::size_t k = 0; k < 3; ++k) d2 += (cpts[6 * c + 3 + k] - cpts[6 * c + k]) * (cpts[6 * c + 3 + k] - cpts[6 * c + k]);

@@ -216,7 +216,7 @@ def cmd_round(a):
     check(all(sd[i][j] == sl[i][j] for i in range(3) for j in range(3)), "the dump read directly and the imported run give the same stress")
     # The engines integrate the same discrete map (velocity Verlet, same dt, same spring) and differ only where
     # the dashpot reads the velocity (LAMMPS: half step; ours: predicted v(t+dt)) and where the box moves (LAMMPS
-    # at the end of the step, symmetric about the centre: a rigid shift). Both act on the dynamic part of the
+    # at the end of the step, symmetric about the center: a rigid shift). Both act on the dynamic part of the
     # state only, the residual oscillation of the internal B-layer mode, itself (T_opt/T_load)^2 ~ 1e-4 (time
     # scale 1; 2.5e-5 at 0.1) of the static stress; the dashpot force differs by gamma0 dt a/2 against
     # k delta, ~1e-3 of that oscillation: ~1e-7 at most. Measured (2026-12-13, LAMMPS 29Sep2021, quick variant):

@@ -144,12 +144,12 @@ class Site:
         self.ijk = ijk
 
 
-def make_patch(radius: float, centre=(0.0, 0.0, 0.0)):
-    """All A and B sites within `radius` (float selection) of `centre`."""
+def make_patch(radius: float, center=(0.0, 0.0, 0.0)):
+    """All A and B sites within `radius` (float selection) of `center`."""
     n = int(math.ceil(radius)) + 2
     kz = int(math.ceil(radius / float(sp.N(C_AXIS[2])))) + 1
     out = []
-    c = np.array(centre)
+    c = np.array(center)
     for i in range(-n - 2, n + 3):
         for j in range(-n - 2, n + 3):
             for k in range(-kz, kz + 1):
@@ -169,18 +169,18 @@ def lattice_translation(v) -> bool:
     return all(c.is_Integer for c in coeff)
 
 
-def nearest_neighbours(sites, centre_x):
-    """Sites at the smallest nonzero distance from centre_x (must be 1, twelve of them)."""
-    fc = fl(centre_x)
+def nearest_neighbours(sites, center_x):
+    """Sites at the smallest nonzero distance from center_x (must be 1, twelve of them)."""
+    fc = fl(center_x)
     d2 = [float(np.dot(s.f - fc, s.f - fc)) for s in sites]
     dmin = min(d for d in d2 if d > 1e-9)
     cand = [s for s, d in zip(sites, d2) if abs(d - dmin) < 1e-9]
-    exact_d2 = {canon(dot(s.x - centre_x, s.x - centre_x)) for s in cand}
+    exact_d2 = {canon(dot(s.x - center_x, s.x - center_x)) for s in cand}
     check(exact_d2 == {1}, f"nearest-neighbour distance^2 is {exact_d2}, not 1 (touching spheres)")
     # nothing strictly closer than 1 (exactly, for every site the float search put within 1.1)
     for s, d in zip(sites, d2):
         if 1e-9 < d < 1.1:
-            check(exact_sign(dot(s.x - centre_x, s.x - centre_x) - 1) >= 0, "a site closer than l")
+            check(exact_sign(dot(s.x - center_x, s.x - center_x) - 1) >= 0, "a site closer than l")
     check(len(cand) == 12, f"{len(cand)} nearest neighbours, not 12")
     return cand
 
@@ -188,12 +188,12 @@ def nearest_neighbours(sites, centre_x):
 def thesis_numbering(layer: str, sites):
     """Spheres 1..15 of Figs. 14/33/36 by the numbering rule (index 0 unused).
 
-    1 = the centre; 2..7 the in-plane neighbours counter-clockwise from +x; 8, 9, 10 the neighbours
+    1 = the center; 2..7 the in-plane neighbours counter-clockwise from +x; 8, 9, 10 the neighbours
     above with x > 0, x < 0, x = 0 (relative to 1); 11, 12, 13 the same below; 14 = 10 + a1,
     15 = 13 + a1."""
-    centre = sp.zeros(3, 1) if layer == "A" else B_OFFSET
-    nb = nearest_neighbours(sites, centre)
-    rel = [cvec(s.x - centre) for s in nb]
+    center = sp.zeros(3, 1) if layer == "A" else B_OFFSET
+    nb = nearest_neighbours(sites, center)
+    rel = [cvec(s.x - center) for s in nb]
     inplane = [r for r in rel if r[2] == 0]
     above = [r for r in rel if exact_sign(r[2]) > 0]
     below = [r for r in rel if exact_sign(r[2]) < 0]
@@ -212,7 +212,7 @@ def thesis_numbering(layer: str, sites):
     rel_num = [None, sp.zeros(3, 1)] + inplane + triple(above) + triple(below)
     rel_num.append(cvec(rel_num[10] + A1))  # 14
     rel_num.append(cvec(rel_num[13] + A1))  # 15
-    pos = [None] + [cvec(centre + r) for r in rel_num[1:]]
+    pos = [None] + [cvec(center + r) for r in rel_num[1:]]
     return pos
 
 
@@ -338,7 +338,7 @@ def emt_formula_check(nA, nB, x, V, affine, relaxed, shift):
 # Dirichlet (Voronoi) cell, dual branch vectors, contact volumes (sec. 5.3.3, eqs. 49, 51)
 # ------------------------------------------------------------------------------------------------
 def voronoi_cell(ns):
-    """Intersection of the half-spaces x . n_j <= 1/2 (centre at the origin).
+    """Intersection of the half-spaces x . n_j <= 1/2 (center at the origin).
 
     Returns (vertices, faces): faces[j] = the exact vertices of the face of contact j, ordered
     counter-clockwise seen from outside."""
@@ -401,7 +401,7 @@ def voronoi_quantities(pos):
         for i in range(1, len(face) - 1):
             vol += sp.Matrix.hstack(face[0] - v0, face[i] - v0, face[i + 1] - v0).det() / 6
     vol = canon(vol)
-    # pyramid formula: every face is at distance 1/2 from the centre, so V = (1/3)(1/2) sum S
+    # pyramid formula: every face is at distance 1/2 from the center, so V = (1/3)(1/2) sum S
     check(is_zero(vol - sum(areas) / 6), "Voronoi volume: fan != (1/6) * surface")
     # divergence theorem: sum of outward area vectors of a closed surface vanishes
     check(cvec(sum((S * n for S, n in zip(areas, ns)), sp.zeros(3, 1))) == sp.zeros(3, 1),
@@ -435,7 +435,7 @@ def face_shapes(faces):
 # ------------------------------------------------------------------------------------------------
 def delaunay_holes(sites):
     """Regular tetrahedral holes (4 mutually touching spheres) and octahedral holes (6 spheres at
-    distance 1/sqrt2 from a centre) of the patch, with the empty-sphere property checked."""
+    distance 1/sqrt2 from a center) of the patch, with the empty-sphere property checked."""
     F = np.array([s.f for s in sites])
     D2 = ((F[:, None, :] - F[None, :, :]) ** 2).sum(-1)
     N = len(sites)
@@ -695,7 +695,7 @@ def _fr(x):
 
 
 def wall_positions(n, p, q):
-    """Sphere centres of the wall-bounded packing, Appendix B.2 loops with eqs. (131)-(137).
+    """Sphere centers of the wall-bounded packing, Appendix B.2 loops with eqs. (131)-(137).
 
     x in metres (rational); y = r + s*sqrt3; z = r + s*sqrt(2/3).  Eq. (132) is used with (i-1),
     where the thesis prints (n-1).  B layers: x 'the reverse' of A (odd B rows take the even-A x
@@ -741,7 +741,7 @@ def wall_counts():
     for n, p, q in WALL_SIZES:
         pts = wall_positions(n, p, q)
         N = len({(px.key(), py.key(), pz.key()) for _, px, py, pz in pts})
-        check(N == len(pts), f"wall ({n},{p},{q}): coinciding sphere centres")
+        check(N == len(pts), f"wall ({n},{p},{q}): coinciding sphere centers")
         check(N == (4 * n * p - 2 * p - n) * q, f"wall ({n},{p},{q}): count != eq. (141)")
         Lx, Ly, Lz = wall_box(n, p, q)
         X = _float_xyz(pts)
@@ -750,9 +750,9 @@ def wall_counts():
         box = np.array([float(Lx), float(Ly), float(Lz)])
         lo = float(a - DELTA) - 1e-12
         check(bool((X >= lo).all() and (box[None, :] - X >= lo).all()), "sphere outside the walls")
-        if N <= 1600:  # pairwise overlap check: no two centres closer than l
+        if N <= 1600:  # pairwise overlap check: no two centers closer than l
             D = np.sqrt(((X[:, None, :] - X[None, :, :]) ** 2).sum(-1)) + np.eye(N) * 1.0
-            check(abs(D.min() - float(L_BRANCH)) < 1e-12, "wall packing: centres closer than l")
+            check(abs(D.min() - float(L_BRANCH)) < 1e-12, "wall packing: centers closer than l")
         vf = canon(N * Q(4, 3) * pi * a ** 3 / (Lx * Ly * Lz))
         out.append(dict(n=n, p=p, q=q, N=N, volume_fraction=vf, box=(canon(Lx), canon(Ly), canon(Lz)),
                         volume=canon(Lx * Ly * Lz)))

@@ -123,7 +123,7 @@ TEST(ResultsReport, StressStrainFigureCarriesTheExactSlopes) {
   ASSERT_EQ(c["checks"][0]["observable"], "slope_11");
   // the 200 samples of the loading half period are all in the data file (<= 201: not thinned), fitted by the
   // same least squares in double: only the order of summation differs. Stresses ~6e4 Pa vary by ~1e2 Pa over
-  // the fit, so centring loses ~eps 6e4/1e2 ~ 1e-13 relative; 1e-9 leaves margin and fails for any other data
+  // the fit, so centering loses ~eps 6e4/1e2 ~ 1e-13 relative; 1e-9 leaves margin and fails for any other data
   ASSERT_EQ(f["strain"].size(), 200u);
   EXPECT_NEAR(f["components"][0]["fit_slope"].get<double>() / runner, 1.0, 1e-9);
   EXPECT_FALSE(f["components"][0]["theory"].empty());

@@ -10,7 +10,7 @@
 #include "lib/tessellation/cell_geometry.hpp"
 #include "lib/tessellation/frame.hpp"
 #include "lib/tessellation/tessellation.hpp"
-#include "tests/tessellation/lattices.hpp"
+#include "tests/fixtures/lattices.hpp"
 
 namespace gp = grainproof;
 using gp::tessellation::Cell;

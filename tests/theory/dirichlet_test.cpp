@@ -1,4 +1,4 @@
-// Exact Dirichlet (Voronoi) cells of HCP spheres, the Dirichlet centres of the Delaunay cells and Satake's
+// Exact Dirichlet (Voronoi) cells of HCP spheres, the Dirichlet centers of the Delaunay cells and Satake's
 // dual branch vectors (thesis secs. 2.4, 5.3.3). Everything is exact in Q(sqrt2, sqrt3), so every comparison
 // is exact equality: no tolerances anywhere in this file. Expected values are derived from the lattice by
 // an independent route (another formula, another construction), never typed in from the thesis.
@@ -40,10 +40,10 @@ std::vector<V3> mapped(const std::vector<V3>& pts, F f) {
 // Lattice sites around the sphere of `layer` (offsets, origin excluded) with |p|^2 <= r2max, from a patch
 // much larger than that ball.
 std::vector<V3> lattice_sites(Layer layer, const Q23& r2max) {
-  const V3 centre = layer == Layer::A ? V3{} : hcp_b_offset();
+  const V3 center = layer == Layer::A ? V3{} : hcp_b_offset();
   std::vector<V3> out;
   for (const auto& s : hcp_patch(7, 7, 3)) {
-    const V3 p = s.position - centre;
+    const V3 p = s.position - center;
     const Q23 r2 = math::norm2(p);
     if (!r2.is_zero() && r2 <= r2max) out.push_back(p);
   }
@@ -121,7 +121,7 @@ TEST_P(DirichletLayer, SecondShellBisectorsDoNotCutTheCell) {
     }
   }
   // (b) Beyond the ball nothing can cut: v . p <= |v||p| <= |p|^2/2 whenever |p| >= 2 |v|, and the farthest
-  // corner has |v|^2 = max_r2 with 4 max_r2 <= 8. The corners are the octahedral-hole centres at |v|^2 = 1/2;
+  // corner has |v|^2 = max_r2 with 4 max_r2 <= 8. The corners are the octahedral-hole centers at |v|^2 = 1/2;
   // the sites with |p|^2 = 2 (the far corners of the octahedra) touch the cell in exactly one corner each.
   EXPECT_EQ(max_r2, Q23::rational(1, 2));
   EXPECT_LE(Q23(4) * max_r2, Q23(8));
@@ -147,7 +147,7 @@ TEST_P(DirichletLayer, VolumeIsHalfThePeriodicCellByTwoRoutes) {
   EXPECT_EQ(cell_volume_divergence(cell), expected);
   EXPECT_EQ(cell.volume, expected);
   EXPECT_EQ(expected.str(), "sqrt(2)/2");
-  // Every face plane is at distance 1/2 from the centre, so V = (1/3)(1/2) sum S: the areas sum to the
+  // Every face plane is at distance 1/2 from the center, so V = (1/3)(1/2) sum S: the areas sum to the
   // surface 6 V, checked against the corner-only divergence volume.
   EXPECT_EQ(cell_surface(cell), Q23(6) * cell_volume_divergence(cell));
   // Closed surface: sum of the face area vectors vanishes.
@@ -178,15 +178,15 @@ TEST_P(DirichletLayer, FaceAreasByIndependentFormulas) {
   EXPECT_EQ(cell.faces[0].area, cell.faces[6].area);
 }
 
-// Fig. 39 / eqs. (193)-(196): face 1-2 as a rectangle plus two right triangles. Its corners are the centres
+// Fig. 39 / eqs. (193)-(196): face 1-2 as a rectangle plus two right triangles. Its corners are the centers
 // of the Delaunay cells through spheres 1 and 2: two tetrahedral holes (short side) and two octahedral holes
-// (long side); the expected dimensions come from those centres, found by eq. (47) / eq. (192).
-TEST(DirichletTeaching, Face12SplitFromDelaunayCentres) {
+// (long side); the expected dimensions come from those centers, found by eq. (47) / eq. (192).
+TEST(DirichletTeaching, Face12SplitFromDelaunayCenters) {
   const auto cell = dirichlet_cell(Layer::A);
   const auto t = trapezoid_split(cell.faces[contact_index("1-2")].polygon);
   const auto cells = delaunay_cells_around(Layer::A);
-  const V3 a = cells.at("1-2-3-8").centre, b = cells.at("1-2-3-11").centre;
-  const V3 c = cells.at("1-2-7-8-10-14").centre, d = cells.at("1-2-7-11-13-15").centre;
+  const V3 a = cells.at("1-2-3-8").center, b = cells.at("1-2-3-11").center;
+  const V3 c = cells.at("1-2-7-8-10-14").center, d = cells.at("1-2-7-11-13-15").center;
   EXPECT_EQ(t.short_side, sqrt_exact(math::norm2(a - b)));
   EXPECT_EQ(t.long_side, sqrt_exact(math::norm2(c - d)));
   EXPECT_EQ(t.height, sqrt_exact(math::norm2((a + b) / Q23(2) - (c + d) / Q23(2))));  // both sides run along z
@@ -196,14 +196,14 @@ TEST(DirichletTeaching, Face12SplitFromDelaunayCentres) {
   EXPECT_EQ(t.long_side, Q23(2) * t.short_side);
 }
 
-TEST(DirichletTeaching, Face18SideAndDiagonalsFromDelaunayCentres) {
+TEST(DirichletTeaching, Face18SideAndDiagonalsFromDelaunayCenters) {
   const auto cell = dirichlet_cell(Layer::A);
   const auto& f = cell.faces[contact_index("1-8")];
   const auto r = rhombus_dimensions(f.polygon);
   const auto cells = delaunay_cells_around(Layer::A);
   // corners of face 1-8: the holes whose cells contain both 1 and 8
-  const V3 t1 = cells.at("1-2-3-8").centre, t2 = cells.at("1-8-9-10").centre;
-  const V3 o1 = cells.at("1-2-7-8-10-14").centre, o2 = cells.at("1-3-4-8-9-16").centre;
+  const V3 t1 = cells.at("1-2-3-8").center, t2 = cells.at("1-8-9-10").center;
+  const V3 o1 = cells.at("1-2-7-8-10-14").center, o2 = cells.at("1-3-4-8-9-16").center;
   EXPECT_TRUE(same_set(f.polygon, {t1, t2, o1, o2}));
   EXPECT_EQ(r.side, sqrt_exact(math::norm2(t1 - o1)));
   EXPECT_EQ(r.short_diagonal, sqrt_exact(math::norm2(t1 - t2)));
@@ -255,7 +255,7 @@ TEST_P(DirichletLayer, ThreeFoldAxisAndMirrorMapFacesOntoFaces) {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Dirichlet centres
+// Dirichlet centers
 
 TEST_P(DirichletLayer, ExtendedNumberingCompletesTheSecondShell) {
   const auto s = delaunay_spheres(GetParam());
@@ -268,17 +268,17 @@ TEST_P(DirichletLayer, ExtendedNumberingCompletesTheSecondShell) {
   EXPECT_TRUE(same_set(ours, shell2));
 }
 
-TEST(DirichletCentre, Eq47Tetrahedron1238IsTheCircumcentreForAnyEqualRadius) {
+TEST(DirichletCenter, Eq47Tetrahedron1238IsTheCircumcenterForAnyEqualRadius) {
   const auto s = thesis_spheres(Layer::A);
   const std::array<V3, 4> x{s[1], s[2], s[3], s[8]};
   const Q23 r = thesis_radius_over_l();
   EXPECT_EQ(r, Q23::rational(1070, 2139));  // a / (2a - delta), a = 107/100000, delta = 1/1000000
-  const auto terms = dirichlet_centre_terms(x, {r, r, r, r});
-  const V3 d = terms.centre;
-  EXPECT_EQ(d, tetrahedron_circumcentre(x));
+  const auto terms = dirichlet_center_terms(x, {r, r, r, r});
+  const V3 d = terms.center;
+  EXPECT_EQ(d, tetrahedron_circumcenter(x));
   // Independent of the common radius: the r^2/2 part of every c^i multiplies sum_i b^i = 0.
-  EXPECT_EQ(dirichlet_centre(x, {0, 0, 0, 0}), d);
-  EXPECT_EQ(dirichlet_centre(x, {Q23(5), Q23(5), Q23(5), Q23(5)}), d);
+  EXPECT_EQ(dirichlet_center(x, {0, 0, 0, 0}), d);
+  EXPECT_EQ(dirichlet_center(x, {Q23(5), Q23(5), Q23(5), Q23(5)}), d);
   V3 bsum;
   for (const auto& b : terms.b) bsum += b;
   EXPECT_EQ(bsum, V3{});
@@ -288,52 +288,52 @@ TEST(DirichletCentre, Eq47Tetrahedron1238IsTheCircumcentreForAnyEqualRadius) {
   EXPECT_EQ(xb, Mat3Q::identity() * (Q23(-3) * terms.volume));
   // A regular tetrahedron of edge 1 has volume 1/(6 sqrt2).
   EXPECT_EQ(terms.volume, Q23(1) / (Q23(6) * Q23::sqrt2()));
-  // Unequal radii move D onto the power centre: |D - x_i|^2 - r_i^2 equal for all four (eq. 44).
+  // Unequal radii move D onto the power center: |D - x_i|^2 - r_i^2 equal for all four (eq. 44).
   const std::array<Q23, 4> radii{Q23::rational(1, 2), Q23::rational(1, 3), Q23::rational(2, 5), Q23::rational(1, 7)};
-  const V3 dp = dirichlet_centre(x, radii);
+  const V3 dp = dirichlet_center(x, radii);
   EXPECT_NE(dp, d);
   for (std::size_t i = 1; i < 4; ++i)
     EXPECT_EQ(math::norm2(dp - x[i]) - radii[i] * radii[i], math::norm2(dp - x[0]) - radii[0] * radii[0]);
 }
 
-TEST_P(DirichletLayer, CellCornersAreExactlyTheDirichletCentres) {
+TEST_P(DirichletLayer, CellCornersAreExactlyTheDirichletCenters) {
   const Layer layer = GetParam();
   const auto cell = dirichlet_cell(layer);
   const auto cells = delaunay_cells_around(layer);
   const auto s = delaunay_spheres(layer);
   std::size_t tets = 0, octs = 0;
-  std::vector<V3> centres;
+  std::vector<V3> centers;
   for (const auto& [key, c] : cells) {
     EXPECT_EQ(c.spheres.front(), 1) << key;
-    centres.push_back(c.centre);
+    centers.push_back(c.center);
     if (c.kind == "tetrahedron") {
       ++tets;
       const std::array<V3, 4> x{s[static_cast<std::size_t>(c.spheres[0])], s[static_cast<std::size_t>(c.spheres[1])],
                                 s[static_cast<std::size_t>(c.spheres[2])], s[static_cast<std::size_t>(c.spheres[3])]};
-      EXPECT_EQ(c.centre, tetrahedron_circumcentre(x)) << key;
+      EXPECT_EQ(c.center, tetrahedron_circumcenter(x)) << key;
       for (int m : c.spheres) EXPECT_LE(m, 13) << key;  // tetrahedra: sphere 1 and three touching neighbours
     } else {
       ++octs;
       ASSERT_EQ(c.kind, "octahedron");
-      for (const auto& [p, q] : c.diagonals)  // eq. (192): the centre halves every diagonal
-        EXPECT_EQ(c.centre, (s[static_cast<std::size_t>(p)] + s[static_cast<std::size_t>(q)]) / Q23(2)) << key;
+      for (const auto& [p, q] : c.diagonals)  // eq. (192): the center halves every diagonal
+        EXPECT_EQ(c.center, (s[static_cast<std::size_t>(p)] + s[static_cast<std::size_t>(q)]) / Q23(2)) << key;
     }
   }
   EXPECT_EQ(tets, 8u);
   EXPECT_EQ(octs, 6u);
-  EXPECT_TRUE(same_set(centres, cell.vertices));
+  EXPECT_TRUE(same_set(centers, cell.vertices));
   // The thesis' two examples (eqs. 191, 192) are among them.
   if (layer == Layer::A) {
     EXPECT_TRUE(cells.count("1-2-3-8"));
     EXPECT_TRUE(cells.count("1-2-7-8-10-14"));
     const auto& o = cells.at("1-2-7-8-10-14");
-    EXPECT_EQ(o.centre, diagonal_intersection(s[1], s[14], s[2], s[10]));  // "lines 1-14 and 2-10"
+    EXPECT_EQ(o.center, diagonal_intersection(s[1], s[14], s[2], s[10]));  // "lines 1-14 and 2-10"
   }
 }
 
-// Sec. 5.3.3 claims the Dirichlet centres of the cells made by splitting an octahedron are not corners of the
-// Dirichlet cells. For the HCP itself every one of the 4 tetrahedra of every split has the octahedron's centre
-// as its eq. (47) centre -- a corner of the cell of each of the six spheres.
+// Sec. 5.3.3 claims the Dirichlet centers of the cells made by splitting an octahedron are not corners of the
+// Dirichlet cells. For the HCP itself every one of the 4 tetrahedra of every split has the octahedron's center
+// as its eq. (47) center -- a corner of the cell of each of the six spheres.
 TEST_P(DirichletLayer, EverySplitOfEveryOctahedronKeepsTheCornerEq47) {
   const Layer layer = GetParam();
   const auto cell = dirichlet_cell(layer);
@@ -350,9 +350,9 @@ TEST_P(DirichletLayer, EverySplitOfEveryOctahedronKeepsTheCornerEq47) {
       for (const auto& t : tets) {
         std::array<V3, 4> x;
         for (std::size_t i = 0; i < 4; ++i) x[i] = s[static_cast<std::size_t>(t[i])];
-        const auto terms = dirichlet_centre_terms(x, {r, r, r, r});
-        EXPECT_EQ(terms.centre, oct.centre) << key << " split " << p << "-" << q;
-        EXPECT_TRUE(contains(cell.vertices, terms.centre));
+        const auto terms = dirichlet_center_terms(x, {r, r, r, r});
+        EXPECT_EQ(terms.center, oct.center) << key << " split " << p << "-" << q;
+        EXPECT_TRUE(contains(cell.vertices, terms.center));
         EXPECT_EQ(terms.volume, Q23::sqrt2() / Q23(12));  // eq. (171): every space cell is sqrt2/12
         total += terms.volume;
         ++checked;
@@ -366,9 +366,9 @@ TEST_P(DirichletLayer, EverySplitOfEveryOctahedronKeepsTheCornerEq47) {
 // The thesis' picture of the split (sec. 5.3.1): shift sphere 3 a little to +x and sphere 9 to -x. That
 // alone leaves 1, 4, 8, 16 co-circular, so two splits (along 1-16 and along 4-8) stay Delaunay; pushing
 // sphere 16 a little outwards as well leaves the split along 4-8 alone. Its tetrahedra through sphere 1 then
-// have eq. (47) centres that are corners of the (perturbed) cell of sphere 1 -- again contradicting the
-// claim of sec. 5.3.3 that the centres of the extra cells are not Dirichlet-cell corners.
-TEST(DirichletCentre, PerturbedOctahedronSplitsIntoCornersToo) {
+// have eq. (47) centers that are corners of the (perturbed) cell of sphere 1 -- again contradicting the
+// claim of sec. 5.3.3 that the centers of the extra cells are not Dirichlet-cell corners.
+TEST(DirichletCenter, PerturbedOctahedronSplitsIntoCornersToo) {
   const auto s0 = delaunay_spheres(Layer::A);
   const auto oct = delaunay_cells_around(Layer::A).at("1-3-4-8-9-16");
   const Q23 eps = Q23::rational(1, 1000);
@@ -388,7 +388,7 @@ TEST(DirichletCentre, PerturbedOctahedronSplitsIntoCornersToo) {
     auto empty_sphere = [&](const std::array<int, 4>& t) {
       std::array<V3, 4> x;
       for (std::size_t i = 0; i < 4; ++i) x[i] = s[static_cast<std::size_t>(t[i])];
-      const V3 d = tetrahedron_circumcentre(x);
+      const V3 d = tetrahedron_circumcenter(x);
       const Q23 r2 = math::norm2(d - x[0]);
       if (math::norm2(d) < r2) return false;  // sphere 1 at the origin
       for (const auto& p : sites)
@@ -425,14 +425,14 @@ TEST(DirichletCentre, PerturbedOctahedronSplitsIntoCornersToo) {
     if (t[0] != 1) continue;
     std::array<V3, 4> x;
     for (std::size_t i = 0; i < 4; ++i) x[i] = s[static_cast<std::size_t>(t[i])];
-    const V3 d = dirichlet_centre(x, {r, r, r, r});
+    const V3 d = dirichlet_center(x, {r, r, r, r});
     EXPECT_TRUE(contains(corners, d));
-    EXPECT_NE(d, oct.centre);
+    EXPECT_NE(d, oct.center);
     split_corners.push_back(d);
   }
   ASSERT_EQ(split_corners.size(), 2u);  // 1-3-4-8 and 1-4-8-9
   EXPECT_NE(split_corners[0], split_corners[1]);
-  EXPECT_FALSE(contains(corners, oct.centre));  // the 4-valent corner has split into two 3-valent ones
+  EXPECT_FALSE(contains(corners, oct.center));  // the 4-valent corner has split into two 3-valent ones
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -574,9 +574,9 @@ TEST(DirichletErrors, ClearMessages) {
       "bounded");
   const auto s = thesis_spheres(Layer::A);
   const Q23 r = thesis_radius_over_l();
-  expect_throw_mentioning([&] { dirichlet_centre({s[1], s[2], s[3], s[4]}, {r, r, r, r}); }, "coplanar");
-  expect_throw_mentioning([&] { dirichlet_centre({s[1], s[2], s[3], s[8]}, {r, r, -r, r}); }, "radii[2]");
-  expect_throw_mentioning([&] { tetrahedron_circumcentre({s[1], s[2], s[3], s[4]}); }, "coplanar");
+  expect_throw_mentioning([&] { dirichlet_center({s[1], s[2], s[3], s[4]}, {r, r, r, r}); }, "coplanar");
+  expect_throw_mentioning([&] { dirichlet_center({s[1], s[2], s[3], s[8]}, {r, r, -r, r}); }, "radii[2]");
+  expect_throw_mentioning([&] { tetrahedron_circumcenter({s[1], s[2], s[3], s[4]}); }, "coplanar");
   expect_throw_mentioning([&] { polygon_area({s[1], s[2]}, V3{Q23(0), Q23(0), Q23(1)}); }, "at least 3");
   expect_throw_mentioning([&] { polygon_area({s[1], s[3], s[2]}, V3{Q23(0), Q23(0), Q23(1)}); }, "counter-clockwise");
   const auto cell = dirichlet_cell(Layer::A);

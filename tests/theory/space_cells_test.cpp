@@ -118,8 +118,8 @@ TEST(DelaunayHoles, HolesAreRegularTetrahedraAndOctahedra) {
       EXPECT_EQ(lattice_label(a).find('B'), std::string::npos) << "A end first";
       // upper: the A end is the lower one
       EXPECT_EQ((b[2] - a[2]).sign(), o.upper ? 1 : -1);
-      // the centre is the diagonal's midpoint
-      EXPECT_EQ((a + b) / Q23(2), o.centre);
+      // the center is the diagonal's midpoint
+      EXPECT_EQ((a + b) / Q23(2), o.center);
     }
   }
   EXPECT_GT(upper, 0);
@@ -304,18 +304,18 @@ TEST(SpaceCells, InternalShiftHasZeroBagiStrain) {
 TEST(SpaceCells, ComplementaryAreasAroundANodeSumToZero) {
   for (const auto& name : all_subdivisions()) {
     const auto& sys = system_of(name);
-    for (const V3& centre : {sphere()[1], sphere()[8]}) {  // an A and a B sphere
+    for (const V3& center : {sphere()[1], sphere()[8]}) {  // an A and a B sphere
       std::vector<V3> neighbours;
       for (const auto& c : sys.cells)
-        if (std::find(c.node.begin(), c.node.end(), centre) != c.node.end())
+        if (std::find(c.node.begin(), c.node.end(), center) != c.node.end())
           for (const auto& v : c.node)
-            if (!(v == centre) && std::find(neighbours.begin(), neighbours.end(), v) == neighbours.end())
+            if (!(v == center) && std::find(neighbours.begin(), neighbours.end(), v) == neighbours.end())
               neighbours.push_back(v);
       // 12 contacts plus the diagonals through the node: 3 upper and 3 lower octahedra touch each sphere, and
       // in each class one of the 3 octahedra has its diagonal through the node
       EXPECT_EQ(neighbours.size(), 14u) << name;
       V3 sum;
-      for (const auto& n : neighbours) sum += complementary_area(sys, centre, n);
+      for (const auto& n : neighbours) sum += complementary_area(sys, center, n);
       EXPECT_EQ(sum, V3{}) << name;
     }
   }

@@ -10,7 +10,7 @@
 #include "lib/analysis/bagi.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/math/scalar.hpp"
-#include "tests/tessellation/lattices.hpp"
+#include "tests/fixtures/lattices.hpp"
 
 namespace gp = grainproof;
 using gp::analysis::BagiSystem;

@@ -1,6 +1,6 @@
 // lib/validation/observables_walls.hpp on the smallest thesis wall HCP (n = 4, p = 2, q = 2: 48 spheres):
 // the engine's initial state is the "current" snapshot and the reference is built from it by moving every
-// centre back by a known field, so each observable has a closed form.
+// center back by a known field, so each observable has a closed form.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "lib/validation/observables_walls.hpp"
-#include "tests/lib/dem_fixtures.hpp"
+#include "tests/fixtures/dem.hpp"
 
 namespace gp = grainproof;
 
@@ -25,7 +25,7 @@ gp::validation::Case wall_case() {
   return c;
 }
 
-// The engine's state as a wall point set, every centre moved back by E (x - centre), E diagonal: the
+// The engine's state as a wall point set, every center moved back by E (x - center), E diagonal: the
 // field from this reference to the engine is u = E (x1 - c) = s (x0 - c) with s = E/(1 - E), affine.
 gp::core::PointSet<double> reference(const gp::dem::Engine<double>& e, const std::array<double, 3>& E) {
   gp::core::PointSet<double> ps;

@@ -8,6 +8,7 @@ const std::array<std::string, 12>& contact_labels() {
   return labels;
 }
 
+// eqs. (62)-(67): the unit normals from the sphere to its 12 neighbours, from the lattice
 std::array<V3, 12> contact_normals(Layer layer) {
   const auto s = thesis_spheres(layer);
   std::array<V3, 12> n;

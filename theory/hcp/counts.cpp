@@ -17,11 +17,17 @@ PiTimes fraction(long long N, const mpq_class& a, const Q23& volume) {
 }
 }  // namespace
 
+// eq. (141)
+long long wall_sphere_count(PackingSize s) { return (4LL * s.n * s.p - 2LL * s.p - s.n) * s.q; }
+
+// eq. (130)
+long long periodic_sphere_count(PackingSize s) { return 4LL * s.n * s.p * s.q; }
+
 PackingVolume wall_packing(PackingSize s, const mpq_class& a, const mpq_class& delta) {
   check_size(s, 2, 1, 1, "a wall packing needs n >= 2, p >= 1, q >= 1");
   PackingVolume v;
   v.size = s;
-  v.spheres = (4LL * s.n * s.p - 2LL * s.p - s.n) * s.q;  // eq. (141)
+  v.spheres = wall_sphere_count(s);
   const Q23 l(mpq_class(2 * a - delta)), gap(mpq_class(2 * a - 2 * delta));
   const Q23 row = Q23::sqrt3() / Q23(2) * l;      // row spacing (1/2) sqrt3 l
   const Q23 layer = hcp_b_offset()[2] * l;        // layer spacing sqrt(2/3) l
@@ -39,7 +45,7 @@ PackingVolume periodic_packing(PackingSize s, const mpq_class& a, const mpq_clas
              "through the boundary)");
   PackingVolume v;
   v.size = s;
-  v.spheres = 4LL * s.n * s.p * s.q;  // eq. (130)
+  v.spheres = periodic_sphere_count(s);
   const Q23 l(mpq_class(2 * a - delta));
   v.box = {l * Q23(s.n),                                  // eq. (127)
            Q23::sqrt3() * l * Q23(s.p),                   // eq. (128): (1/2) sqrt3 l per row, 2p rows
@@ -55,6 +61,7 @@ PiTimes wall_volume_fraction_limit(const mpq_class& a, const mpq_class& delta) {
   return {Q23(mpq_class(4 * mpq_class(4, 3) * a * a * a / (2 * l * l * l))) / Q23::sqrt2()};
 }
 
+// eq. (142): least squares of eta N against N
 LineFit fit_eta_times_n(const std::vector<PackingVolume>& packings) {
   if (packings.size() < 2) throw std::invalid_argument("fit_eta_times_n: need at least 2 packings");
   // Ordinary least squares, exact: y_i = eta_i N_i = pi * c_i.

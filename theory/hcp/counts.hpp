@@ -19,6 +19,12 @@ struct PackingVolume {
   PiTimes volume_fraction;  // N (4/3) pi a^3 / V, as the ene files report it
 };
 
+// eq. (141) N = (4np - 2p - n) q: spheres of the wall packing (integer, any n, p, q; the lattice generator and
+// the theory both count with it)
+long long wall_sphere_count(PackingSize s);
+// eq. (130) N = 4npq: spheres of the periodic packing
+long long periodic_sphere_count(PackingSize s);
+
 // eq. (141) N = (4np - 2p - n) q; walls at eqs. (138)-(140); radius a and overlap delta exact.
 PackingVolume wall_packing(PackingSize s, const mpq_class& a, const mpq_class& delta);
 // eq. (130) N = 4npq; box from eqs. (127)-(129): l n, sqrt3 l p, 2 sqrt(2/3) l q.

@@ -43,10 +43,10 @@ Layer layer_of(const V3& x, Layer base) {
 // and |k| 2 sqrt(2/3) <= 2.83 + 0.82 needs |k| <= 2.
 const std::vector<V3>& lattice_ball(Layer layer) {
   auto build = [](Layer l) {
-    const V3 centre = l == Layer::A ? V3{} : hcp_b_offset();
+    const V3 center = l == Layer::A ? V3{} : hcp_b_offset();
     std::vector<V3> out;
     for (const auto& s : hcp_patch(6, 6, 3)) {
-      const V3 p = s.position - centre;
+      const V3 p = s.position - center;
       const Q23 r2 = math::norm2(p);
       if (!r2.is_zero() && r2 <= Q23(8)) out.push_back(p);
     }
@@ -332,16 +332,16 @@ std::array<V3, 20> delaunay_spheres(Layer layer) {
   return s;
 }
 
-DirichletCentreTerms dirichlet_centre_terms(const std::array<V3, 4>& x, const std::array<Q23, 4>& radii) {
+DirichletCenterTerms dirichlet_center_terms(const std::array<V3, 4>& x, const std::array<Q23, 4>& radii) {
   for (std::size_t i = 0; i < 4; ++i)
     if (radii[i].sign() < 0)
-      throw std::invalid_argument("dirichlet_centre: radii[" + std::to_string(i) + "] = " + radii[i].str() +
+      throw std::invalid_argument("dirichlet_center: radii[" + std::to_string(i) + "] = " + radii[i].str() +
                                   "; a sphere radius must be >= 0");
   const Q23 vol6 = det3(x[1] - x[0], x[2] - x[0], x[3] - x[0]);
   if (vol6.is_zero())
-    throw std::invalid_argument("dirichlet_centre: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ", " +
+    throw std::invalid_argument("dirichlet_center: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ", " +
                                 str(x[3]) + " are coplanar (volume 0); eq. (47) needs a tetrahedron");
-  DirichletCentreTerms t;
+  DirichletCenterTerms t;
   t.volume = abs(vol6) / Q23(6);
   V3 sum;
   for (std::size_t k = 0; k < 4; ++k) {
@@ -354,15 +354,15 @@ DirichletCentreTerms dirichlet_centre_terms(const std::array<V3, 4>& x, const st
     t.c[k] = (radii[k] * radii[k] - math::dot(x[k], x[k])) / Q23(2);  // eq. (46)
     sum += b * t.c[k];
   }
-  t.centre = sum / (Q23(3) * t.volume);  // eq. (47)
+  t.center = sum / (Q23(3) * t.volume);  // eq. (47)
   return t;
 }
 
-V3 dirichlet_centre(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii) {
-  return dirichlet_centre_terms(nodes, radii).centre;
+V3 dirichlet_center(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii) {
+  return dirichlet_center_terms(nodes, radii).center;
 }
 
-V3 tetrahedron_circumcentre(const std::array<V3, 4>& x) {
+V3 tetrahedron_circumcenter(const std::array<V3, 4>& x) {
   Mat3Q a;
   math::Mat<Q23, 3, 1> rhs;
   for (std::size_t k = 1; k < 4; ++k) {
@@ -370,8 +370,8 @@ V3 tetrahedron_circumcentre(const std::array<V3, 4>& x) {
     rhs(k - 1, 0) = math::norm2(x[k]) - math::norm2(x[0]);
   }
   if (math::determinant(a).is_zero())
-    throw std::invalid_argument("tetrahedron_circumcentre: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) +
-                                ", " + str(x[3]) + " are coplanar; no unique circumcentre");
+    throw std::invalid_argument("tetrahedron_circumcenter: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) +
+                                ", " + str(x[3]) + " are coplanar; no unique circumcenter");
   const auto d = math::solve_exact(a, rhs);
   return {d(0, 0), d(1, 0), d(2, 0)};
 }
@@ -405,7 +405,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
         const std::array<V3, 4> nodes{s[1], s[static_cast<std::size_t>(i)], s[static_cast<std::size_t>(j)],
                                       s[static_cast<std::size_t>(k)]};
         if (det3(nodes[1] - nodes[0], nodes[2] - nodes[0], nodes[3] - nodes[0]).is_zero()) continue;
-        const V3 d = dirichlet_centre(nodes, radii);
+        const V3 d = dirichlet_center(nodes, radii);
         const Q23 r2 = math::norm2(d - s[1]);
         bool empty = true;
         for (std::size_t m = 2; m <= 19 && empty; ++m) empty = !(math::norm2(s[m] - d) < r2);
@@ -433,7 +433,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
         cell.radius2 = r2;
         if (cell.spheres.size() == 4) {
           cell.kind = "tetrahedron";
-          cell.centre = d;  // eq. (47)
+          cell.center = d;  // eq. (47)
         } else if (cell.spheres.size() == 6) {
           cell.kind = "octahedron";
           for (std::size_t a = 0; a < 6; ++a)
@@ -444,7 +444,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
           if (cell.diagonals.size() != 3)
             throw std::logic_error("delaunay_cells_around: octahedron " + cell.key + " lacks 3 diagonals");
           auto at = [&](int m) { return s[static_cast<std::size_t>(m)]; };
-          cell.centre = diagonal_intersection(at(cell.diagonals[0].first), at(cell.diagonals[0].second),
+          cell.center = diagonal_intersection(at(cell.diagonals[0].first), at(cell.diagonals[0].second),
                                               at(cell.diagonals[1].first), at(cell.diagonals[1].second));  // eq. (192)
         } else {
           throw std::logic_error("delaunay_cells_around: cell " + cell.key +

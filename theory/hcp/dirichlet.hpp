@@ -1,4 +1,4 @@
-// The Dirichlet (Voronoi) cell of an HCP sphere, the Dirichlet centres of its Delaunay cells and Satake's
+// The Dirichlet (Voronoi) cell of an HCP sphere, the Dirichlet centers of its Delaunay cells and Satake's
 // dual branch vectors (thesis secs. 2.4 and 5.3.3, eqs. 44-56 and 191-199), exact in Q(sqrt2, sqrt3), in
 // units of the branch length l.
 //
@@ -6,7 +6,7 @@
 // half-spaces x . p <= |p|^2 / 2 of the neighbours p. For an HCP sphere the 12 nearest neighbours suffice
 // (the second shell only touches the cell, at the 6 octahedral corners; tests/theory/dirichlet_test.cpp
 // proves it). The cell is the trapezo-rhombic dodecahedron: 6 trapezoids (in-plane contacts 1-2 .. 1-7),
-// 6 rhombi (contacts 1-8 .. 1-13), 14 corners = the centres of the 8 tetrahedral and 6 octahedral holes
+// 6 rhombi (contacts 1-8 .. 1-13), 14 corners = the centers of the 8 tetrahedral and 6 octahedral holes
 // around the sphere. The B cell is the A cell turned 180 degrees about z.
 #pragma once
 
@@ -67,7 +67,7 @@ Q23 polygon_area(const std::vector<V3>& polygon, const V3& unit_normal);
 // "pentagon", "hexagon", "polygon"; "degenerate" below 3 vertices.
 std::string classify_polygon(const std::vector<V3>& polygon);
 
-// Cell volume as the sum of the pyramids from the sphere centre: sum_f (1/3) dist_f S_f, dist_f = |p_f|/2.
+// Cell volume as the sum of the pyramids from the sphere center: sum_f (1/3) dist_f S_f, dist_f = |p_f|/2.
 Q23 cell_volume_pyramids(const DirichletCell& cell);
 // Cell volume by the divergence theorem, V = (1/3) closed integral of (x - q) . n dA with q = the first
 // corner, evaluated as signed tetrahedra (q, v_0, v_i, v_{i+1}) of each face fan: uses corners only.
@@ -110,7 +110,7 @@ std::map<std::string, V3> table22_dual_branch();
 std::map<std::string, Q23> table22_contact_volumes();
 
 // ---------------------------------------------------------------------------------------------------
-// Dirichlet centres of Delaunay cells (eqs. 44-48, 191-192)
+// Dirichlet centers of Delaunay cells (eqs. 44-48, 191-192)
 
 // The thesis' spheres 1..15 (thesis_spheres) and 16..19, our extension that completes the second shell
 // |x| = sqrt2 (the far corners of the 6 octahedra around sphere 1): 16 = R(14), 17 = R^2(14),
@@ -119,17 +119,17 @@ std::array<V3, 20> delaunay_spheres(Layer layer);
 
 // eqs. (46)-(47) for one tetrahedron: c^i = (r_i^2 - i . i)/2, b^i the outward area vector of the face
 // opposite node i, V the volume, D = (1/3V) sum_i c^i b^i (Table 20 holds c^i and b^i of 1-2-3-8).
-struct DirichletCentreTerms {
+struct DirichletCenterTerms {
   std::array<Q23, 4> c;
   std::array<V3, 4> b;
   Q23 volume;
-  V3 centre;
+  V3 center;
 };
 // Throws std::invalid_argument naming the nodes if they are coplanar, or a radius if it is negative.
-DirichletCentreTerms dirichlet_centre_terms(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii);
-V3 dirichlet_centre(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii);  // eq. (47)
-// The circumcentre by an independent route: the linear system 2 (x_k - x_0) . D = |x_k|^2 - |x_0|^2.
-V3 tetrahedron_circumcentre(const std::array<V3, 4>& nodes);
+DirichletCenterTerms dirichlet_center_terms(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii);
+V3 dirichlet_center(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii);  // eq. (47)
+// The circumcenter by an independent route: the linear system 2 (x_k - x_0) . D = |x_k|^2 - |x_0|^2.
+V3 tetrahedron_circumcenter(const std::array<V3, 4>& nodes);
 
 // The radius of the thesis' spheres in units of l: a / (2a - delta) = 1070/2139 for a = 107/100000 m,
 // delta = 1/1000000 m (sec. 5.3.3).
@@ -139,8 +139,8 @@ struct DelaunayCell {
   std::string key;                             // sorted sphere numbers joined with '-', e.g. "1-2-3-8"
   std::vector<int> spheres;                    // sorted, numbering of delaunay_spheres()
   std::string kind;                            // "tetrahedron" (4 spheres) or "octahedron" (6)
-  V3 centre;                                   // eq. (47) for tetrahedra, eq. (192) for octahedra
-  Q23 radius2;                                 // squared distance of the centre from every sphere of the cell
+  V3 center;                                   // eq. (47) for tetrahedra, eq. (192) for octahedra
+  Q23 radius2;                                 // squared distance of the center from every sphere of the cell
   std::vector<std::pair<int, int>> diagonals;  // octahedra: the 3 pairs of opposite spheres
 };
 // All Delaunay cells with sphere 1 as a node: every set of spheres on an empty sphere through sphere 1
@@ -148,7 +148,7 @@ struct DelaunayCell {
 // Tetrahedra use eq. (47) with equal radii `radius` (the result does not depend on it).
 std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23& radius = thesis_radius_over_l());
 
-// eq. (192): an octahedron's centre as the intersection of two of its diagonals (lines through opposite
+// eq. (192): an octahedron's center as the intersection of two of its diagonals (lines through opposite
 // spheres); throws std::invalid_argument if the two lines do not meet in one point.
 V3 diagonal_intersection(const V3& p, const V3& q, const V3& r, const V3& s);
 

@@ -38,10 +38,10 @@ std::vector<LatticeSite> hcp_patch(int ni, int nj, int nk) {
   return sites;
 }
 
-std::vector<V3> nearest_neighbour_offsets(const std::vector<LatticeSite>& sites, const V3& centre) {
+std::vector<V3> nearest_neighbour_offsets(const std::vector<LatticeSite>& sites, const V3& center) {
   std::vector<V3> out;
   for (const auto& s : sites) {
-    const V3 d = s.position - centre;
+    const V3 d = s.position - center;
     if (math::norm2(d) == Q23(1)) out.push_back(d);
   }
   return out;
@@ -50,8 +50,8 @@ std::vector<V3> nearest_neighbour_offsets(const std::vector<LatticeSite>& sites,
 std::array<V3, 16> thesis_spheres(Layer layer) {
   // A patch large enough to hold every neighbour of the central A site and of the B site above it.
   const auto sites = hcp_patch(2, 2, 1);
-  const V3 centre = layer == Layer::A ? V3{} : hcp_b_offset();
-  auto nb = nearest_neighbour_offsets(sites, centre);
+  const V3 center = layer == Layer::A ? V3{} : hcp_b_offset();
+  auto nb = nearest_neighbour_offsets(sites, center);
   if (nb.size() != 12) throw std::logic_error("thesis_spheres: expected 12 neighbours");
   std::vector<V3> plane, up, down;
   for (const auto& v : nb) (v[2].sign() == 0 ? plane : v[2].sign() > 0 ? up : down).push_back(v);

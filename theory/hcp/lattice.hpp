@@ -30,8 +30,8 @@ V3 hcp_b_offset();  // (1/2, 1/(2 sqrt3), sqrt(2/3)): the B site of the cell, eq
 // |i| <= ni, |j| <= nj, |k| <= nk.
 std::vector<LatticeSite> hcp_patch(int ni, int nj, int nk);
 
-// The 12 nearest neighbours of the sphere at `centre` among `sites` (exact distance 1), as offsets.
-std::vector<V3> nearest_neighbour_offsets(const std::vector<LatticeSite>& sites, const V3& centre);
+// The 12 nearest neighbours of the sphere at `center` among `sites` (exact distance 1), as offsets.
+std::vector<V3> nearest_neighbour_offsets(const std::vector<LatticeSite>& sites, const V3& center);
 
 // Positions of the thesis' numbered spheres 1..15 (Figs. 14, 33, 36; index 0 unused), derived from the
 // lattice by the thesis' numbering rule: 2..7 the in-plane neighbours counter-clockwise from +x; 8, 9, 10

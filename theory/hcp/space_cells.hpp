@@ -59,17 +59,17 @@ struct SpaceCell {
   const V3& a_of(std::string_view node_label) const;
 };
 
-// An octahedral hole of the Delaunay triangulation: the 4 Delaunay cells with one exact circumcentre.
+// An octahedral hole of the Delaunay triangulation: the 4 Delaunay cells with one exact circumcenter.
 struct OctahedralHole {
   bool upper = false;  // A triangle below, B triangle above
-  V3 centre;           // exact common circumcentre (circumradius^2 = 1/2)
+  V3 center;           // exact common circumcenter (circumradius^2 = 1/2)
   std::array<V3, 6> vertex;
   std::array<std::pair<V3, V3>, 3> diagonal;  // (A end, B end), length sqrt2
   int cgal_diagonal = -1;                     // index into `diagonal`: the edge all 4 CGAL cells share
 };
 
 // The exact Delaunay triangulation of the HCP patch (space_cell_patch()), CGAL, Simple_cartesian<Q23>.
-// Only the cells whose circumball lies inside the patch ball are kept (circumradius <= 3/4 and centre within
+// Only the cells whose circumball lies inside the patch ball are kept (circumradius <= 3/4 and center within
 // distance patch_radius - 3/4 of the origin): those are exactly the lattice's Delaunay holes there; they
 // hold every cell touching the central periodic unit (spheres 1 and 8), so every translation class.
 struct DelaunayHoles {

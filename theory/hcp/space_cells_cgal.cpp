@@ -128,8 +128,8 @@ int diagonal_index(const std::array<Diagonal, 3>& list, std::string_view name, s
 K::Point_3 to_point(const V3& p) { return {p[0], p[1], p[2]}; }
 V3 to_v3(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-// Circumcentre c of a tetrahedron: 2 (p_i - p_0) . c = |p_i|^2 - |p_0|^2, i = 1, 2, 3 (exact).
-V3 circumcentre(const Tet& t) {
+// Circumcenter c of a tetrahedron: 2 (p_i - p_0) . c = |p_i|^2 - |p_0|^2, i = 1, 2, 3 (exact).
+V3 circumcenter(const Tet& t) {
   math::Mat<Q23, 3, 3> A;
   math::Mat<Q23, 3, 1> rhs;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -166,18 +166,18 @@ DelaunayHoles compute_holes() {
   out.patch_points = points.size();
   out.finite_cells = cells.size();
 
-  // Keep a cell when its circumball lies in the patch ball: radius <= 3/4 and |centre| <= patch_radius - 3/4.
+  // Keep a cell when its circumball lies in the patch ball: radius <= 3/4 and |center| <= patch_radius - 3/4.
   // The ball is then empty of lattice points, so the cell is one of the lattice's Delaunay holes; and every
-  // hole with such a centre (radius sqrt(3/8) or sqrt(1/2), both < 3/4) has all its vertices and an empty
+  // hole with such a center (radius sqrt(3/8) or sqrt(1/2), both < 3/4) has all its vertices and an empty
   // ball in the patch, so none is missed.
-  const Q23 centre_bound = (Q23(patch_radius) - Q23::rational(3, 4)) * (Q23(patch_radius) - Q23::rational(3, 4));
-  std::map<V3, std::vector<Tet>, V3Less> by_centre;
+  const Q23 center_bound = (Q23(patch_radius) - Q23::rational(3, 4)) * (Q23(patch_radius) - Q23::rational(3, 4));
+  std::map<V3, std::vector<Tet>, V3Less> by_center;
   for (const auto& t : cells) {
-    const V3 c = circumcentre(t);
-    if (math::norm2(t[0] - c) > Q23::rational(9, 16) || math::norm2(c) > centre_bound) continue;
-    by_centre[c].push_back(t);
+    const V3 c = circumcenter(t);
+    if (math::norm2(t[0] - c) > Q23::rational(9, 16) || math::norm2(c) > center_bound) continue;
+    by_center[c].push_back(t);
   }
-  for (const auto& [c, group] : by_centre) {
+  for (const auto& [c, group] : by_center) {
     const Q23 r2 = math::norm2(group.front()[0] - c);
     if (group.size() == 1) {
       if (r2 != Q23::rational(3, 8))
@@ -187,13 +187,13 @@ DelaunayHoles compute_holes() {
       continue;
     }
     if (group.size() != 4 || r2 != Q23::rational(1, 2))
-      throw std::logic_error("delaunay_holes: " + std::to_string(group.size()) + " cells share the circumcentre " +
+      throw std::logic_error("delaunay_holes: " + std::to_string(group.size()) + " cells share the circumcenter " +
                              vec_str(c) + " (radius^2 " + r2.str() + "); an octahedral hole has 4, radius^2 1/2");
     std::set<V3, V3Less> vs;
     for (const auto& t : group) vs.insert(t.begin(), t.end());
     if (vs.size() != 6) throw std::logic_error("delaunay_holes: octahedron at " + vec_str(c) + " has no 6 vertices");
     OctahedralHole o;
-    o.centre = c;
+    o.center = c;
     std::copy(vs.begin(), vs.end(), o.vertex.begin());
     int nd = 0;
     for (std::size_t i = 0; i < 6; ++i)
@@ -456,7 +456,7 @@ SpaceCellSystem space_cells(std::string_view subdivision) {
     int pick = use_cgal ? o.cgal_diagonal : -1;
     for (std::size_t q = 0; q < 3 && pick < 0; ++q)
       if (o.diagonal[q].second - o.diagonal[q].first == dir) pick = static_cast<int>(q);
-    if (pick < 0) throw std::logic_error("space_cells: octahedron at " + vec_str(o.centre) + " lacks the diagonal");
+    if (pick < 0) throw std::logic_error("space_cells: octahedron at " + vec_str(o.center) + " lacks the diagonal");
     const auto& [p, q] = o.diagonal[static_cast<std::size_t>(pick)];
     std::vector<V3> equator;
     for (const auto& v : o.vertex)

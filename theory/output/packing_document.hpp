@@ -19,7 +19,7 @@ mpq_class decimal_rational(double x);
 // The wall lengths L_x, L_y, L_z of eqs. (138)-(140), exact and then rounded to double.
 std::array<double, 3> wall_box(PackingSize s, double radius, double overlap);
 
-// Spheres whose centre is a - delta from each wall (x-, x+, y-, y+, z-, z+), counted from eqs. (131)-(141): the x
+// Spheres whose center is a - delta from each wall (x-, x+, y-, y+, z-, z+), counted from eqs. (131)-(141): the x
 // walls hold the odd A rows (p a layer) and the even B rows (p - 1); y- the first A rows (n), y+ the last A rows
 // (even, n - 1), no B row (shifted l/(2 sqrt3) in y); z- the bottom A layer ((2n - 1) p), z+ the top B layer
 // ((2n - 1)(p - 1) + n - 1).

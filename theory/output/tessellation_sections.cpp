@@ -80,9 +80,9 @@ void add_dirichlet_section(json& doc, const ThesisParameters& params) {
   doc["satake_representative_volume"] = to_json_number(satake_volume());  // eq. (198)
   doc["thesis_parameters"]["satake_representative_volume"] = to_json_number(satake_volume() * cube(l));
 
-  json centres;
-  for (const auto& [key, cell] : delaunay_cells_around(Layer::A)) centres[key] = to_json_number(cell.centre);
-  doc["dirichlet_centres"] = centres;  // eqs. (47), (191), (192)
+  json centers;
+  for (const auto& [key, cell] : delaunay_cells_around(Layer::A)) centers[key] = to_json_number(cell.center);
+  doc["dirichlet_centers"] = centers;  // eqs. (47), (191), (192)
 
   auto& id = doc["identities"];
   id["satake_sum_l_outer_h"] = to_json_number(satake_branch_dual_sum());

@@ -2,7 +2,7 @@
 // unknown keys suggest the nearest valid key.
 #include <gtest/gtest.h>
 
-#include "tests/lib/scene_fixtures.hpp"
+#include "tests/fixtures/scenes.hpp"
 
 #include <filesystem>
 #include <string>

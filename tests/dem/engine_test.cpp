@@ -7,7 +7,7 @@
 
 #include "lib/dem/engine.hpp"
 #include "lib/packing/hcp.hpp"
-#include "tests/lib/dem_fixtures.hpp"
+#include "tests/fixtures/dem.hpp"
 #include "theory/hcp/lattice.hpp"
 
 namespace dem = grainproof::dem;

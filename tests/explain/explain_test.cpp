@@ -1,5 +1,5 @@
 // Explain mode (lib/explain/explain.hpp) and the octahedron re-split pass (lib/tessellation/resplit.hpp) on
-// the perfect periodic HCP of the thesis' runs (tests/analysis/hcp_fixture.hpp).
+// the perfect periodic HCP of the thesis' runs (tests/fixtures/hcp.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "lib/explain/explain.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/tessellation/resplit.hpp"
-#include "tests/analysis/hcp_fixture.hpp"
+#include "tests/fixtures/hcp.hpp"
 #include "theory/hcp/dirichlet.hpp"
 #include "theory/hcp/space_cells.hpp"
 

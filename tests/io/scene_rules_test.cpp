@@ -1,16 +1,16 @@
-// Bad scenes, the rules io_scene_test.cpp does not cover: each gives an error naming the file, the key,
+// Bad scenes, the rules scene_test.cpp does not cover: each gives an error naming the file, the key,
 // the value and the rule (numbers printed to 17 significant digits, as the scene holds them). Engine-level rules (box against the cutoff, load amplitude, skin) are checked
 // on the engine, which names the field the same way.
 #include <gtest/gtest.h>
 
-#include "tests/lib/scene_fixtures.hpp"
+#include "tests/fixtures/scenes.hpp"
 
 #include <string>
 
 #include "lib/dem/engine.hpp"
 #include "lib/io/scene.hpp"
 #include "lib/packing/hcp.hpp"
-#include "tests/lib/dem_fixtures.hpp"
+#include "tests/fixtures/dem.hpp"
 
 namespace io = grainproof::io;
 namespace dem = grainproof::dem;
@@ -103,7 +103,7 @@ TEST(SceneRules, InitialRelaxLoadOutputRules) {
     const std::string msg = error_of(b + extra);
     EXPECT_NE(msg.find(expect), std::string::npos) << "expected: " << expect << "\ngot: " << msg;
   }
-  // A wall scene accepts x- (and a periodic one refuses it: io_scene_test.cpp).
+  // A wall scene accepts x- (and a periodic one refuses it: scene_test.cpp).
   EXPECT_EQ(error_of(replace(b, "boundary = \"periodic\"", "boundary = \"walls\"") +
                      "[[load]]\nboundary = \"x-\"\namplitude = 1e-5\nperiod = 0.1\n"),
             "no error");

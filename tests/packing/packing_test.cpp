@@ -188,7 +188,7 @@ TEST(Packing, FccAndSimpleCubicNetworks) {
   for (std::size_t i = 0; i < fcc.size(); ++i) {
     const auto nb = touching(fcc, i);
     ASSERT_EQ(nb.size(), 12u);
-    // FCC: the three neighbours above are the reflection through the centre of the three below; in the HCP
+    // FCC: the three neighbours above are the reflection through the center of the three below; in the HCP
     // they are mirror images in the layer plane (eq. 66). Check the FCC property exactly.
     for (const auto& a : nb) {
       gp::Int3 minus{-a.offset[0], -a.offset[1], -a.offset[2]};

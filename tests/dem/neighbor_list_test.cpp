@@ -12,7 +12,7 @@
 #include "lib/dem/embedding.hpp"
 #include "lib/dem/neighbor_list.hpp"
 #include "lib/packing/hcp.hpp"
-#include "tests/lib/dem_fixtures.hpp"
+#include "tests/fixtures/dem.hpp"
 
 namespace dem = grainproof::dem;
 namespace gp = grainproof::packing;
@@ -114,7 +114,7 @@ TEST(DemNeighborList, WallCandidatesAreTheSpheresWithinTheSkinOfAWall) {
     for (std::uint32_t w = 0; w < 6; ++w) {
       const std::size_t ax = w / 2;
       const double wall = p.bd.wall_reference(p.spec.packing, p.emb, w) + p.bd.wall_u[w];
-      const double dist = (w % 2 ? wall - pos(p, i)[ax] : pos(p, i)[ax] - wall);  // centre to wall, inside > 0
+      const double dist = (w % 2 ? wall - pos(p, i)[ax] : pos(p, i)[ax] - wall);  // center to wall, inside > 0
       if (a - dist > -p.skin) expected.insert({i, w});
     }
   for (const auto& c : p.nl.wall_candidates) listed.insert({c.i, c.wall});

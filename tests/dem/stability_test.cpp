@@ -5,7 +5,7 @@
 
 #include "lib/dem/engine.hpp"
 #include "lib/packing/cubic.hpp"
-#include "tests/lib/dem_fixtures.hpp"
+#include "tests/fixtures/dem.hpp"
 
 using namespace grainproof;
 
