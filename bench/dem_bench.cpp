@@ -45,6 +45,20 @@ void BM_PeriodicHcp(benchmark::State& st) {
 // n = 10 -> N = 1000, n = 40 -> N = 64000; second argument: 0 static, 1 compression.
 // Double: exactly kSteps timed steps (the compression ends with them), repeated 3 times; the engine is
 // built anew for each repetition, outside the timing.
-BENCHMARK_TEMPLATE(BM_PeriodicHcp, double)->Args({10, 0})->Args({10, 1})->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(kSteps / kChunk)->Repetitions(3);
-BENCHMARK_TEMPLATE(BM_PeriodicHcp, math::quad)->Args({10, 0})->Args({10, 1})->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_PeriodicHcp, double)
+    ->Args({10, 0})
+    ->Args({10, 1})
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(kSteps / kChunk)
+    ->Repetitions(3);
+BENCHMARK_TEMPLATE(BM_PeriodicHcp, math::quad)
+    ->Args({10, 0})
+    ->Args({10, 1})
+    ->Args({40, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

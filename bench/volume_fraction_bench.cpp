@@ -77,8 +77,7 @@ core::PointSet<double> point_set(packing::Packing pk) {
     ps.position.push_back(e.position(i));
     ps.radius.push_back(e.radius());
   }
-  ps.boundary = spec.packing.boundary == packing::BoundaryKind::periodic ? core::Boundary::periodic
-                                                                           : core::Boundary::walls;
+  ps.boundary = spec.packing.boundary == packing::BoundaryKind::periodic ? core::Boundary::periodic : core::Boundary::walls;
   const auto lo = e.box_low(), hi = e.box_high();
   ps.box_low = {lo[0], lo[1], lo[2]};
   ps.box_length = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};

@@ -18,8 +18,7 @@ std::array<math::Vec3<T>, 4> BagiSystem<T>::nodes(const tessellation::Cell& c) c
 template <class T>
 BagiSystem<T>::BagiSystem(const core::PointSet<T>& reference, const core::Selection& selection, const tessellation::Options& options)
     : reference_(reference), frame_(tessellation::make_frame(reference)) {
-  tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::delaunay,
-                                   options);
+  tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::delaunay, options);
   selected_ = tessellation::selection_mask(reference_, frame_, selection);
   cell_used_.assign(tess_.cells.size(), 0);
   for (std::size_t c = 0; c < tess_.cells.size(); ++c) {
@@ -64,8 +63,8 @@ math::Mat3<T> BagiSystem<T>::edge_identity() const {
 template <class T>
 tessellation::TessellationStrain<T> BagiSystem<T>::strain(const tessellation::Displacement<T>& u) const {
   if (u.u.size() != frame_.x.size())
-    throw std::invalid_argument("bagi: " + std::to_string(u.u.size()) + " displacements for " +
-                                std::to_string(frame_.x.size()) + " spheres");
+    throw std::invalid_argument("bagi: " + std::to_string(u.u.size()) + " displacements for " + std::to_string(frame_.x.size()) +
+                                " spheres");
   tessellation::CascadeSum<math::Mat3<T>> s;
   for (std::size_t e = 0; e < d_.size(); ++e) {
     const auto& edge = edges_.edges[e];

@@ -31,8 +31,7 @@ class BagiSystem {
  public:
   // Tessellates the reference snapshot (throws what tessellation::tessellate and PointSet::validate throw,
   // and std::invalid_argument if the selection leaves no cell).
-  explicit BagiSystem(const core::PointSet<T>& reference, const core::Selection& selection = {},
-                      const tessellation::Options& options = {});
+  explicit BagiSystem(const core::PointSet<T>& reference, const core::Selection& selection = {}, const tessellation::Options& options = {});
 
   const tessellation::Frame<T>& frame() const { return frame_; }
   const tessellation::Tessellation& tessellation() const { return tess_; }
@@ -40,9 +39,9 @@ class BagiSystem {
   const std::vector<char>& sphere_selected() const { return selected_; }
   const std::vector<char>& cell_used() const { return cell_used_; }
   std::size_t cells_used() const { return cells_used_; }
-  const std::vector<math::Vec3<T>>& branch() const { return branch_; }               // l per edge
-  const std::vector<math::Vec3<T>>& complementary_area() const { return d_; }        // eq. (20) per edge
-  const T& volume() const { return volume_; }                                        // sum of used cell volumes
+  const std::vector<math::Vec3<T>>& branch() const { return branch_; }         // l per edge
+  const std::vector<math::Vec3<T>>& complementary_area() const { return d_; }  // eq. (20) per edge
+  const T& volume() const { return volume_; }                                  // sum of used cell volumes
 
   // sum over the edges of l (x) d: V I for any set of cells.
   math::Mat3<T> edge_identity() const;
@@ -51,9 +50,7 @@ class BagiSystem {
   // eq. (14) cell by cell, sum_L sum_k u^k (x) a^k / sum_L V^L: the same number by another route (a check).
   tessellation::TessellationStrain<T> strain_cellwise(const tessellation::Displacement<T>& u) const;
 
-  tessellation::Displacement<T> affine(const math::Mat3<T>& E) const {
-    return tessellation::affine_displacement(frame_, E);
-  }
+  tessellation::Displacement<T> affine(const math::Mat3<T>& E) const { return tessellation::affine_displacement(frame_, E); }
   tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const {
     return tessellation::displacement_between(reference_, frame_, current);
   }

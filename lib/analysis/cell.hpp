@@ -32,8 +32,7 @@ struct Cell {
     if (ps.boundary != core::Boundary::periodic) return c;
     c.periodic = true;
     for (std::size_t k = 0; k < 3; ++k) {
-      if (!(ps.box_length[k] > T(0)))
-        throw std::invalid_argument("cell: box length along axis " + std::to_string(k) + " must be > 0");
+      if (!(ps.box_length[k] > T(0))) throw std::invalid_argument("cell: box length along axis " + std::to_string(k) + " must be > 0");
       c.h(k, k) = ps.box_length[k];
       c.h_inv(k, k) = T(1) / ps.box_length[k];
     }

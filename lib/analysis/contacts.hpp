@@ -22,19 +22,19 @@ namespace grainproof::analysis {
 
 template <class T>
 struct Contact {
-  std::size_t i = 0, j = 0;     // indices into the point set, i < j
-  Image image{0, 0, 0};         // l = x_j + h image - x_i
-  math::Vec3<T> branch;         // l, from i to j
-  T length{0};                  // |l|
-  math::Vec3<T> normal;         // l / |l|
-  T overlap{0};                 // delta > 0
-  T force{0};                   // k delta: the force on j is force * normal
+  std::size_t i = 0, j = 0;  // indices into the point set, i < j
+  Image image{0, 0, 0};      // l = x_j + h image - x_i
+  math::Vec3<T> branch;      // l, from i to j
+  T length{0};               // |l|
+  math::Vec3<T> normal;      // l / |l|
+  T overlap{0};              // delta > 0
+  T force{0};                // k delta: the force on j is force * normal
 };
 
 template <class T>
 struct ContactNetwork {
-  T stiffness{0};                                 // k of the linear normal spring
-  std::vector<Contact<T>> contacts;               // sorted by (i, j)
+  T stiffness{0};                                   // k of the linear normal spring
+  std::vector<Contact<T>> contacts;                 // sorted by (i, j)
   std::vector<std::vector<std::size_t>> of_sphere;  // contact indices of each sphere, in contact order
 };
 
@@ -63,9 +63,8 @@ ContactNetwork<T> find_contacts(const core::PointSet<T>& ps, const T& k, const C
     const auto w = cell.widths();
     for (std::size_t a = 0; a < 3; ++a) {
       if (w[a] < 2.0 * cutoff)
-        throw std::invalid_argument("contacts: periodic cell width " + std::to_string(w[a]) + " along axis " +
-                                    std::to_string(a) + " must be at least twice the contact distance " +
-                                    std::to_string(cutoff) + " (one image per pair)");
+        throw std::invalid_argument("contacts: periodic cell width " + std::to_string(w[a]) + " along axis " + std::to_string(a) +
+                                    " must be at least twice the contact distance " + std::to_string(cutoff) + " (one image per pair)");
       nb[a] = std::max<long>(1, static_cast<long>(std::floor(w[a] / cutoff)));
     }
     for (std::size_t p = 0; p < N; ++p) {

@@ -45,8 +45,7 @@ math::Mat3<T> inverse3(const math::Mat3<T>& A, const std::string& what) {
     for (std::size_t j = 0; j < 3; ++j) scale = std::max<T>(scale, abs_of(A(i, j)));
   const T tiny = scale * std::numeric_limits<T>::epsilon() * T(16);
   for (Eigen::Index k = 0; k < 3; ++k)
-    if (!(abs_of(T(lu.matrixLU()(k, k))) > tiny))
-      throw std::domain_error(what + ": the 3x3 matrix is singular to working precision");
+    if (!(abs_of(T(lu.matrixLU()(k, k))) > tiny)) throw std::domain_error(what + ": the 3x3 matrix is singular to working precision");
   return from_eigen<T>(lu.inverse());
 }
 

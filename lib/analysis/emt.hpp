@@ -37,8 +37,7 @@ struct StaticEmt {
 
 // eq. (74) / eq. (147) over the spheres with in[p] != 0 (empty `in`: all spheres), volume V.
 template <class T>
-StaticEmt<T> emt_static(const ContactNetwork<T>& net, const T& volume, EmtConvention conv,
-                        const std::vector<char>& in = {}) {
+StaticEmt<T> emt_static(const ContactNetwork<T>& net, const T& volume, EmtConvention conv, const std::vector<char>& in = {}) {
   if (!(volume > T(0))) throw std::invalid_argument("emt: volume V = " + std::to_string(as_double(volume)) + " must be > 0");
   if (!in.empty() && in.size() != net.of_sphere.size())
     throw std::invalid_argument("emt: selection mask has " + std::to_string(in.size()) + " entries for " +
@@ -70,8 +69,7 @@ template <class T>
 Voigt<T> density_corrected(const Voigt<T>& C, const T& phi_measured, const T& phi_reference) {
   auto check = [](const T& phi, const char* name) {
     if (!(phi > T(0) && phi <= T(1)))
-      throw std::invalid_argument(std::string("emt: ") + name + " = " + std::to_string(as_double(phi)) +
-                                  " must lie in (0, 1]");
+      throw std::invalid_argument(std::string("emt: ") + name + " = " + std::to_string(as_double(phi)) + " must lie in (0, 1]");
   };
   check(phi_measured, "phi_measured");
   check(phi_reference, "phi_reference");

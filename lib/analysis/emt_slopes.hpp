@@ -36,8 +36,8 @@ struct StrainRange {
 
 template <class T>
 struct EmtColumn {
-  std::size_t J = 0;                 // the controlled Voigt strain component
-  std::array<math::LinearFit<T>, 6> fit;   // fit[I]: sigma_I against eps_J
+  std::size_t J = 0;                      // the controlled Voigt strain component
+  std::array<math::LinearFit<T>, 6> fit;  // fit[I]: sigma_I against eps_J
 };
 
 // Column J of C from a run where only eps_J changes. Throws if J > 5, or if another strain component moves
@@ -65,8 +65,8 @@ EmtColumn<T> emt_column(std::size_t J, const std::vector<StressStrainSample<T>>&
     }
     if (as_double(kmax - kmin) > other_tolerance * as_double(xmax - xmin))
       throw std::invalid_argument("emt slopes: strain component " + std::to_string(K) + " changes by " +
-                                  std::to_string(as_double(kmax - kmin)) + " in a run controlling component " +
-                                  std::to_string(J) + " (one column per run needs the other strains fixed)");
+                                  std::to_string(as_double(kmax - kmin)) + " in a run controlling component " + std::to_string(J) +
+                                  " (one column per run needs the other strains fixed)");
   }
   EmtColumn<T> col;
   col.J = J;

@@ -62,8 +62,8 @@ tessellation::CellGeometry<T> ParticleStrainSystem<T>::geometry(std::size_t c) c
 template <class T>
 void ParticleStrainSystem<T>::check(const tessellation::Displacement<T>& u) const {
   if (u.u.size() != size())
-    throw std::invalid_argument("particle strain: " + std::to_string(u.u.size()) + " displacements for " +
-                                std::to_string(size()) + " spheres (one per sphere of the reference)");
+    throw std::invalid_argument("particle strain: " + std::to_string(u.u.size()) + " displacements for " + std::to_string(size()) +
+                                " spheres (one per sphere of the reference)");
 }
 
 template <class T>

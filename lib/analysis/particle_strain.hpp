@@ -49,11 +49,11 @@ namespace grainproof::analysis {
 
 template <class T>
 struct ParticleStrains {
-  std::string name;                     // "bagi" or "bestfit"
-  std::vector<math::Mat3<T>> gradient;  // per sphere, e_ij = du_i/dx_j; zero where !valid
+  std::string name;                      // "bagi" or "bestfit"
+  std::vector<math::Mat3<T>> gradient;   // per sphere, e_ij = du_i/dx_j; zero where !valid
   std::vector<math::Mat3<T>> symmetric;  // (e + e^T) / 2: the strain
-  std::vector<char> valid;              // 1: computed; 0: not computable (see above)
-  std::vector<std::size_t> n_used;      // bagi: incident used cells (with multiplicity m_pc); bestfit: neighbours
+  std::vector<char> valid;               // 1: computed; 0: not computable (see above)
+  std::vector<std::size_t> n_used;       // bagi: incident used cells (with multiplicity m_pc); bestfit: neighbours
   std::size_t valid_count() const {
     std::size_t n = 0;
     for (char v : valid) n += v != 0;
@@ -77,7 +77,7 @@ class ParticleStrainSystem {
   std::size_t size() const { return tributary_.size(); }
   const std::vector<T>& tributary_volume() const { return tributary_; }  // V_p = (1/4) sum_c m_pc V^c
 
-  ParticleStrains<T> bagi_strain(const tessellation::Displacement<T>& u) const;      // eq. (14) per cell, mean per sphere
+  ParticleStrains<T> bagi_strain(const tessellation::Displacement<T>& u) const;     // eq. (14) per cell, mean per sphere
   ParticleStrains<T> bestfit_strain(const tessellation::Displacement<T>& u) const;  // eq. (41) per sphere
 
   tessellation::Displacement<T> affine(const math::Mat3<T>& E) const { return bagi_.affine(E); }
@@ -89,7 +89,7 @@ class ParticleStrainSystem {
 
   BagiSystem<T> bagi_;
   std::vector<T> tributary_;
-  std::vector<math::Mat3<T>> lxl_;   // per sphere: F = sum over its edges of l (x) l (reference geometry)
+  std::vector<math::Mat3<T>> lxl_;     // per sphere: F = sum over its edges of l (x) l (reference geometry)
   std::vector<std::size_t> edges_at_;  // per sphere: number of edges (neighbours) at it
 };
 

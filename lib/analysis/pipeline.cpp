@@ -24,14 +24,16 @@ void validate(const AnalysisRequest& q) {
   if (q.strains.empty() && !q.stress && !want_emt && !q.volume_fraction_box && !q.moving_average && !q.contacts &&
       q.explain == ExplainKind::none && !q.particle_strains)
     throw std::invalid_argument(
-        "nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --moving-average DIR, --contacts, --explain or --vtk FILE");
+        "nothing to do: give --strain LIST, --stress, --emt, --volume-fraction BOX, --moving-average DIR, --contacts, --explain or --vtk "
+        "FILE");
   if (q.density_reference && !want_emt)
     throw std::invalid_argument(fmt::format("--density-correction {}: needs --emt (it scales the EMT)", *q.density_reference));
   if (q.explain == ExplainKind::bestfit && q.sphere == 0) throw std::invalid_argument("--explain bestfit needs --sphere ID");
-  if ((q.stress || want_emt || q.contacts) && !(q.stiffness > 0) &&
-      !(want_emt && *q.emt == EmtConvention::tav && !q.stress && !q.contacts))
-    throw std::invalid_argument(fmt::format("--stiffness = {}: the contact stiffness k (N/m) must be given and > 0 for --stress, "
-                                            "--emt eq74 and --contacts (eq. 11, eq. 74)", q.stiffness));
+  if ((q.stress || want_emt || q.contacts) && !(q.stiffness > 0) && !(want_emt && *q.emt == EmtConvention::tav && !q.stress && !q.contacts))
+    throw std::invalid_argument(
+        fmt::format("--stiffness = {}: the contact stiffness k (N/m) must be given and > 0 for --stress, "
+                    "--emt eq74 and --contacts (eq. 11, eq. 74)",
+                    q.stiffness));
 }
 
 core::Selection parse_selection(const std::string& text, const core::PointSet<double>& reference) {
@@ -86,8 +88,7 @@ void contact_strains_stage(Run& run) {
   RotationSummary rot;
   rot.carried = !q.reference.orientation.empty() && !q.current.orientation.empty();
   rot.present = rot.carried && (q.reference.orientation_angles || q.current.orientation_angles);
-  const auto Q = rot.present ? relative_rotations(q.reference.orientation, q.current.orientation)
-                             : std::vector<math::Mat3<double>>{};
+  const auto Q = rot.present ? relative_rotations(q.reference.orientation, q.current.orientation) : std::vector<math::Mat3<double>>{};
   const auto& d = run.out.displacements;
   const auto cs = contact_strains(run.R(), net, d.u, d.cell_gradient, Q, run.out.in_reference, run.volume);
   if (run.wants("liao")) run.out.strains.push_back(named(cs.liao, "liao"));
@@ -220,8 +221,8 @@ AnalysisResult run_analysis(const AnalysisRequest& q) {
   const core::PointSet<double>& R = q.reference.points;
   const core::PointSet<double>& C = q.current.points;
   if (R.size() != C.size())
-    throw std::invalid_argument(fmt::format("current snapshot: {} spheres, the reference has {} (the snapshots must hold the same spheres)",
-                                            C.size(), R.size()));
+    throw std::invalid_argument(
+        fmt::format("current snapshot: {} spheres, the reference has {} (the snapshots must hold the same spheres)", C.size(), R.size()));
   if (!R.id.empty() && R.id != C.id) throw std::invalid_argument("current snapshot: the sphere ids differ from the reference's");
   AnalysisResult out;
   Run run{q, out, parse_selection(q.selection, R), {}};

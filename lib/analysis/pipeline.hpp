@@ -44,18 +44,18 @@ enum class ExplainKind { none, bagi, satake, bestfit };
 
 struct AnalysisRequest {
   AnalysisSnapshot reference, current;
-  std::string selection = "all";       // all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14)
-  std::vector<std::string> strains;    // names of strain_definitions(), each once
-  bool stress = false;                 // eq. (11), needs stiffness
-  std::optional<EmtConvention> emt;    // eq. (74) (needs stiffness) or eq. (147)
+  std::string selection = "all";            // all | center:N | box:x0,x1,y0,y1,z0,z1 | division:D (Table 14)
+  std::vector<std::string> strains;         // names of strain_definitions(), each once
+  bool stress = false;                      // eq. (11), needs stiffness
+  std::optional<EmtConvention> emt;         // eq. (74) (needs stiffness) or eq. (147)
   std::optional<double> density_reference;  // with emt: phi_reference of C phi_ref / phi_measured (sec. 5.2.4)
-  bool contacts = false;               // the HCP network check, needs stiffness
-  long sphere = 0;                     // > 0: with contacts, that sphere's listing (file id)
-  double stiffness = 0;                // contact stiffness k, N/m
+  bool contacts = false;                    // the HCP network check, needs stiffness
+  long sphere = 0;                          // > 0: with contacts, that sphere's listing (file id)
+  double stiffness = 0;                     // contact stiffness k, N/m
   std::optional<AlignedBox<double>> volume_fraction_box;
   std::optional<MovingAverageOptions> moving_average;  // its fraction.subtract_lenses is set from subtract_lenses
-  bool subtract_lenses = false;        // volume fraction and moving average
-  bool particle_strains = false;       // per-sphere bagi and bestfit strains at the current positions
+  bool subtract_lenses = false;                        // volume fraction and moving average
+  bool particle_strains = false;                       // per-sphere bagi and bestfit strains at the current positions
   ExplainKind explain = ExplainKind::none;
   std::function<void(const std::string&)> on_stage;  // called as each stage starts (may be empty)
 };
@@ -67,7 +67,7 @@ void validate(const AnalysisRequest& request);
 struct RotationSummary {
   bool present = false;  // both snapshots carry orientations and some angle is nonzero
   bool used = false;
-  bool carried = false;  // both snapshots carry orientations at all
+  bool carried = false;             // both snapshots carry orientations at all
   StrainResult<double> rotational;  // eq. (42): liao - cambou (when present)
 };
 
@@ -98,7 +98,7 @@ struct AnalysisResult {
   std::vector<StrainResult<double>> strains;  // in the order of strain_definitions()
   std::optional<RotationSummary> rotations;   // when liao or cambou was computed
   std::optional<ParticleStrainResult> particles;
-  std::optional<double> current_volume;       // the selection's volume in the current snapshot (stress, emt)
+  std::optional<double> current_volume;  // the selection's volume in the current snapshot (stress, emt)
   std::optional<math::Mat3<double>> stress;
   std::optional<EmtResult> emt;
   std::optional<ContactSummary> contacts;

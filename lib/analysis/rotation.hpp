@@ -30,8 +30,7 @@ math::Mat3<T> small_rotation(const math::Vec3<T>& phi) {
 // Orientation from MercuryDPM's Euler angles (e1, e2, e3) = (roll about x, pitch about y, yaw about z), as
 // Quaternion::getEuler() writes them: R = Rz(e3) Ry(e2) Rx(e1). A 2D file's angleZ is e3 (rotation about z).
 inline math::Mat3<double> euler_xyz_orientation(double e1, double e2, double e3) {
-  const double c1 = std::cos(e1), s1 = std::sin(e1), c2 = std::cos(e2), s2 = std::sin(e2), c3 = std::cos(e3),
-               s3 = std::sin(e3);
+  const double c1 = std::cos(e1), s1 = std::sin(e1), c2 = std::cos(e2), s2 = std::sin(e2), c3 = std::cos(e3), s3 = std::sin(e3);
   math::Mat3<double> R;
   R(0, 0) = c3 * c2, R(0, 1) = c3 * s2 * s1 - s3 * c1, R(0, 2) = c3 * s2 * c1 + s3 * s1;
   R(1, 0) = s3 * c2, R(1, 1) = s3 * s2 * s1 + c3 * c1, R(1, 2) = s3 * s2 * c1 - c3 * s1;
@@ -56,8 +55,8 @@ inline math::Mat3<double> quaternion_orientation(double w, double i, double j, d
 template <class T>
 std::vector<math::Mat3<T>> relative_rotations(const std::vector<math::Mat3<T>>& ref, const std::vector<math::Mat3<T>>& cur) {
   if (ref.size() != cur.size())
-    throw std::invalid_argument("rotations: " + std::to_string(ref.size()) + " reference orientations, " +
-                                std::to_string(cur.size()) + " current (one per sphere in both)");
+    throw std::invalid_argument("rotations: " + std::to_string(ref.size()) + " reference orientations, " + std::to_string(cur.size()) +
+                                " current (one per sphere in both)");
   std::vector<math::Mat3<T>> q(ref.size());
   for (std::size_t p = 0; p < ref.size(); ++p) q[p] = cur[p] * ref[p].transpose();
   return q;

@@ -11,11 +11,9 @@
 namespace grainproof::analysis {
 
 template <class T>
-SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Selection& selection,
-                              const tessellation::Options& options)
+SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Selection& selection, const tessellation::Options& options)
     : reference_(reference), frame_(tessellation::make_frame(reference)) {
-  tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::regular,
-                                   options);
+  tess_ = tessellation::tessellate(tessellation::combinatorial_input(reference_, frame_), tessellation::Kind::regular, options);
   selected_ = tessellation::selection_mask(reference_, frame_, selection);
   edges_ = tessellation::edge_table(tess_);
   const std::size_t ne = edges_.edges.size();
@@ -38,7 +36,7 @@ SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Se
     }
     cell_volume.add(tessellation::cell_geometry(x).volume);
     const math::Vec3<T> D = tessellation::power_center(x, w);  // eq. (47) Dirichlet center
-    std::array<math::Vec3<T>, 4> F;  // power center of the face opposite node k
+    std::array<math::Vec3<T>, 4> F;                            // power center of the face opposite node k
     F[0] = tessellation::power_center(x[1], x[2], x[3], w[1], w[2], w[3]);
     F[1] = tessellation::power_center(x[0], x[2], x[3], w[0], w[2], w[3]);
     F[2] = tessellation::power_center(x[0], x[1], x[3], w[0], w[1], w[3]);
@@ -85,8 +83,8 @@ math::Mat3<T> SatakeSystem<T>::branch_dual_sum() const {
 template <class T>
 tessellation::TessellationStrain<T> SatakeSystem<T>::strain(const tessellation::Displacement<T>& u) const {
   if (u.u.size() != frame_.x.size())
-    throw std::invalid_argument("satake: " + std::to_string(u.u.size()) + " displacements for " +
-                                std::to_string(frame_.x.size()) + " spheres");
+    throw std::invalid_argument("satake: " + std::to_string(u.u.size()) + " displacements for " + std::to_string(frame_.x.size()) +
+                                " spheres");
   tessellation::CascadeSum<math::Mat3<T>> s;
   for (std::size_t e = 0; e < h_.size(); ++e) {
     if (!used_[e]) continue;

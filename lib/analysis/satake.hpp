@@ -45,20 +45,18 @@ class SatakeSystem {
   const std::vector<char>& sphere_selected() const { return selected_; }
   const std::vector<char>& contact_used() const { return used_; }  // per edge
   std::size_t contacts_used() const { return contacts_used_; }
-  const std::vector<math::Vec3<T>>& branch() const { return branch_; }       // l_c per edge
-  const std::vector<math::Vec3<T>>& dual_branch() const { return h_; }       // eq. (49) h_c per edge
-  const std::vector<T>& contact_volume() const { return volume_c_; }         // eq. (51) V_c per edge
-  const T& volume() const { return volume_; }                                // sum of V_c over used contacts
-  const T& cell_volume() const { return cell_volume_; }                      // sum of the triangulation's cells
+  const std::vector<math::Vec3<T>>& branch() const { return branch_; }  // l_c per edge
+  const std::vector<math::Vec3<T>>& dual_branch() const { return h_; }  // eq. (49) h_c per edge
+  const std::vector<T>& contact_volume() const { return volume_c_; }    // eq. (51) V_c per edge
+  const T& volume() const { return volume_; }                           // sum of V_c over used contacts
+  const T& cell_volume() const { return cell_volume_; }                 // sum of the triangulation's cells
 
   // sum over the used contacts of l_c (x) h_c (= V I for the whole periodic system).
   math::Mat3<T> branch_dual_sum() const;
   // eq. (56) over the used contacts.
   tessellation::TessellationStrain<T> strain(const tessellation::Displacement<T>& u) const;
 
-  tessellation::Displacement<T> affine(const math::Mat3<T>& E) const {
-    return tessellation::affine_displacement(frame_, E);
-  }
+  tessellation::Displacement<T> affine(const math::Mat3<T>& E) const { return tessellation::affine_displacement(frame_, E); }
   tessellation::Displacement<T> displacement_to(const core::PointSet<T>& current) const {
     return tessellation::displacement_between(reference_, frame_, current);
   }

@@ -72,8 +72,9 @@ math::Mat<T, 3, M> solve3(math::Mat3<T> A, math::Mat<T, 3, M> B, const std::stri
     for (std::size_t r = col + 1; r < 3; ++r)
       if (abs_of(A(r, col)) > abs_of(A(piv, col))) piv = r;
     if (!(abs_of(A(piv, col)) > tiny))
-      throw std::domain_error(what + ": the 3x3 normal matrix is singular (the points or branch vectors span "
-                                     "fewer than 3 dimensions)");
+      throw std::domain_error(what +
+                              ": the 3x3 normal matrix is singular (the points or branch vectors span "
+                              "fewer than 3 dimensions)");
     std::swap(A.m[piv], A.m[col]);
     std::swap(B.m[piv], B.m[col]);
     for (std::size_t r = col + 1; r < 3; ++r) {

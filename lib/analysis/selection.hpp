@@ -41,8 +41,7 @@ std::array<double, 6> system_box(const core::PointSet<T>& ps) {
 // Throws for divisions < 0.
 template <class T>
 core::Selection division_cell(const core::PointSet<T>& ps, int divisions) {
-  if (divisions < 0)
-    throw std::invalid_argument("selection: divisions = " + std::to_string(divisions) + " must be >= 0");
+  if (divisions < 0) throw std::invalid_argument("selection: divisions = " + std::to_string(divisions) + " must be >= 0");
   const auto b = system_box(ps);
   core::Selection s;
   s.kind = core::Selection::Kind::box;
@@ -109,8 +108,7 @@ std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel
 template <class T>
 std::optional<T> selection_volume(const core::PointSet<T>& ps, const core::Selection& sel) {
   if (sel.kind == core::Selection::Kind::center) return std::nullopt;
-  if (sel.kind == core::Selection::Kind::box)
-    return T((sel.box[1] - sel.box[0]) * (sel.box[3] - sel.box[2]) * (sel.box[5] - sel.box[4]));
+  if (sel.kind == core::Selection::Kind::box) return T((sel.box[1] - sel.box[0]) * (sel.box[3] - sel.box[2]) * (sel.box[5] - sel.box[4]));
   if (ps.boundary != core::Boundary::open) return ps.box_length[0] * ps.box_length[1] * ps.box_length[2];
   return std::nullopt;
 }

@@ -68,12 +68,11 @@ struct AlignedBox {
     for (std::size_t k = 0; k < 3; ++k) {
       const bool finite = isfinite(static_cast<double>(low[k])) && isfinite(static_cast<double>(high[k]));
       if (!finite)
-        throw std::invalid_argument(what + ": " + axis[k] + " bounds " + std::to_string(static_cast<double>(low[k])) +
-                                    ", " + std::to_string(static_cast<double>(high[k])) + " must be finite");
+        throw std::invalid_argument(what + ": " + axis[k] + " bounds " + std::to_string(static_cast<double>(low[k])) + ", " +
+                                    std::to_string(static_cast<double>(high[k])) + " must be finite");
       if (high[k] < low[k])
-        throw std::invalid_argument(what + ": low " + axis[k] + " = " + std::to_string(static_cast<double>(low[k])) +
-                                    " > high " + axis[k] + " = " + std::to_string(static_cast<double>(high[k])) +
-                                    " (need low <= high)");
+        throw std::invalid_argument(what + ": low " + axis[k] + " = " + std::to_string(static_cast<double>(low[k])) + " > high " + axis[k] +
+                                    " = " + std::to_string(static_cast<double>(high[k])) + " (need low <= high)");
     }
   }
 };
@@ -120,8 +119,8 @@ T orthant_plane_term(const T& s, const T& z, const T& Y) {
 // cap formula was used (two of a, b, c zero), whose error is relative rather than absolute.
 template <class T>
 T orthant_volume(T a, T b, T c, bool& cap) {
-  using std::sqrt;
   using std::max;
+  using std::sqrt;
   cap = false;
   if (a > b) std::swap(a, b);
   if (b > c) std::swap(b, c);
@@ -138,13 +137,12 @@ T orthant_volume(T a, T b, T c, bool& cap) {
   using std::atan2;
   const T one_a2 = (T(1) - a) * (T(1) + a);
   const T zm = sqrt(max(T(0), T(one_a2 - b * b)));
-  const T g_top = a * b * zm / T(3) - a * (T(3) - a * a) / T(6) * atan2(zm, b) -
-                  b * (T(3) - b * b) / T(6) * atan2(zm, a) + (atan2(a * zm, b) + atan2(b * zm, a)) / T(3);
+  const T g_top = a * b * zm / T(3) - a * (T(3) - a * a) / T(6) * atan2(zm, b) - b * (T(3) - b * b) / T(6) * atan2(zm, a) +
+                  (atan2(a * zm, b) + atan2(b * zm, a)) / T(3);
   // G(c) = a b c + pi/4 (c - c^3/3) - T_a(c) - T_b(c)
   const T Ya = sqrt(max(T(0), T(one_a2 - c * c)));
   const T Yb = sqrt(max(T(0), T((T(1) - b) * (T(1) + b) - c * c)));
-  const T g_c = a * b * c + pi_of<T>() / T(4) * (c - c * c * c / T(3)) - orthant_plane_term(a, c, Ya) -
-                orthant_plane_term(b, c, Yb);
+  const T g_c = a * b * c + pi_of<T>() / T(4) * (c - c * c * c / T(3)) - orthant_plane_term(a, c, Ya) - orthant_plane_term(b, c, Yb);
   return max(T(0), T(g_top - g_c));
 }
 
@@ -193,9 +191,9 @@ constexpr int cap_error_constant = 16;      // relative error of one cap term in
 template <class T>
 VolumeBound<T> sphere_box_volume_in(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box) {
   using std::abs;
+  using std::isfinite;
   using std::max;
   using std::min;
-  using std::isfinite;
   if (!(radius > T(0)) || !isfinite(static_cast<double>(radius)))
     throw std::invalid_argument("sphere-box volume: radius = " + std::to_string(static_cast<double>(radius)) +
                                 " must be positive and finite");
@@ -273,9 +271,9 @@ struct Pt2 {
 template <class T>
 T disk_triangle_area(const Pt2<T>& p, const Pt2<T>& q, const T& rho) {
   using std::atan2;
-  using std::sqrt;
   using std::max;
   using std::min;
+  using std::sqrt;
   auto cross = [](const Pt2<T>& a, const Pt2<T>& b) { return a.u * b.v - a.v * b.u; };
   auto dotp = [](const Pt2<T>& a, const Pt2<T>& b) { return a.u * b.u + a.v * b.v; };
   auto sector = [&](const Pt2<T>& a, const Pt2<T>& b) { return rho * rho / T(2) * atan2(cross(a, b), dotp(a, b)); };
@@ -296,8 +294,7 @@ T disk_triangle_area(const Pt2<T>& p, const Pt2<T>& q, const T& rho) {
 
 // Area of the disk with center o and radius rho in the plane spanned by the orthonormal e1, e2, inside the box.
 template <class T>
-T disk_box_area(const math::Vec3<T>& o, const T& rho, const math::Vec3<T>& e1, const math::Vec3<T>& e2,
-                const AlignedBox<T>& box) {
+T disk_box_area(const math::Vec3<T>& o, const T& rho, const math::Vec3<T>& e1, const math::Vec3<T>& e2, const AlignedBox<T>& box) {
   using std::sqrt;
   if (!(rho > T(0))) return T(0);
   bool inside = true;
@@ -375,8 +372,8 @@ T gauss_kronrod(const F& f, const T& a, const T& b, const T& tol, int depth, T& 
 // The cap of height h of sphere (c, r) in direction m (unit), {p in ball : (p - c).m >= r - h}, inside the box:
 // the integral over s in [0, h] of the area of the disk at c + (r - s) m with radius^2 = s (2 r - s).
 template <class T>
-VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Vec3<T>& m, const T& h,
-                              const AlignedBox<T>& box, const T& tol) {
+VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Vec3<T>& m, const T& h, const AlignedBox<T>& box,
+                              const T& tol) {
   using std::abs;
   using std::sqrt;
   if (!(h > T(0))) return {T(0), T(0)};
@@ -461,10 +458,10 @@ VolumeBound<T> cap_box_volume(const math::Vec3<T>& c, const T& r, const math::Ve
 // comment); the error bound includes the Gauss-Kronrod error estimate, asked to meet
 // max(rel_tol x lens volume, abs_tol).
 template <class T>
-VolumeBound<T> lens_box_volume(const math::Vec3<T>& ci, const T& ri, const math::Vec3<T>& cj, const T& rj,
-                               const AlignedBox<T>& box, const T& rel_tol = T(1e-10), const T& abs_tol = T(0)) {
-  using std::sqrt;
+VolumeBound<T> lens_box_volume(const math::Vec3<T>& ci, const T& ri, const math::Vec3<T>& cj, const T& rj, const AlignedBox<T>& box,
+                               const T& rel_tol = T(1e-10), const T& abs_tol = T(0)) {
   using std::abs;
+  using std::sqrt;
   box.validate("lens-box volume: box");
   const math::Vec3<T> b = cj - ci;
   const T d = sqrt(math::dot(b, b));

@@ -35,11 +35,11 @@ namespace grainproof::analysis {
 
 template <class T>
 struct StrainResult {
-  std::string name;            // bestfit, liao, cambou, cambou_delaunay, rotational
-  math::Mat3<T> gradient;      // e_ij = du_i/dx_j
-  math::Mat3<T> symmetric;     // (e + e^T)/2
-  std::optional<T> volume;     // the definitions of sec. 2.3 have no volume of their own: the region's, if given
-  std::size_t n_used = 0;      // spheres (bestfit) or pairs (the others)
+  std::string name;         // bestfit, liao, cambou, cambou_delaunay, rotational
+  math::Mat3<T> gradient;   // e_ij = du_i/dx_j
+  math::Mat3<T> symmetric;  // (e + e^T)/2
+  std::optional<T> volume;  // the definitions of sec. 2.3 have no volume of their own: the region's, if given
+  std::size_t n_used = 0;   // spheres (bestfit) or pairs (the others)
 };
 
 // A pair of spheres for eqs. (40)-(41): l = x_j + h image - x_i.
@@ -59,10 +59,9 @@ struct DisplacementField {
 template <class T>
 DisplacementField<T> displacements(const core::PointSet<T>& ref, const core::PointSet<T>& cur) {
   if (ref.size() != cur.size())
-    throw std::invalid_argument("strain: reference has " + std::to_string(ref.size()) + " spheres, current " +
-                                std::to_string(cur.size()) + " (the snapshots must share ids and order)");
-  if (ref.boundary != cur.boundary)
-    throw std::invalid_argument("strain: reference and current snapshots have different boundary kinds");
+    throw std::invalid_argument("strain: reference has " + std::to_string(ref.size()) + " spheres, current " + std::to_string(cur.size()) +
+                                " (the snapshots must share ids and order)");
+  if (ref.boundary != cur.boundary) throw std::invalid_argument("strain: reference and current snapshots have different boundary kinds");
   DisplacementField<T> f;
   const Cell<T> cell = Cell<T>::of(cur);
   f.u.resize(ref.size());
@@ -74,8 +73,7 @@ DisplacementField<T> displacements(const core::PointSet<T>& ref, const core::Poi
 
 namespace detail {
 template <class T>
-StrainResult<T> finish(std::string name, const math::Mat3<T>& B, const math::Mat3<T>& A, std::size_t n,
-                       std::optional<T> volume) {
+StrainResult<T> finish(std::string name, const math::Mat3<T>& B, const math::Mat3<T>& A, std::size_t n, std::optional<T> volume) {
   // e A = B  <=>  A e^T = B^T (A symmetric)
   StrainResult<T> r;
   r.name = std::move(name);
@@ -98,12 +96,11 @@ StrainResult<T> zero_result(std::string name, std::size_t n, std::optional<T> vo
 // eqs. (30)-(33) over the spheres with in[p] != 0 (empty: all). Positions are the reference ones as stored
 // (a periodic snapshot's wrapped positions: the fit then depends on where the box is cut -- see the tests).
 template <class T>
-StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::vector<math::Vec3<T>>& u,
-                                     const std::vector<char>& in = {}, std::optional<T> volume = std::nullopt) {
+StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::vector<math::Vec3<T>>& u, const std::vector<char>& in = {},
+                                     std::optional<T> volume = std::nullopt) {
   const std::size_t N = ref.size();
   if (u.size() != N)
-    throw std::invalid_argument("strain bestfit: " + std::to_string(u.size()) + " displacements for " +
-                                std::to_string(N) + " spheres");
+    throw std::invalid_argument("strain bestfit: " + std::to_string(u.size()) + " displacements for " + std::to_string(N) + " spheres");
   math::Vec3<T> xm, um;
   std::size_t n = 0;
   for (std::size_t p = 0; p < N; ++p)
@@ -189,11 +186,11 @@ ContactStrains<T> contact_strains(const core::PointSet<T>& ref, const ContactNet
                                   const math::Mat3<T>& cell_gradient = {}, const std::vector<math::Mat3<T>>& rotation = {},
                                   const std::vector<char>& in = {}, std::optional<T> volume = std::nullopt) {
   if (u.size() != ref.size())
-    throw std::invalid_argument("strain liao/cambou: " + std::to_string(u.size()) + " displacements for " +
-                                std::to_string(ref.size()) + " spheres");
+    throw std::invalid_argument("strain liao/cambou: " + std::to_string(u.size()) + " displacements for " + std::to_string(ref.size()) +
+                                " spheres");
   if (!rotation.empty() && rotation.size() != ref.size())
-    throw std::invalid_argument("strain liao/cambou: " + std::to_string(rotation.size()) + " rotations for " +
-                                std::to_string(ref.size()) + " spheres (give one per sphere or none)");
+    throw std::invalid_argument("strain liao/cambou: " + std::to_string(rotation.size()) + " rotations for " + std::to_string(ref.size()) +
+                                " spheres (give one per sphere or none)");
   const Cell<T> cell = Cell<T>::of(ref);
   math::Mat3<T> F, D, R;
   std::size_t n = 0;

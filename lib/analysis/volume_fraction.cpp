@@ -58,8 +58,7 @@ T narrow(const W& x) {
 
 // Evaluates the closed form in W; true if the bound meets the tolerance.
 template <class W, class T>
-bool evaluate_in(const math::Vec3<T>& c, const T& r, const AlignedBox<T>& box, const T& rel_tol, const T& abs_tol,
-                 VolumeBound<T>& out) {
+bool evaluate_in(const math::Vec3<T>& c, const T& r, const AlignedBox<T>& box, const T& rel_tol, const T& abs_tol, VolumeBound<T>& out) {
   AlignedBox<W> b{widen<W>(box.low), widen<W>(box.high)};
   const VolumeBound<W> v = sphere_box_volume_in<W>(widen<W>(c), widen<W>(r), b);
   using std::min;
@@ -142,8 +141,7 @@ void for_each_overlapping_pair(const std::vector<Piece<T>>& pieces, const Aligne
     return c;
   };
   auto key = [](const std::array<std::int64_t, 3>& c) {
-    return (static_cast<std::uint64_t>(c[0]) << 42) ^ (static_cast<std::uint64_t>(c[1]) << 21) ^
-           static_cast<std::uint64_t>(c[2]);
+    return (static_cast<std::uint64_t>(c[0]) << 42) ^ (static_cast<std::uint64_t>(c[1]) << 21) ^ static_cast<std::uint64_t>(c[2]);
   };
   std::vector<std::pair<std::uint64_t, std::size_t>> order(pieces.size());
   for (std::size_t i = 0; i < pieces.size(); ++i) order[i] = {key(cell(pieces[i].center)), i};
@@ -249,8 +247,7 @@ VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<
     for (const auto& [i, j] : pairs) {
       const Piece<T>& a = touching[i];
       const Piece<T>& b = touching[j];
-      const VolumeBound<T> v =
-          lens_box_volume(a.center, a.radius, b.center, b.radius, box, T(0), lens_abs_tol);
+      const VolumeBound<T> v = lens_box_volume(a.center, a.radius, b.center, b.radius, box, T(0), lens_abs_tol);
       if (!(v.volume > T(0))) continue;
       lens.add(v.volume);
       err += v.error_bound;
@@ -275,8 +272,7 @@ AlignedBox<T> packing_box(const core::PointSet<T>& ps) {
 namespace {
 void check_divisions(int divisions) {
   if (divisions < 0 || divisions > 1000000)
-    throw std::invalid_argument("sub-cell: divisions = " + std::to_string(divisions) +
-                                " (cuts per axis; need 0 <= divisions <= 1e6)");
+    throw std::invalid_argument("sub-cell: divisions = " + std::to_string(divisions) + " (cuts per axis; need 0 <= divisions <= 1e6)");
 }
 }  // namespace
 
@@ -309,10 +305,14 @@ ShiftDirection parse_shift_direction(const std::string& text) {
 
 const char* shift_direction_name(ShiftDirection d) {
   switch (d) {
-    case ShiftDirection::x: return "x";
-    case ShiftDirection::y: return "y";
-    case ShiftDirection::z: return "z";
-    case ShiftDirection::diagonal: return "diagonal";
+    case ShiftDirection::x:
+      return "x";
+    case ShiftDirection::y:
+      return "y";
+    case ShiftDirection::z:
+      return "z";
+    case ShiftDirection::diagonal:
+      return "diagonal";
   }
   return "?";
 }
@@ -320,8 +320,7 @@ const char* shift_direction_name(ShiftDirection d) {
 template <class T>
 AlignedBox<T> moving_average_cell(const AlignedBox<T>& whole, const MovingAverageOptions& options, int sample) {
   check_divisions(options.divisions);
-  if (options.samples < 1)
-    throw std::invalid_argument("moving average: samples = " + std::to_string(options.samples) + " (need >= 1)");
+  if (options.samples < 1) throw std::invalid_argument("moving average: samples = " + std::to_string(options.samples) + " (need >= 1)");
   if (!(options.reach < 1e6))
     throw std::invalid_argument("moving average: reach = " + std::to_string(options.reach) + " (cell edges; need < 1e6)");
   if (sample < 0 || sample >= options.samples)
@@ -362,13 +361,12 @@ MovingAverage<T> moving_average(const core::PointSet<T>& ps, const AlignedBox<T>
   return out;
 }
 
-#define GRAINPROOF_VOLUME_FRACTION(T)                                                                                  \
-  template VolumeBound<T> sphere_box_volume<T>(const math::Vec3<T>&, const T&, const AlignedBox<T>&, const T&,        \
-                                               const T&);                                                             \
+#define GRAINPROOF_VOLUME_FRACTION(T)                                                                                          \
+  template VolumeBound<T> sphere_box_volume<T>(const math::Vec3<T>&, const T&, const AlignedBox<T>&, const T&, const T&);      \
   template VolumeFraction<T> volume_fraction<T>(const core::PointSet<T>&, const AlignedBox<T>&, const VolumeFractionOptions&); \
-  template AlignedBox<T> packing_box<T>(const core::PointSet<T>&);                                                          \
-  template AlignedBox<T> center_cell<T>(const AlignedBox<T>&, int, EvenCenter);                                       \
-  template AlignedBox<T> moving_average_cell<T>(const AlignedBox<T>&, const MovingAverageOptions&, int);             \
+  template AlignedBox<T> packing_box<T>(const core::PointSet<T>&);                                                             \
+  template AlignedBox<T> center_cell<T>(const AlignedBox<T>&, int, EvenCenter);                                                \
+  template AlignedBox<T> moving_average_cell<T>(const AlignedBox<T>&, const MovingAverageOptions&, int);                       \
   template MovingAverage<T> moving_average<T>(const core::PointSet<T>&, const AlignedBox<T>&, const MovingAverageOptions&);
 
 GRAINPROOF_VOLUME_FRACTION(double)

@@ -17,7 +17,8 @@
 // Accuracy (double): each cut sphere is evaluated with an absolute tolerance rel_tol |box| / (2 n_cut),
 // escalating its precision when needed (sphere_box_volume below), so the spheres contribute at most
 // rel_tol/2 to the fraction's error; each lens cut by the box to rel_tol |box| / (2 n_lenses) by its
-// quadrature estimate; error_bound adds these, the round-off of the whole spheres and of the sums. Image positions are formed in T (p + m L): a perturbation of a center by u |p + m L|.
+// quadrature estimate; error_bound adds these, the round-off of the whole spheres and of the sums. Image positions are formed in T (p + m
+// L): a perturbation of a center by u |p + m L|.
 #pragma once
 
 #include <cstddef>
@@ -34,8 +35,8 @@ namespace grainproof::analysis {
 // exactly converted inputs. Instantiated for double, boost float128 and mpfr_float_50 (volume_fraction.cpp).
 // The returned bound meets the tolerance unless V < ~1e-80 r^3 (then it is the 100-digit bound).
 template <class T>
-VolumeBound<T> sphere_box_volume(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box,
-                                 const T& rel_tol = T(1e-13), const T& abs_tol = T(0));
+VolumeBound<T> sphere_box_volume(const math::Vec3<T>& center, const T& radius, const AlignedBox<T>& box, const T& rel_tol = T(1e-13),
+                                 const T& abs_tol = T(0));
 
 struct VolumeFractionOptions {
   bool subtract_lenses = false;  // subtract |B_i n B_j n box| for every overlapping pair
@@ -48,11 +49,11 @@ template <class T>
 struct VolumeFraction {
   AlignedBox<T> box;
   T box_volume{0};
-  T solid_volume{0};  // sum of |B_i n box|
-  T lens_volume{0};   // sum of |B_i n B_j n box| subtracted (0 unless subtract_lenses)
-  T fraction{0};      // (solid - lens) / box volume
-  T spheres{0};       // sum of |B_i n box| / |B_i|: the number of spheres in the box (Table 14's N)
-  T error_bound{0};   // on `fraction`
+  T solid_volume{0};       // sum of |B_i n box|
+  T lens_volume{0};        // sum of |B_i n B_j n box| subtracted (0 unless subtract_lenses)
+  T fraction{0};           // (solid - lens) / box volume
+  T spheres{0};            // sum of |B_i n box| / |B_i|: the number of spheres in the box (Table 14's N)
+  T error_bound{0};        // on `fraction`
   std::size_t whole = 0;   // sphere images wholly inside the box
   std::size_t cut = 0;     // sphere images cut by the box's faces
   std::size_t lenses = 0;  // lenses with a part inside the box

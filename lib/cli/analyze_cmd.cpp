@@ -145,8 +145,10 @@ sim::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
 
 int analyze(const AnalyzeOptions& o) {
   const auto r = sim::analyze_files(parse_request(o));
-  if (o.json_out) std::cout << sim::analyze_files_json(r).dump(1) << "\n";
-  else std::cout << sim::analyze_files_text(r);
+  if (o.json_out)
+    std::cout << sim::analyze_files_json(r).dump(1) << "\n";
+  else
+    std::cout << sim::analyze_files_text(r);
   return exit_ok;
 }
 
@@ -187,7 +189,8 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("--density-correction", o->density_correction,
                   "with --emt: also C phi_ref / phi_measured (sec. 5.2.4), phi_measured the exact volume fraction of the "
                   "selection's box (else the packing's); phi_ref a number or hcp (pi/(3 sqrt2))");
-  cmd->add_flag("--contacts", o->contacts, "contact network of the current snapshot against the exact HCP (sec. 5.2.2; with --sphere: Table 9/11/12 listing)");
+  cmd->add_flag("--contacts", o->contacts,
+                "contact network of the current snapshot against the exact HCP (sec. 5.2.2; with --sphere: Table 9/11/12 listing)");
   cmd->add_option("--stiffness", o->stiffness, "contact stiffness k, N/m (forces k delta)");
   cmd->add_option("--explain", o->explain, "worked computation in Markdown: bagi or satake (--edge M-N), bestfit (--sphere ID)")
       ->check(CLI::IsMember({"bagi", "satake", "bestfit"}));

@@ -51,7 +51,8 @@ void import_lammps(const ImportOptions& o) {
   const bool periodic = last.periodic[0] && last.periodic[1] && last.periodic[2];
   const bool walls = !last.periodic[0] && !last.periodic[1] && !last.periodic[2];
   if (!periodic && !walls)
-    throw std::invalid_argument(o.dump + ": BOX BOUNDS mixes periodic and non-periodic axes (grainproof knows a periodic box or six walls)");
+    throw std::invalid_argument(o.dump +
+                                ": BOX BOUNDS mixes periodic and non-periodic axes (grainproof knows a periodic box or six walls)");
   // the wall file: the given one, else the exporter's beside the dump
   std::string walls_file = o.walls;
   namespace fs = std::filesystem;
@@ -61,8 +62,8 @@ void import_lammps(const ImportOptions& o) {
     if (fs::exists(beside, ec)) walls_file = beside.string();
   }
   if (!walls_file.empty() && periodic)
-    throw std::invalid_argument(fmt::format("--walls {}: {} is periodic (BOX BOUNDS pp pp pp); a wall file belongs to a boundary f f f dump",
-                                            walls_file, o.dump));
+    throw std::invalid_argument(
+        fmt::format("--walls {}: {} is periodic (BOX BOUNDS pp pp pp); a wall file belongs to a boundary f f f dump", walls_file, o.dump));
   std::map<long, io::LammpsWallRecord> wall_at;  // by timestep
   if (!walls_file.empty()) {
     for (const auto& r : io::read_lammps_walls_file(walls_file)) {
@@ -70,8 +71,8 @@ void import_lammps(const ImportOptions& o) {
         // LAMMPS' time is the sum of its runs' step counts times dt: timestep x dt to round-off, 1e-12 relative
         const double t = static_cast<double>(r.step) * o.dt;
         if (std::abs(r.time - t) > 1e-12 * std::max(std::abs(t), o.dt))
-          throw std::invalid_argument(fmt::format("{}:{}: time = {}: must be timestep x --dt = {} x {} = {} (to 1e-12 relative)", walls_file,
-                                                  r.line, r.time, r.step, o.dt, t));
+          throw std::invalid_argument(fmt::format("{}:{}: time = {}: must be timestep x --dt = {} x {} = {} (to 1e-12 relative)",
+                                                  walls_file, r.line, r.time, r.step, o.dt, t));
       }
       wall_at[r.step] = r;
     }
@@ -79,12 +80,13 @@ void import_lammps(const ImportOptions& o) {
       bool found = false;
       for (const auto& s : snaps) found = found || s.timestep == step;
       if (!found)
-        throw std::invalid_argument(fmt::format("{}:{}: step = {}: not a TIMESTEP of {} (one line per dump snapshot)", walls_file, r.line,
-                                                step, o.dump));
+        throw std::invalid_argument(
+            fmt::format("{}:{}: step = {}: not a TIMESTEP of {} (one line per dump snapshot)", walls_file, r.line, step, o.dump));
     }
     for (const auto& s : snaps)
       if (!wall_at.count(s.timestep))
-        throw std::invalid_argument(fmt::format("{}: no line for TIMESTEP {} of {} (one line per dump snapshot)", walls_file, s.timestep, o.dump));
+        throw std::invalid_argument(
+            fmt::format("{}: no line for TIMESTEP {} of {} (one line per dump snapshot)", walls_file, s.timestep, o.dump));
   } else if (walls && !o.quiet) {
     std::cerr << "grainproof import lammps: warning: " << io::missing_wall_file_warning(o.dump) << "\n";
   }
@@ -161,8 +163,8 @@ void import_lammps(const ImportOptions& o) {
   j["steps"] = last.timestep;
   io::write_file_atomically((std::filesystem::path(o.out) / "summary.json").string(), j.dump(1) + "\n");
   if (!o.quiet)
-    std::cout << fmt::format("grainproof import lammps: {} snapshots of {} atoms from {} -> {}/grainproof.data, {}/summary.json\n", out.size(),
-                             last.id.size(), o.dump, o.out, o.out);
+    std::cout << fmt::format("grainproof import lammps: {} snapshots of {} atoms from {} -> {}/grainproof.data, {}/summary.json\n",
+                             out.size(), last.id.size(), o.dump, o.out, o.out);
 }
 }  // namespace
 
@@ -170,15 +172,18 @@ void register_import(CLI::App& app) {
   auto* cmd = app.add_subcommand("import", "Read another engine's output into a grainproof run directory: `import lammps DUMP --out DIR`");
   cmd->require_subcommand(1);
   auto o = std::make_shared<ImportOptions>();
-  auto* lmp = cmd->add_subcommand("lammps", "LAMMPS dump custom (any column order: the ITEM: ATOMS header decides; id and x y z needed) and "
-                                            "optionally its data file -> DIR/grainproof.data (MercuryDPM .data, every snapshot) + "
-                                            "DIR/summary.json, read by grainproof analyze");
+  auto* lmp = cmd->add_subcommand("lammps",
+                                  "LAMMPS dump custom (any column order: the ITEM: ATOMS header decides; id and x y z needed) and "
+                                  "optionally its data file -> DIR/grainproof.data (MercuryDPM .data, every snapshot) + "
+                                  "DIR/summary.json, read by grainproof analyze");
   lmp->add_option("dump", o->dump, "the dump file")->required();
   lmp->add_option("--data", o->data, "the LAMMPS data file of the run (radii; the reference state if the dump lacks timestep 0)");
   lmp->add_option("--out", o->out, "output directory (created if missing)")->required();
-  auto* dt = lmp->add_option("--dt", o->dt, "seconds per timestep for the snapshot times (default: the wall file's times, else 1: times are timesteps)");
-  lmp->add_option("--walls", o->walls, "the wall file of a wall run (default: grainproof.walls beside the dump, if present): the walls of "
-                                       "every snapshot and their forces");
+  auto* dt = lmp->add_option("--dt", o->dt,
+                             "seconds per timestep for the snapshot times (default: the wall file's times, else 1: times are timesteps)");
+  lmp->add_option("--walls", o->walls,
+                  "the wall file of a wall run (default: grainproof.walls beside the dump, if present): the walls of "
+                  "every snapshot and their forces");
   lmp->add_option("--radius", o->radius, "sphere radius (m) when neither the dump nor the data file gives one");
   lmp->add_flag("-q,--quiet", o->quiet, "print nothing on success");
   lmp->callback([o, dt] {

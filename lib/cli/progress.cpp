@@ -22,8 +22,8 @@ std::string ProgressBar::clock(double s) {
   return fmt::format("{}:{:02d}", t / 60, t % 60);
 }
 
-std::string ProgressBar::render(const std::string& label, const std::string& unit, std::int64_t done, std::int64_t total,
-                                double elapsed, int width) {
+std::string ProgressBar::render(const std::string& label, const std::string& unit, std::int64_t done, std::int64_t total, double elapsed,
+                                int width) {
   const double f = total > 0 ? std::clamp(static_cast<double>(done) / static_cast<double>(total), 0.0, 1.0) : 0.0;
   const int fill = static_cast<int>(f * width);
   std::string bar(static_cast<std::size_t>(fill), '=');

@@ -26,8 +26,8 @@ class ProgressBar {
 
   // One bar line (no '\r'), for `elapsed` seconds spent on `done` of `total`: the ETA extrapolates the
   // rate so far linearly, "ETA --" before anything is done.
-  static std::string render(const std::string& label, const std::string& unit, std::int64_t done, std::int64_t total,
-                            double elapsed, int width = 30);
+  static std::string render(const std::string& label, const std::string& unit, std::int64_t done, std::int64_t total, double elapsed,
+                            int width = 30);
   static std::string clock(double seconds);  // 0:07, 12:34, 1:02:03
 
  private:

@@ -2,8 +2,8 @@
 // [--python /usr/bin/python3] [--no-plot] [--studies DIR]: the validation reports. For every page named by a case's `report`
 // field: the data of its figures (<out>/data/<page>.json), the figures drawn by plot.py (<out>/figures/),
 // <out>/<page>.md and <out>/<page>.tex; the pages of the studies whose data is under DIR (default <out>/data:
-// error-vs-runtime/, lammps-crosscheck/, scale-walls/; studies/README.md); then <out>/index.md and .tex listing every <out>/*.md (pages other
-// tools wrote there included). Exit 0 written, 2 bad usage or bad input.
+// error-vs-runtime/, lammps-crosscheck/, scale-walls/; studies/README.md); then <out>/index.md and .tex listing every <out>/*.md (pages
+// other tools wrote there included). Exit 0 written, 2 bad usage or bad input.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -61,8 +61,8 @@ nlohmann::json draw(const ReportOptions& o, const std::vector<std::string>& page
   if (script.empty()) script = fs::exists(fs::path(o.out) / "plot.py") ? (fs::path(o.out) / "plot.py").string() : "reports/plot.py";
   if (!fs::exists(script)) return all("the plot script " + script + " does not exist");
   if (!fs::exists(o.python)) return all("no Python at " + o.python);
-  std::string cmd = shell_quote(o.python) + " " + shell_quote(script) + " --data " + shell_quote((fs::path(o.out) / "data").string()) + " --out " +
-                    shell_quote((fs::path(o.out) / "figures").string());
+  std::string cmd = shell_quote(o.python) + " " + shell_quote(script) + " --data " + shell_quote((fs::path(o.out) / "data").string()) +
+                    " --out " + shell_quote((fs::path(o.out) / "figures").string());
   for (const auto& p : pages) cmd += " " + shell_quote(p);
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return all("cannot start " + o.python);
@@ -70,21 +70,24 @@ nlohmann::json draw(const ReportOptions& o, const std::vector<std::string>& page
   char buf[4096];
   while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) text.append(buf, n);
   const int rc = pclose(pipe);
-  if (rc != 0) return all("reports/plot.py failed (exit status " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "; its error is on stderr)");
+  if (rc != 0)
+    return all("reports/plot.py failed (exit status " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "; its error is on stderr)");
   nlohmann::json got;
   try {
     got = nlohmann::json::parse(text);
   } catch (const std::exception&) {
     return all("reports/plot.py printed no status object");
   }
-  for (const auto& id : ids) status[id] = got.contains(id) && got[id].is_string() ? got[id] : nlohmann::json("reports/plot.py did not draw it");
+  for (const auto& id : ids)
+    status[id] = got.contains(id) && got[id].is_string() ? got[id] : nlohmann::json("reports/plot.py did not draw it");
   return status;
 }
 }  // namespace
 
 void register_report(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
-  auto* cmd = app.add_subcommand("report", "Write the validation reports (Markdown, LaTeX, figures) from the results of `grainproof verify --json`");
+  auto* cmd = app.add_subcommand("report",
+                                 "Write the validation reports (Markdown, LaTeX, figures) from the results of `grainproof verify --json`");
   cmd->add_option("--results", o->results, "the JSON written by `grainproof verify --json`")->required();
   cmd->add_option("--out", o->out, "the reports directory (default reports)");
   cmd->add_option("--theory", o->theory, "the JSON of `grainproof theory --json` (default: computed)");
@@ -103,7 +106,8 @@ void register_report(CLI::App& app) {
       for (const auto& e : fs::directory_iterator(fs::path(o->out) / "figures"))
         for (const auto& p : pages)
           for (const char* kind : {"-volume-fraction", "-energy-decay", "-energies", "-stress-strain-"})  // page_data's ids
-            if (e.is_regular_file() && e.path().extension() == ".png" && e.path().filename().string().rfind(p + kind, 0) == 0) fs::remove(e.path());
+            if (e.is_regular_file() && e.path().extension() == ".png" && e.path().filename().string().rfind(p + kind, 0) == 0)
+              fs::remove(e.path());
       std::vector<std::string> ids;
       for (const auto& p : pages) {
         const auto data = report::page_data(results, p, theory);

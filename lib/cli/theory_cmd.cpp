@@ -36,8 +36,9 @@ void register_theory(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "print every quantity as one JSON object on stdout");
   cmd->add_option("--md", opts->md, "write the theory report as Markdown to this file (e.g. reports/theory.md)");
   cmd->add_option("--tex", opts->tex, "write the theory report as LaTeX to this file (e.g. reports/theory.tex)");
-  cmd->add_option("--packing", opts->packing,
-                  "with --json: only the wall packing of this size (n,p,q): N (eq. 141), walls (eqs. 138-140), wall contacts, t_c (eq. 117)")
+  cmd->add_option(
+         "--packing", opts->packing,
+         "with --json: only the wall packing of this size (n,p,q): N (eq. 141), walls (eqs. 138-140), wall contacts, t_c (eq. 117)")
       ->delimiter(',')
       ->expected(3);
   cmd->callback([opts] {

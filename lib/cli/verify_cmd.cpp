@@ -25,7 +25,8 @@ struct VerifyOptions {
 
 void register_verify(CLI::App& app) {
   auto o = std::make_shared<VerifyOptions>();
-  auto* cmd = app.add_subcommand("verify", "Run the physics validation cases (verify/cases/*.toml): simulation against exact theory, thesis beside");
+  auto* cmd = app.add_subcommand("verify",
+                                 "Run the physics validation cases (verify/cases/*.toml): simulation against exact theory, thesis beside");
   cmd->add_option("--label", o->label, "only the cases with this label")->check(CLI::IsMember({"quick", "full"}));
   cmd->add_option("--case", o->name, "only the case with this name");
   cmd->add_option("--cases", o->cases, "the case directory (default verify/cases)");

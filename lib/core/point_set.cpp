@@ -19,8 +19,7 @@ Selection Selection::parse(const std::string& text) {
   Selection s;
   if (text == "all") return s;
   const auto colon = text.find(':');
-  if (colon == std::string::npos)
-    fail(text, "expected \"all\", \"center:N\" or \"box:x0,x1,y0,y1,z0,z1\"");
+  if (colon == std::string::npos) fail(text, "expected \"all\", \"center:N\" or \"box:x0,x1,y0,y1,z0,z1\"");
   const std::string kind = text.substr(0, colon), args = text.substr(colon + 1);
   if (kind == "centre") fail(text, "write \"center:N\" (one spelling, as the thesis writes it)");
   if (kind == "center") {
@@ -52,8 +51,8 @@ Selection Selection::parse(const std::string& text) {
     static const char* axis[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k)
       if (!(v[2 * k] < v[2 * k + 1]))
-        fail(text, std::string(axis[k]) + "0 = " + std::to_string(v[2 * k]) + " must be < " + axis[k] +
-                       "1 = " + std::to_string(v[2 * k + 1]));
+        fail(text,
+             std::string(axis[k]) + "0 = " + std::to_string(v[2 * k]) + " must be < " + axis[k] + "1 = " + std::to_string(v[2 * k + 1]));
     s.kind = Kind::box;
     for (std::size_t k = 0; k < 6; ++k) s.box[k] = v[k];
     return s;

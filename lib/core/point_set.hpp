@@ -21,27 +21,25 @@ enum class Boundary { periodic, walls, open };
 template <class T>
 struct PointSet {
   std::vector<math::Vec3<T>> position;
-  std::vector<T> radius;     // one per sphere
-  std::vector<long> id;      // the file's ids (thesis numbering starts at 1); may be empty -> 1..N
+  std::vector<T> radius;  // one per sphere
+  std::vector<long> id;   // the file's ids (thesis numbering starts at 1); may be empty -> 1..N
   Boundary boundary = Boundary::open;
-  math::Vec3<T> box_low{T(0), T(0), T(0)};   // periodic: the box is [low, low + length) per axis
+  math::Vec3<T> box_low{T(0), T(0), T(0)};     // periodic: the box is [low, low + length) per axis
   math::Vec3<T> box_length{T(0), T(0), T(0)};  // periodic: box edge lengths; walls: wall positions high - low
   std::size_t size() const { return position.size(); }
 
   // Throws std::invalid_argument naming the field, the value and the rule.
   void validate() const {
     if (radius.size() != position.size())
-      throw std::invalid_argument("point set: " + std::to_string(radius.size()) + " radii for " +
-                                  std::to_string(position.size()) + " positions (one radius per sphere)");
+      throw std::invalid_argument("point set: " + std::to_string(radius.size()) + " radii for " + std::to_string(position.size()) +
+                                  " positions (one radius per sphere)");
     if (!id.empty() && id.size() != position.size())
-      throw std::invalid_argument("point set: " + std::to_string(id.size()) + " ids for " +
-                                  std::to_string(position.size()) + " positions");
+      throw std::invalid_argument("point set: " + std::to_string(id.size()) + " ids for " + std::to_string(position.size()) + " positions");
     for (std::size_t i = 0; i < radius.size(); ++i)
       if (!(radius[i] > T(0))) throw std::invalid_argument("point set: radius of sphere " + std::to_string(i + 1) + " must be > 0");
     if (boundary != Boundary::open)
       for (std::size_t k = 0; k < 3; ++k)
-        if (!(box_length[k] > T(0)))
-          throw std::invalid_argument("point set: box length along axis " + std::to_string(k) + " must be > 0");
+        if (!(box_length[k] > T(0))) throw std::invalid_argument("point set: box length along axis " + std::to_string(k) + " must be > 0");
   }
 };
 
@@ -60,8 +58,8 @@ math::Vec3<T> minimum_image(const PointSet<T>& ps, math::Vec3<T> d) {
 // A selection of spheres (e.g. the thesis' center selection or an axis-aligned box).
 struct Selection {
   enum class Kind { all, center, box } kind = Kind::all;
-  std::size_t center_count = 0;          // center:N -- the N spheres nearest the box center
-  std::array<double, 6> box{};           // box:x0,x1,y0,y1,z0,z1
+  std::size_t center_count = 0;  // center:N -- the N spheres nearest the box center
+  std::array<double, 6> box{};   // box:x0,x1,y0,y1,z0,z1
   // Parses "all", "center:27", "box:x0,x1,y0,y1,z0,z1"; throws naming the text and the rule.
   static Selection parse(const std::string& text);
 };

@@ -50,10 +50,10 @@ struct Boundaries {
 
   packing::BoundaryKind kind = packing::BoundaryKind::open;
   bool periodic = false, walls = false;
-  bool deforming = false;            // periodic and a load has been set: the pair kinds follow the box
-  std::array<T, 3> L0, dL;           // periodic box at rest and its change (eq. 119 loads)
-  std::array<T, 6> wall_u, wall_v;   // wall displacement and velocity (eq. 119), x-, x+, y-, y+, z-, z+
-  std::array<Vec, 6> wall_force;     // force the spheres exert on each wall (N)
+  bool deforming = false;           // periodic and a load has been set: the pair kinds follow the box
+  std::array<T, 3> L0, dL;          // periodic box at rest and its change (eq. 119 loads)
+  std::array<T, 6> wall_u, wall_v;  // wall displacement and velocity (eq. 119), x-, x+, y-, y+, z-, z+
+  std::array<Vec, 6> wall_force;    // force the spheres exert on each wall (N)
 
   // The box at rest; refuses a periodic box too small for the minimum image with the cutoff 2a + skin.
   void init(const packing::Packing& pk, const Embedding<T>& emb, const T& skin) {
@@ -96,8 +96,7 @@ struct Boundaries {
   // The boundaries at time t under `loads` (eq. 119). The walls move at once; the periodic box change is
   // returned in new_dL (applied by the caller after the drift), with, for remap, the affine factor
   // scale_k = (L_new - L_old) / L_old of every axis that changes. Returns whether any position is remapped.
-  bool move_to(const std::vector<Load>& loads, const T& t, bool remap_positions, std::array<T, 3>& new_dL,
-               std::array<T, 3>& scale) {
+  bool move_to(const std::vector<Load>& loads, const T& t, bool remap_positions, std::array<T, 3>& new_dL, std::array<T, 3>& scale) {
     new_dL = dL;
     scale = {T(0), T(0), T(0)};
     bool remap = false;

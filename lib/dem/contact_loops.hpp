@@ -27,8 +27,7 @@ struct PairGeometry {
 
 // The overlap formula of the header comment for pair p; false when the pair does not touch.
 template <class T>
-bool pair_geometry(const NeighborList<T>& nl, const typename NeighborList<T>::Pair& p, const T& two_a, const T* d,
-                   PairGeometry<T>& g) {
+bool pair_geometry(const NeighborList<T>& nl, const typename NeighborList<T>::Pair& p, const T& two_a, const T* d, PairGeometry<T>& g) {
   using std::sqrt;
   const auto& k = nl.kinds[p.kind];
   const std::size_t i3 = 3 * std::size_t(p.i), j3 = 3 * std::size_t(p.j);
@@ -115,16 +114,15 @@ void wall_forces(const NeighborList<T>& nl, const Law& law, const T* d, const T*
 // Every touching contact, sphere pairs first (in list order), then walls: fn(i, j, geometry, force) with
 // j = -w - 1 for wall w and force the law's normal force (repulsive positive).
 template <class T, class Law, class F>
-void for_each_contact(const NeighborList<T>& nl, const Law& law, const Boundaries<T>& bd, const T& a, const T& two_a,
-                      const T* d, const T* v, F&& fn) {
+void for_each_contact(const NeighborList<T>& nl, const Law& law, const Boundaries<T>& bd, const T& a, const T& two_a, const T* d,
+                      const T* v, F&& fn) {
   PairGeometry<T> g;
   for (const auto& p : nl.pairs) {
     if (!pair_geometry(nl, p, two_a, d, g)) continue;
     T force = law.elastic_force(g.overlap);
     if (law.velocity_dependent()) {
       const std::size_t i3 = 3 * std::size_t(p.i), j3 = 3 * std::size_t(p.j);
-      const T rate = -((v[j3] - v[i3]) * g.normal[0] + (v[j3 + 1] - v[i3 + 1]) * g.normal[1] +
-                       (v[j3 + 2] - v[i3 + 2]) * g.normal[2]);
+      const T rate = -((v[j3] - v[i3]) * g.normal[0] + (v[j3 + 1] - v[i3 + 1]) * g.normal[1] + (v[j3 + 2] - v[i3 + 2]) * g.normal[2]);
       force = law.force(g.overlap, rate);
     }
     fn(std::size_t(p.i), long(p.j), g, force);

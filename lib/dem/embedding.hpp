@@ -18,9 +18,9 @@ template <class T>
 struct Embedding {
   std::size_t n = 0;
   T a, delta, l, two_a;
-  T c0_nn;                       // delta (4a - delta) = (2a)^2 - l^2: c0 of a lattice vector with q = 1
-  std::array<T, 3> wl;           // w_k l
-  std::array<T, 3> origin;       // position of site (0,0,0)
+  T c0_nn;                         // delta (4a - delta) = (2a)^2 - l^2: c0 of a lattice vector with q = 1
+  std::array<T, 3> wl;             // w_k l
+  std::array<T, 3> origin;         // position of site (0,0,0)
   std::vector<std::int32_t> site;  // 3N: X_i
 
   // Spec already validated (radius > 0, 0 <= overlap < radius).

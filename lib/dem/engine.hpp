@@ -86,15 +86,15 @@ class Engine {
   std::vector<Contact<T>> contacts() const;
   std::size_t contact_count() const;
 
-  Vec position(std::size_t i) const;  // unwrapped: origin + l w X_i + d_i
+  Vec position(std::size_t i) const;          // unwrapped: origin + l w X_i + d_i
   Vec wrapped_position(std::size_t i) const;  // periodic: mapped into [0, L)
   Vec velocity(std::size_t i) const;
   Vec displacement(std::size_t i) const;
   Vec center_of_mass() const;
-  std::array<T, 3> box_low() const;   // periodic: 0; walls: the low walls
-  std::array<T, 3> box_high() const;  // periodic: L(t); walls: the high walls
-  std::array<T, 6> wall_positions() const;    // walls x-, x+, y-, y+, z-, z+
-  std::array<Vec, 6> wall_forces() const;     // force the spheres exert on each wall (N)
+  std::array<T, 3> box_low() const;         // periodic: 0; walls: the low walls
+  std::array<T, 3> box_high() const;        // periodic: L(t); walls: the high walls
+  std::array<T, 6> wall_positions() const;  // walls x-, x+, y-, y+, z-, z+
+  std::array<Vec, 6> wall_forces() const;   // force the spheres exert on each wall (N)
   EngineStats stats() const { return nl_.stats; }
 
   // Checkpoint: the complete dynamic state including the neighbour list, bit-exact, so that a run
@@ -111,13 +111,13 @@ class Engine {
 
   SystemSpec spec_;
   Law law_;
-  Embedding<T> emb_;      // sites, l w, origin
-  Boundaries<T> bd_;      // box, walls, their motion
+  Embedding<T> emb_;  // sites, l w, origin
+  Boundaries<T> bd_;  // box, walls, their motion
   NeighborList<T> nl_;
-  DynamicState<T> s_;     // d, v, f, vp, step, energy bound
+  DynamicState<T> s_;  // d, v, f, vp, step, energy bound
   T mass_, inv_mass_, dt_, gamma_b_, skin_;
   std::array<T, 3> gravity_;
-  bool damped_ = false;   // velocity-dependent forces: the dashpot or background damping
+  bool damped_ = false;  // velocity-dependent forces: the dashpot or background damping
 };
 
 extern template class Engine<double>;

@@ -165,12 +165,15 @@ void Engine<T, Law>::step() {
   if (nl_.needs_rebuild(bd_, skin_)) rebuild();
   external_forces();
   typename VelocityVerlet<T>::ClosingKick kick{dt_ / T(2) * inv_mass_, v, f};
-  if (law_.velocity_dependent()) kick = pair_forces<true>(nl_, law_, emb_.n, emb_.two_a, d, s_.vp.data(), f, kick);
-  else kick = pair_forces<false>(nl_, law_, emb_.n, emb_.two_a, d, s_.vp.data(), f, kick);
+  if (law_.velocity_dependent())
+    kick = pair_forces<true>(nl_, law_, emb_.n, emb_.two_a, d, s_.vp.data(), f, kick);
+  else
+    kick = pair_forces<false>(nl_, law_, emb_.n, emb_.two_a, d, s_.vp.data(), f, kick);
   const EnergyGuard guard{s_.energy_bound};
   if constexpr (std::is_same_v<T, double>) {
     // every step: one fused sum in double
-    if (!guard.plausible(0.5 * math::to_double(mass_) * kick.v2)) guard.check(s_.step, math::to_double(time()), math::to_double(kinetic_energy()));
+    if (!guard.plausible(0.5 * math::to_double(mass_) * kick.v2))
+      guard.check(s_.step, math::to_double(time()), math::to_double(kinetic_energy()));
   } else {
     if (EnergyGuard::due(s_.step)) guard.check(s_.step, math::to_double(time()), math::to_double(kinetic_energy()));
   }

@@ -25,8 +25,8 @@ struct VelocityVerlet {
   // v += dt/2 f/m; d += dt v; remap d about the low box corner by scale_k = (L_new - L_old)/L_old when
   // `remap` (LAMMPS fix deform ... remap x); vp = v + dt/2 f/m when vp is given; f = 0. Returns the largest
   // |d - d_build| over the spheres (double: the skin is far above round-off).
-  static double kick_drift(const Embedding<T>& emb, const T& dt, const T& half_inv_mass, bool remap,
-                           const std::array<T, 3>& scale, T* d, T* v, T* f, T* vp, const double* d_build) {
+  static double kick_drift(const Embedding<T>& emb, const T& dt, const T& half_inv_mass, bool remap, const std::array<T, 3>& scale, T* d,
+                           T* v, T* f, T* vp, const double* d_build) {
     double md2 = 0.0;
     for (std::size_t i = 0; i < emb.n; ++i) {
       double r2 = 0.0;

@@ -22,8 +22,8 @@
 namespace grainproof::dem {
 
 struct EngineStats {
-  std::int64_t rebuilds = 0;      // neighbour-list builds, the first one included
-  std::size_t pairs = 0;          // pairs in the Verlet list
+  std::int64_t rebuilds = 0;  // neighbour-list builds, the first one included
+  std::size_t pairs = 0;      // pairs in the Verlet list
   std::size_t wall_candidates = 0;
   std::size_t lattice_vectors = 0;  // distinct site differences (pair "kinds") in the list
 };
@@ -33,7 +33,7 @@ struct NeighborList {
   using Vec = math::Vec3<T>;
   struct Pair {
     std::uint32_t i, j;
-    std::uint32_t kind;  // index into kinds: the lattice vector X_j - X_i + M box
+    std::uint32_t kind;    // index into kinds: the lattice vector X_j - X_i + M box
     std::int8_t image[3];  // M
     std::uint8_t pad;
   };
@@ -42,9 +42,9 @@ struct NeighborList {
   // reads s, c0, |s|^2 of the deformed box from a table of a few dozen entries instead of adding
   // M (L - L0) to every pair every step.
   struct Kind {
-    Vec s;   // l w (X_j - X_i + M box) + M (L - L0)
-    T c0;    // (2a)^2 - |s|^2
-    T l2q;   // |s|^2 (= q l^2 exactly at rest)
+    Vec s;                  // l w (X_j - X_i + M box) + M (L - L0)
+    T c0;                   // (2a)^2 - |s|^2
+    T l2q;                  // |s|^2 (= q l^2 exactly at rest)
     std::int32_t image[3];  // M
   };
   struct WallCandidate {
@@ -53,12 +53,12 @@ struct NeighborList {
     T c0;  // reference overlap delta - |X_i - W| w l (sphere at its site, wall at rest)
   };
 
-  std::vector<Pair> pairs;          // sorted by (i, j), i < j
-  std::vector<std::uint32_t> row;   // N + 1: pairs of sphere i are pairs[row[i] .. row[i+1])
-  std::vector<Kind> kinds_base;     // kinds of the box at rest (checkpointed)
-  std::vector<Kind> kinds;          // kinds of the current box (derived: refresh_kinds)
+  std::vector<Pair> pairs;         // sorted by (i, j), i < j
+  std::vector<std::uint32_t> row;  // N + 1: pairs of sphere i are pairs[row[i] .. row[i+1])
+  std::vector<Kind> kinds_base;    // kinds of the box at rest (checkpointed)
+  std::vector<Kind> kinds;         // kinds of the current box (derived: refresh_kinds)
   std::vector<WallCandidate> wall_candidates;
-  std::vector<double> d_build;      // 3N: displacement at the last build
+  std::vector<double> d_build;  // 3N: displacement at the last build
   std::array<double, 3> dL_build{};
   std::array<double, 6> wall_u_build{};
   double max_disp = 0.0;  // largest |d - d_build| since the last build (the integrator's drift updates it)
@@ -72,8 +72,7 @@ struct NeighborList {
   }
 
   // The whole list for the current state.
-  void build(const packing::Packing& pk, const Embedding<T>& emb, const Boundaries<T>& bd, const T& skin,
-             const std::vector<T>& d) {
+  void build(const packing::Packing& pk, const Embedding<T>& emb, const Boundaries<T>& bd, const T& skin, const std::vector<T>& d) {
     std::vector<Pair> found = find_pairs(emb, bd, math::to_double(emb.two_a + skin), d);
     assign_kinds(pk, emb, found);
     pairs = std::move(found);
@@ -150,8 +149,10 @@ struct NeighborList {
             int q[3] = {cx + dx, cy + dy, cz + dz};
             bool ok = true;
             for (std::size_t k = 0; k < 3; ++k) {
-              if (periodic) q[k] = (q[k] % nc[k] + nc[k]) % nc[k];
-              else if (q[k] < 0 || q[k] >= nc[k]) ok = false;
+              if (periodic)
+                q[k] = (q[k] % nc[k] + nc[k]) % nc[k];
+              else if (q[k] < 0 || q[k] >= nc[k])
+                ok = false;
             }
             if (ok) out.push_back((q[2] * nc[1] + q[1]) * nc[0] + q[0]);
           }
@@ -201,7 +202,8 @@ struct NeighborList {
     std::vector<std::uint32_t> members(n);
     {
       std::vector<int> fill(start.begin(), start.end() - 1);
-      for (std::size_t i = 0; i < n; ++i) members[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell[i])]++)] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = 0; i < n; ++i)
+        members[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell[i])]++)] = static_cast<std::uint32_t>(i);
     }
     std::vector<Pair> out;
     out.reserve(pairs.size() + 8 * n);

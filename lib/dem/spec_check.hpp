@@ -24,8 +24,7 @@ inline std::string num(double x) {
 // The material, the radius and overlap, and the sizes of the initial state, in the order a user fixes them.
 inline void validate_spec(const SystemSpec& spec) {
   if (!(spec.radius > 0)) bad_value("packing.radius", spec.radius, "must be > 0 (m)");
-  if (!(spec.overlap >= 0 && spec.overlap < spec.radius))
-    bad_value("packing.overlap", spec.overlap, "must satisfy 0 <= overlap < radius");
+  if (!(spec.overlap >= 0 && spec.overlap < spec.radius)) bad_value("packing.overlap", spec.overlap, "must satisfy 0 <= overlap < radius");
   const auto& mat = spec.material;
   if (!(mat.density > 0)) bad_value("material.density", mat.density, "must be > 0 (kg/m^3)");
   if (!(mat.stiffness > 0)) bad_value("material.stiffness", mat.stiffness, "must be > 0 (N/m)");
@@ -34,8 +33,8 @@ inline void validate_spec(const SystemSpec& spec) {
   const std::size_t n = spec.packing.size();
   if (n == 0) throw std::invalid_argument("packing: no spheres");
   if (!spec.initial_velocity.empty() && spec.initial_velocity.size() != n)
-    throw std::invalid_argument("initial velocity: " + std::to_string(spec.initial_velocity.size()) + " vectors for " +
-                                std::to_string(n) + " spheres");
+    throw std::invalid_argument("initial velocity: " + std::to_string(spec.initial_velocity.size()) + " vectors for " + std::to_string(n) +
+                                " spheres");
   if (!spec.initial_displacement.empty() && spec.initial_displacement.size() != n)
     throw std::invalid_argument("initial displacement: " + std::to_string(spec.initial_displacement.size()) + " vectors for " +
                                 std::to_string(n) + " spheres");

@@ -43,7 +43,8 @@ T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n,
       const std::size_t i = c.i;
       if (c.j >= 0) {
         const std::size_t j = static_cast<std::size_t>(c.j);
-        const double r = km * (nv[0] * (x[3 * j] - x[3 * i]) + nv[1] * (x[3 * j + 1] - x[3 * i + 1]) + nv[2] * (x[3 * j + 2] - x[3 * i + 2]));
+        const double r =
+            km * (nv[0] * (x[3 * j] - x[3 * i]) + nv[1] * (x[3 * j + 1] - x[3 * i + 1]) + nv[2] * (x[3 * j + 2] - x[3 * i + 2]));
         for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
       } else {
         const double r = km * (nv[0] * x[3 * i] + nv[1] * x[3 * i + 1] + nv[2] * x[3 * i + 2]);
@@ -91,7 +92,8 @@ void check_time_step(double requested, const T& dt, const StabilityLimit<T>& s) 
         "run.dt = " + detail::num(requested) + " s: exceeds the velocity Verlet stability limit dt < 2/omega_max = " +
         detail::num(math::to_double(s.dt_max)) + " s (omega_max = " + detail::num(math::to_double(s.omega_max)) +
         " rad/s, the highest normal mode of the scene's contact network; a single sphere-sphere contact has omega0 = "
-        "sqrt(k/m12) = " + detail::num(math::to_double(s.omega0)) + " rad/s)");
+        "sqrt(k/m12) = " +
+        detail::num(math::to_double(s.omega0)) + " rad/s)");
 }
 
 // The energy blow-up check: the kinetic energy may never exceed N k a^2/2 + 10 E(0) (a contact at full
@@ -106,9 +108,9 @@ struct EnergyGuard {
 
   void check(std::int64_t step, double time, double kinetic) const {
     if (!(kinetic <= bound) || !std::isfinite(kinetic)) {
-      throw std::runtime_error("energy blow-up at step " + std::to_string(step) + ", t = " + detail::num(time) +
-                               " s: kinetic energy " + detail::num(kinetic) + " J exceeds N k a^2/2 + 10 E(0) = " +
-                               detail::num(bound) + " J (is the time step too large for this packing?)");
+      throw std::runtime_error("energy blow-up at step " + std::to_string(step) + ", t = " + detail::num(time) + " s: kinetic energy " +
+                               detail::num(kinetic) + " J exceeds N k a^2/2 + 10 E(0) = " + detail::num(bound) +
+                               " J (is the time step too large for this packing?)");
     }
   }
 };

@@ -64,9 +64,9 @@ std::string strains_text(const AnalysisResult& r) {
     return false;
   };
   for (const auto& s : r.strains) {
-    text += fmt::format("\nstrain {} (n_used {}, volume {}):\n  gradient e_ij = du_i/dx_j\n{}  symmetric\n{}", s.name, s.n_used,
-                        s.volume ? fmt::format("{:.10g}", *s.volume) : std::string("none"), matrix_text(s.gradient),
-                        matrix_text(s.symmetric));
+    text +=
+        fmt::format("\nstrain {} (n_used {}, volume {}):\n  gradient e_ij = du_i/dx_j\n{}  symmetric\n{}", s.name, s.n_used,
+                    s.volume ? fmt::format("{:.10g}", *s.volume) : std::string("none"), matrix_text(s.gradient), matrix_text(s.symmetric));
     const bool last_contact_strain = s.name == "cambou" || (s.name == "liao" && !has("cambou"));
     if (last_contact_strain && r.rotations && r.rotations->present)
       text += fmt::format("\nrotations: present in the input and used (eqs. 42-43); rotational part e_rot = liao - cambou\n{}",
@@ -91,10 +91,11 @@ std::string current_text(const AnalysisResult& r) {
   }
   if (const auto& c = r.contacts) {
     const auto& chk = c->check;
-    text += fmt::format("\ncontacts (current snapshot): {} contacts, {} of {} spheres with 12, largest normal deviation from the exact "
-                        "HCP {:.3e} (sphere {}, neighbour {}), overlap min {:.6e} max {:.6e} mean {:.6e}\n",
-                        c->count, chk.spheres_with_12, chk.spheres, chk.largest_deviation, c->worst_sphere_id, chk.worst_other_id,
-                        chk.overlap_min, chk.overlap_max, chk.overlap_mean);
+    text += fmt::format(
+        "\ncontacts (current snapshot): {} contacts, {} of {} spheres with 12, largest normal deviation from the exact "
+        "HCP {:.3e} (sphere {}, neighbour {}), overlap min {:.6e} max {:.6e} mean {:.6e}\n",
+        c->count, chk.spheres_with_12, chk.spheres, chk.largest_deviation, c->worst_sphere_id, chk.worst_other_id, chk.overlap_min,
+        chk.overlap_max, chk.overlap_mean);
     if (c->listing) text += "\n" + contact_listing_markdown(*c->listing);
   }
   return text;
@@ -112,7 +113,9 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
   }
   if (r.rotations) out["rotations"] = rotations_json(*r.rotations);
   if (const auto& p = r.particles)
-    out["vtk"] = {{"file", labels.vtk_file}, {"spheres", q.current.points.size()}, {"bagi_valid", p->bagi.valid_count()},
+    out["vtk"] = {{"file", labels.vtk_file},
+                  {"spheres", q.current.points.size()},
+                  {"bagi_valid", p->bagi.valid_count()},
                   {"bestfit_valid", p->bestfit.valid_count()}};
   if (r.stress) out["stress"] = matrix_json(*r.stress);
   if (const auto& e = r.emt) {
@@ -122,14 +125,22 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
   }
   if (r.contacts) out["contacts"] = contacts_json(*r.contacts);
   if (const auto& vf = r.volume_fraction)
-    out["volume_fraction"] = {{"fraction", vf->fraction}, {"box_volume", vf->box_volume}, {"solid_volume", vf->solid_volume},
-                              {"lens_volume", vf->lens_volume}, {"lenses_subtracted", q.subtract_lenses},
-                              {"spheres", vf->spheres}, {"error_bound", vf->error_bound}, {"whole", vf->whole}, {"cut", vf->cut}};
+    out["volume_fraction"] = {{"fraction", vf->fraction},
+                              {"box_volume", vf->box_volume},
+                              {"solid_volume", vf->solid_volume},
+                              {"lens_volume", vf->lens_volume},
+                              {"lenses_subtracted", q.subtract_lenses},
+                              {"spheres", vf->spheres},
+                              {"error_bound", vf->error_bound},
+                              {"whole", vf->whole},
+                              {"cut", vf->cut}};
   if (const auto& ma = r.moving_average) {
     json f = json::array();
     for (const auto& v : ma->samples) f.push_back(v.fraction);
     out["moving_average"] = {{"direction", analysis::shift_direction_name(q.moving_average->direction)},
-                             {"samples", q.moving_average->samples}, {"average", ma->average}, {"error_bound", ma->error_bound},
+                             {"samples", q.moving_average->samples},
+                             {"average", ma->average},
+                             {"error_bound", ma->error_bound},
                              {"fractions", f}};
   }
   return out;
@@ -138,17 +149,18 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
 std::string analysis_text(const AnalysisRequest& q, const AnalysisResult& r, const ReportLabels& labels) {
   std::string text = strains_text(r);
   if (const auto& p = r.particles)
-    text += fmt::format("\nVTK particles with displacement, bagi_strain and bestfit_strain (per sphere): {} ({} of {} spheres "
-                        "computable for bagi, {} for bestfit)\n",
-                        labels.vtk_file, p->bagi.valid_count(), q.current.points.size(), p->bestfit.valid_count());
+    text += fmt::format(
+        "\nVTK particles with displacement, bagi_strain and bestfit_strain (per sphere): {} ({} of {} spheres "
+        "computable for bagi, {} for bestfit)\n",
+        labels.vtk_file, p->bagi.valid_count(), q.current.points.size(), p->bestfit.valid_count());
   if (r.stress || r.emt || r.contacts) text += current_text(r);
   if (const auto& vf = r.volume_fraction)
     text += fmt::format("\nvolume fraction of box {} (exact sphere-box volumes, current snapshot): {:.15g} (+- {:.1e}), {:.6g} spheres\n",
                         labels.volume_fraction_box, vf->fraction, vf->error_bound, vf->spheres);
   if (const auto& ma = r.moving_average)
-    text += fmt::format("\nmoving average (sec. 4.4.2), center cell of 3 x 3 x 3 shifted {} in {} steps: {:.15g} (+- {:.1e})\n",
-                        analysis::shift_direction_name(q.moving_average->direction), q.moving_average->samples, ma->average,
-                        ma->error_bound);
+    text +=
+        fmt::format("\nmoving average (sec. 4.4.2), center cell of 3 x 3 x 3 shifted {} in {} steps: {:.15g} (+- {:.1e})\n",
+                    analysis::shift_direction_name(q.moving_average->direction), q.moving_average->samples, ma->average, ma->error_bound);
   return text;
 }
 

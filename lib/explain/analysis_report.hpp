@@ -20,12 +20,10 @@ struct ReportLabels {
 };
 
 // The JSON blocks of the result, plus "selection".
-nlohmann::json analysis_json(const analysis::AnalysisRequest& request, const analysis::AnalysisResult& result,
-                             const ReportLabels& labels);
+nlohmann::json analysis_json(const analysis::AnalysisRequest& request, const analysis::AnalysisResult& result, const ReportLabels& labels);
 
 // The text report of the result (each block starts with a blank line).
-std::string analysis_text(const analysis::AnalysisRequest& request, const analysis::AnalysisResult& result,
-                          const ReportLabels& labels);
+std::string analysis_text(const analysis::AnalysisRequest& request, const analysis::AnalysisResult& result, const ReportLabels& labels);
 
 // "    [  m00  m01  m02]" rows of a 3x3 matrix, as the text report prints them.
 std::string matrix_text(const math::Mat3<double>& m);

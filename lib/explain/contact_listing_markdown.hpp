@@ -17,8 +17,8 @@ std::string contact_listing_markdown(const std::vector<analysis::ContactRow<T>>&
   char buf[256];
   for (const auto& r : rows) {
     std::snprintf(buf, sizeof buf, "| %ld %ld | %.12g | %.12g | %.12g | %.4e | %.4e |\n", r.other_id, r.this_id,
-                  analysis::as_double(r.normal[0]), analysis::as_double(r.normal[1]), analysis::as_double(r.normal[2]), analysis::as_double(r.overlap),
-                  analysis::as_double(r.force));
+                  analysis::as_double(r.normal[0]), analysis::as_double(r.normal[1]), analysis::as_double(r.normal[2]),
+                  analysis::as_double(r.overlap), analysis::as_double(r.force));
     out += buf;
   }
   return out;

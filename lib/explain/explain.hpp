@@ -1,5 +1,5 @@
-// Explain mode of `grainproof analyze --explain` (teaching; lib/explain renders, lib/analysis computes): the worked computation of one edge or one sphere,
-// in Markdown, in the thesis' layout.
+// Explain mode of `grainproof analyze --explain` (teaching; lib/explain renders, lib/analysis computes): the worked computation of one edge
+// or one sphere, in Markdown, in the thesis' layout.
 //   Bagi (secs. 2.2.1, 5.3.1; Tables 16-17, eqs. 162-170): the space cells containing edge m-n, their
 //     b^{k(t)} (eq. 15) and a^{k(t)} = -b^{k(t)}/3 (eq. 16) of the two edge nodes, the sum of eq. (20)
 //     d^{mn} = (1/4) sum_t (a^{m(t)} - a^{n(t)}), Delta u^{mn} = u^m - u^n, and the edge's contribution
@@ -28,15 +28,15 @@
 namespace grainproof::explain {
 
 using analysis::BagiSystem;
-using core::PointSet;
 using analysis::SatakeSystem;
+using core::PointSet;
 
 // A snapshot that is an exact HCP lattice about one of its spheres.
 struct ExactLattice {
-  double l = 0;                          // branch length (nearest-neighbour distance)
-  math::Vec3<double> origin;             // the A site the exact coordinates are taken from
-  std::vector<theory::V3> site;          // per sphere: exact (frame-wrapped position - origin) / l
-  theory::V3 box;                        // periodic: exact box lengths / l (zero otherwise)
+  double l = 0;                  // branch length (nearest-neighbour distance)
+  math::Vec3<double> origin;     // the A site the exact coordinates are taken from
+  std::vector<theory::V3> site;  // per sphere: exact (frame-wrapped position - origin) / l
+  theory::V3 box;                // periodic: exact box lengths / l (zero otherwise)
 };
 
 // The exact lattice about sphere `center` (index), or nullopt when some position is further than
@@ -46,8 +46,7 @@ std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>&
                                               std::size_t center, double rel_tol = 1e-12);
 
 std::string explain_bagi_edge(const BagiSystem<double>& system, const core::PointSet<double>& reference,
-                              const tessellation::Displacement<double>& u, long m, long n,
-                              const std::string& split = "cgal");
+                              const tessellation::Displacement<double>& u, long m, long n, const std::string& split = "cgal");
 std::string explain_satake_edge(const SatakeSystem<double>& system, const core::PointSet<double>& reference,
                                 const tessellation::Displacement<double>& u, long m, long n);
 std::string explain_bestfit_sphere(const core::PointSet<double>& reference, const std::vector<math::Vec3<double>>& u,

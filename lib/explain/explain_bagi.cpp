@@ -16,8 +16,8 @@
 namespace grainproof::explain {
 
 using namespace detail;
-using core::Boundary;
 using analysis::sphere_index;
+using core::Boundary;
 
 namespace {
 
@@ -35,9 +35,9 @@ struct BagiEdge {
   const BagiSystem<double>& sys;
   const core::PointSet<double>& ps;
   long id_m = 0, id_n = 0;
-  std::size_t M = 0;     // sphere index of m
-  std::size_t best = 0;  // the edge (shortest image if several)
-  bool forward = true;   // the user's m is the edge's m
+  std::size_t M = 0;                // sphere index of m
+  std::size_t best = 0;             // the edge (shortest image if several)
+  bool forward = true;              // the user's m is the edge's m
   std::optional<ExactLattice> lat;  // exact lattice about M
 
   D3 branch_mn() const { return forward ? sys.branch()[best] : -sys.branch()[best]; }
@@ -60,7 +60,8 @@ std::vector<ExplainedCell> tessellation_cells(const BagiEdge& be) {
       if (edges.cell_edge[c][k] != static_cast<std::uint32_t>(be.best)) continue;
       ExplainedCell ec;
       for (std::size_t q = 0; q < 4; ++q) ec.node[q] = NodeRef{tess.cells[c][q].sphere, tess.cells[c][q].image};
-      const std::size_t i = static_cast<std::size_t>(tessellation::cell_edges[k][0]), j = static_cast<std::size_t>(tessellation::cell_edges[k][1]);
+      const std::size_t i = static_cast<std::size_t>(tessellation::cell_edges[k][0]),
+                        j = static_cast<std::size_t>(tessellation::cell_edges[k][1]);
       const std::size_t node_em = edges.cell_edge_sign[c][k] > 0 ? i : j;  // the edge's m node
       const std::size_t node_en = edges.cell_edge_sign[c][k] > 0 ? j : i;
       ec.im = be.forward ? node_em : node_en;
@@ -89,9 +90,10 @@ NodeRef node_at(const BagiEdge& be, const V3& site, const std::string& split) {
     if (norm(d) < bd) bd = norm(d), best_node = NodeRef{p, im};
   }
   if (bd > 1e-6 * be.lat->l)
-    throw std::invalid_argument(fmt::format("explain bagi: the {} split's cell around {}-{} reaches beyond the snapshot "
-                                            "(open boundary): no sphere at {}",
-                                            split, be.id_m, be.id_n, vec(world)));
+    throw std::invalid_argument(
+        fmt::format("explain bagi: the {} split's cell around {}-{} reaches beyond the snapshot "
+                    "(open boundary): no sphere at {}",
+                    split, be.id_m, be.id_n, vec(world)));
   return best_node;
 }
 
@@ -139,8 +141,14 @@ bool cell_geometries(const BagiEdge& be, std::vector<ExplainedCell>& cells) {
     ec.g = tessellation::cell_geometry(x);
     if (ec.g.volume < 0) {  // theory cells may be negatively ordered: reorder, keep m and n
       std::swap(ec.node[0], ec.node[1]);
-      if (ec.im == 0) ec.im = 1; else if (ec.im == 1) ec.im = 0;
-      if (ec.in == 0) ec.in = 1; else if (ec.in == 1) ec.in = 0;
+      if (ec.im == 0)
+        ec.im = 1;
+      else if (ec.im == 1)
+        ec.im = 0;
+      if (ec.in == 0)
+        ec.in = 1;
+      else if (ec.in == 1)
+        ec.in = 0;
       for (std::size_t q = 0; q < 4; ++q) x[q] = node_pos(f, ec.node[q]) - xm;
       ec.g = tessellation::cell_geometry(x);
     }
@@ -162,14 +170,17 @@ bool cell_geometries(const BagiEdge& be, std::vector<ExplainedCell>& cells) {
 // Tables 16 and 17: the cells and the b, a vectors of the edge nodes; accumulates eq. (20)'s sum.
 std::string cell_tables(const BagiEdge& be, const std::vector<ExplainedCell>& cells, bool exact_ok, D3& dsum, V3& dexact) {
   const long id_m = be.id_m, id_n = be.id_n;
-  std::string out = fmt::format("\n### Space cells containing edge {}-{} (Table 16)\n\nT = {} cells (the T of eq. 20).\n\n", id_m, id_n, cells.size());
+  std::string out =
+      fmt::format("\n### Space cells containing edge {}-{} (Table 16)\n\nT = {} cells (the T of eq. 20).\n\n", id_m, id_n, cells.size());
   out += exact_ok ? "| t | spheres (lattice label) | volume | exact volume / l^3 |\n|---|---|---|---|\n"
                   : "| t | spheres | volume |\n|---|---|---|\n";
   for (std::size_t t = 0; t < cells.size(); ++t) {
     const auto& ec = cells[t];
     std::string sph = ec.label[0] + ", " + ec.label[1] + ", " + ec.label[2] + ", " + ec.label[3];
-    if (exact_ok) out += fmt::format("| {} | {} | {} | {} |\n", t + 1, sph, num(ec.g.volume), ec.exact->volume.str());
-    else out += fmt::format("| {} | {} | {} |\n", t + 1, sph, num(ec.g.volume));
+    if (exact_ok)
+      out += fmt::format("| {} | {} | {} | {} |\n", t + 1, sph, num(ec.g.volume), ec.exact->volume.str());
+    else
+      out += fmt::format("| {} | {} | {} |\n", t + 1, sph, num(ec.g.volume));
   }
   out += fmt::format("\n### Vectors b and a of the edge nodes (eq. 15 b = outward face area vector, eq. 16 a = -b/3; Table 17)\n\n");
   out += exact_ok ? "| t | node | b (double) | a (double) | b exact / l^2 | a exact / l^2 |\n|---|---|---|---|---|---|\n"
@@ -197,7 +208,8 @@ std::string complementary_area_section(const BagiEdge& be, const std::optional<t
                                        const std::string& split, bool use_theory, bool exact_ok, const D3& dsum, const V3& dexact) {
   const long id_m = be.id_m, id_n = be.id_n;
   const double l2 = be.lat ? be.lat->l * be.lat->l : 1.0;
-  std::string out = fmt::format("\n### Complementary area vector, eq. (20): d^{{{0}-{1}}} = (1/4) sum_t (a^{{{0}(t)}} - a^{{{1}(t)}})\n\n", id_m, id_n);
+  std::string out =
+      fmt::format("\n### Complementary area vector, eq. (20): d^{{{0}-{1}}} = (1/4) sum_t (a^{{{0}(t)}} - a^{{{1}(t)}})\n\n", id_m, id_n);
   out += fmt::format("d^{{{}-{}}} = {}\n", id_m, id_n, vec(dsum));
   if (exact_ok && matches(dsum, dexact, l2)) {
     out += fmt::format("\nexact: d^{{{}-{}}} = {} l^2\n", id_m, id_n, vec(dexact));
@@ -210,8 +222,10 @@ std::string complementary_area_section(const BagiEdge& be, const std::optional<t
   } else if (be.lat) {
     out += "\n(exact values not printed: the double ones differ from the lattice's by more than 1e-12 relative)\n";
   }
-  if (!use_theory) out += fmt::format("(the strain's own d, summed over all cells: {})\n", vec(be.system_d()));
-  else out += fmt::format("(the snapshot's tessellation, \"cgal\" split, gives d = {})\n", vec(be.system_d()));
+  if (!use_theory)
+    out += fmt::format("(the strain's own d, summed over all cells: {})\n", vec(be.system_d()));
+  else
+    out += fmt::format("(the snapshot's tessellation, \"cgal\" split, gives d = {})\n", vec(be.system_d()));
   return out;
 }
 
@@ -222,7 +236,8 @@ std::string contribution_section(const BagiEdge& be, const tessellation::Displac
   const D3 un = u.of(be.sys.frame(), tessellation::Node{ed.n, ed.r}), um = u.u[ed.m];
   const D3 du = be.forward ? um - un : un - um;  // u^m - u^n in the user's naming
   const double V = be.sys.volume();
-  std::string out = fmt::format("\n### Displacement and contribution to e-bar, eq. (21)\n\nDelta u^{{{0}-{1}}} = u^{0} - u^{1} = {2}\n\n", id_m, id_n, vec(du));
+  std::string out = fmt::format("\n### Displacement and contribution to e-bar, eq. (21)\n\nDelta u^{{{0}-{1}}} = u^{0} - u^{1} = {2}\n\n",
+                                id_m, id_n, vec(du));
   out += fmt::format("contribution (1/V) Delta u^{{{}-{}}} (x) d^{{{}-{}}} (V = {}), gradient convention e_ij = du_i/dx_j:\n\n", id_m, id_n,
                      id_m, id_n, num(V));
   out += matrix(math::outer(du, use_theory ? be.system_d() : dsum) * (1.0 / V));
@@ -232,13 +247,14 @@ std::string contribution_section(const BagiEdge& be, const tessellation::Displac
 
 }  // namespace
 
-std::string explain_bagi_edge(const BagiSystem<double>& sys, const core::PointSet<double>& ps,
-                              const tessellation::Displacement<double>& u, long id_m, long id_n, const std::string& split) {
+std::string explain_bagi_edge(const BagiSystem<double>& sys, const core::PointSet<double>& ps, const tessellation::Displacement<double>& u,
+                              long id_m, long id_n, const std::string& split) {
   BagiEdge be{sys, ps, id_m, id_n, 0, 0, true, std::nullopt};
   be.M = sphere_index(ps, id_m);
   const long best = shortest_edge(sys, be.M, sphere_index(ps, id_n));
   if (best < 0)
-    throw std::invalid_argument(fmt::format("explain bagi: {}-{} is not an edge of the used space cells (eq. 20 needs an edge)", id_m, id_n));
+    throw std::invalid_argument(
+        fmt::format("explain bagi: {}-{} is not an edge of the used space cells (eq. 20 needs an edge)", id_m, id_n));
   be.best = static_cast<std::size_t>(best);
   be.forward = sys.edges().edges[be.best].m == be.M;
   std::vector<ExplainedCell> cells = tessellation_cells(be);
@@ -249,9 +265,11 @@ std::string explain_bagi_edge(const BagiSystem<double>& sys, const core::PointSe
   out += fmt::format("Reference snapshot: {} spheres, {} space cells used, volume V = {} (sum of the used cells).\n", ps.size(),
                      sys.cells_used(), num(sys.volume()));
   if (lat)
-    out += fmt::format("The positions are an exact HCP lattice (within 1e-12 l) with branch length l = {}: exact values are in "
-                       "units of l (areas l^2, volumes l^3), sphere {} at {} of the thesis' numbering (theory/hcp/lattice.hpp).\n",
-                       num(lat->l), id_m, theory::lattice_label(lat->site[be.M]) == "1" ? "the origin (sphere 1)" : theory::lattice_label(lat->site[be.M]));
+    out += fmt::format(
+        "The positions are an exact HCP lattice (within 1e-12 l) with branch length l = {}: exact values are in "
+        "units of l (areas l^2, volumes l^3), sphere {} at {} of the thesis' numbering (theory/hcp/lattice.hpp).\n",
+        num(lat->l), id_m,
+        theory::lattice_label(lat->site[be.M]) == "1" ? "the origin (sphere 1)" : theory::lattice_label(lat->site[be.M]));
   else
     out += "The positions are not an exact HCP lattice (within 1e-12 l): double values only.\n";
   // Thesis split: the cells of the theory's subdivision around the exact edge.
@@ -260,12 +278,14 @@ std::string explain_bagi_edge(const BagiSystem<double>& sys, const core::PointSe
   if (lat) theory_sys = theory::space_cells(split);
   if (use_theory) {
     cells = theory_cells(be, *theory_sys, split);
-    out += fmt::format("Cells: the \"{}\" subdivision of the exact theory (theory/hcp/space_cells.hpp; upper {}, lower {}); the "
-                       "snapshot's own tessellation uses the \"cgal\" split.\n",
-                       split, theory_sys->upper_diagonal, theory_sys->lower_diagonal);
+    out += fmt::format(
+        "Cells: the \"{}\" subdivision of the exact theory (theory/hcp/space_cells.hpp; upper {}, lower {}); the "
+        "snapshot's own tessellation uses the \"cgal\" split.\n",
+        split, theory_sys->upper_diagonal, theory_sys->lower_diagonal);
   } else {
-    out += "Cells: the snapshot's Delaunay tessellation (CGAL, degenerate octahedra re-split along the theory's \"cgal\" "
-           "diagonal, lib/tessellation/resplit.hpp).\n";
+    out +=
+        "Cells: the snapshot's Delaunay tessellation (CGAL, degenerate octahedra re-split along the theory's \"cgal\" "
+        "diagonal, lib/tessellation/resplit.hpp).\n";
   }
   const bool exact_ok = cell_geometries(be, cells);
   D3 dsum{};

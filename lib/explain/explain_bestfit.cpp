@@ -26,9 +26,10 @@ std::string explain_bestfit_sphere(const core::PointSet<double>& ps, const std::
   um = um / double(n);
   const D3 x = ps.position[p] - xm, v = u[p] - um, fit = r.gradient * x, res = v - fit;
   std::string out = fmt::format("## Best-fit on particle translations: sphere {} (thesis eqs. 30-33)\n\n", id);
-  out += fmt::format("Spheres in the fit: {}{}. The fit minimises sum_p |u^p - e x^p|^2 with x and u relative to their means "
-                     "(e = B A^-1, A = sum x x^T, B = sum u x^T).\n\n",
-                     n, (in.empty() || in[p]) ? "" : fmt::format(" (sphere {} is not one of them)", id));
+  out += fmt::format(
+      "Spheres in the fit: {}{}. The fit minimises sum_p |u^p - e x^p|^2 with x and u relative to their means "
+      "(e = B A^-1, A = sum x x^T, B = sum u x^T).\n\n",
+      n, (in.empty() || in[p]) ? "" : fmt::format(" (sphere {} is not one of them)", id));
   out += fmt::format("x^p - x_mean = {}\n\nu^p - u_mean = {}\n\nfitted e (x^p - x_mean) = {}\n\nresidual = {} (|residual| = {})\n", vec(x),
                      vec(v), vec(fit), vec(res), num(norm(res)));
   // Exact column: when the reference is an exact HCP lattice, the geometry of the fit is exact -- x^p - x_mean
@@ -51,9 +52,10 @@ std::string explain_bestfit_sphere(const core::PointSet<double>& ps, const std::
       const V3 xe = lat->site[p] - mean;
       const bool ok = matches(x, xe, lat->l);
       if (ok) {
-        out += fmt::format("\nThe positions are an exact HCP lattice (within 1e-12 l), l = {}. Exact, in units of l:\n\n"
-                           "x^p - x_mean = {}\n\nA / l^2 = sum_p (x^p - x_mean) (x^p - x_mean)^T =\n\n",
-                           num(lat->l), vec(xe));
+        out += fmt::format(
+            "\nThe positions are an exact HCP lattice (within 1e-12 l), l = {}. Exact, in units of l:\n\n"
+            "x^p - x_mean = {}\n\nA / l^2 = sum_p (x^p - x_mean) (x^p - x_mean)^T =\n\n",
+            num(lat->l), vec(xe));
         std::string t = "| | 1 | 2 | 3 |\n|---|---|---|---|\n";
         for (std::size_t i = 0; i < 3; ++i) t += fmt::format("| {} | {} | {} | {} |\n", i + 1, A(i, 0).str(), A(i, 1).str(), A(i, 2).str());
         out += t;

@@ -13,11 +13,11 @@
 namespace grainproof::explain {
 
 using namespace detail;
-using core::Boundary;
 using analysis::Cell;
+using core::Boundary;
 
-std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& f, const core::PointSet<double>& ps,
-                                              std::size_t center, double rel_tol) {
+std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>& f, const core::PointSet<double>& ps, std::size_t center,
+                                              double rel_tol) {
   const std::size_t N = ps.size();
   if (N < 2) return std::nullopt;
   const Cell<double> cell = Cell<double>::of(ps);
@@ -32,16 +32,20 @@ std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>&
     bool ok = true;
     for (std::size_t p = 0; p < N && ok; ++p) {
       const auto s = snap((f.x[p] - e.origin) / l, rel_tol);
-      if (!s) ok = false;
-      else e.site.push_back(*s);
+      if (!s)
+        ok = false;
+      else
+        e.site.push_back(*s);
     }
     if (ok && ps.boundary == core::Boundary::periodic)
       for (std::size_t a = 0; a < 3 && ok; ++a) {
         D3 v{};
         v[a] = f.length[a] / l;
         const auto s = snap(v, rel_tol);
-        if (!s || theory::lattice_coordinates(*s)[3] != 0) ok = false;
-        else e.box[a] = (*s)[a];
+        if (!s || theory::lattice_coordinates(*s)[3] != 0)
+          ok = false;
+        else
+          e.box[a] = (*s)[a];
       }
     if (ok) return e;
   }

@@ -107,7 +107,8 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   const auto& edges = sys.edges();
   const std::size_t M = sphere_index(ps, id_m), Nn = sphere_index(ps, id_n);
   const long best = shortest_edge(sys, M, Nn);
-  if (best < 0) throw std::invalid_argument(fmt::format("explain satake: {}-{} is not a (real or virtual) contact of the tessellation", id_m, id_n));
+  if (best < 0)
+    throw std::invalid_argument(fmt::format("explain satake: {}-{} is not a (real or virtual) contact of the tessellation", id_m, id_n));
   const std::size_t e = static_cast<std::size_t>(best);
   const auto& ed = edges.edges[e];
   const bool forward = ed.m == M;
@@ -117,7 +118,8 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   const D3 uc = (u.of(f, tessellation::Node{ed.n, ed.r}) - u.u[ed.m]) * sg;
   const auto lat = exact_hcp_lattice(f, ps, M);
   std::string out = fmt::format("## Satake: contact {}-{} (thesis sec. 2.4, eqs. 44-56)\n\n", id_m, id_n);
-  out += fmt::format("Reference snapshot: {} spheres, {} contacts used, volume V = sum V_c = {}.\n", ps.size(), sys.contacts_used(), num(V));
+  out +=
+      fmt::format("Reference snapshot: {} spheres, {} contacts used, volume V = sum V_c = {}.\n", ps.size(), sys.contacts_used(), num(V));
   out += edges.on_hull[e] ? "The face is open (convex hull): the contact is not used.\n" : "";
   out += "\n### The power (Dirichlet) face: Dirichlet centers of the cells around the contact (eq. 47)\n\n";
   Face pf = power_face(sys, ps, e, forward, lat);
@@ -125,8 +127,10 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   sort_cyclic(face, l);
   out += lat ? "| vertex | cell | D - x_m | exact / l |\n|---|---|---|---|\n" : "| vertex | cell | D - x_m |\n|---|---|---|\n";
   for (std::size_t k = 0; k < face.size(); ++k) {
-    if (face[k].De) out += fmt::format("| {} | {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D), vec(*face[k].De));
-    else out += fmt::format("| {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D));
+    if (face[k].De)
+      out += fmt::format("| {} | {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D), vec(*face[k].De));
+    else
+      out += fmt::format("| {} | {} | {} |\n", k + 1, face[k].cell, vec(face[k].D));
   }
   // The polygon in this order has the vector area (1/2) sum_k D_k x D_{k+1} (about x_m): it is h_c (eq. 49)
   // only if the order is cyclic -- printed as the check of the order.
@@ -137,14 +141,17 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
     const auto& v = face[k];
     const auto& w = face[(k + 1) % face.size()];
     shoelace += math::cross(v.D, w.D) * 0.5;
-    if (v.De && w.De) shoelace_exact += math::cross(*v.De, *w.De) / Q23(2);
-    else all_exact = false;
+    if (v.De && w.De)
+      shoelace_exact += math::cross(*v.De, *w.De) / Q23(2);
+    else
+      all_exact = false;
   }
   const V3& h_exact = pf.h_exact;
   const bool exact_ok = pf.exact_ok && matches(h, h_exact, lat ? lat->l * lat->l : 1.0);
-  out += fmt::format("\n### Contact region\n\nl_c = x_{1} - x_{0} = {2}\n\nface area S_c = |h_c| = {3}\n\n"
-                     "dual branch vector h_c = S_c n_c (eq. 49) = {4}\n\nV_c = l_c . h_c / 3 (eq. 51) = {5}\n",
-                     id_m, id_n, vec(l), num(S), vec(h), num(Vc));
+  out += fmt::format(
+      "\n### Contact region\n\nl_c = x_{1} - x_{0} = {2}\n\nface area S_c = |h_c| = {3}\n\n"
+      "dual branch vector h_c = S_c n_c (eq. 49) = {4}\n\nV_c = l_c . h_c / 3 (eq. 51) = {5}\n",
+      id_m, id_n, vec(l), num(S), vec(h), num(Vc));
   out += fmt::format("\nvector area of the face polygon in the order above, (1/2) sum_k D_k x D_(k+1) = {}\n", vec(shoelace));
   if (exact_ok) {
     const V3 le = *snap(l / lat->l, 1e-12);
@@ -156,9 +163,10 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   } else if (lat) {
     out += "\n(exact values not printed: the double ones differ from the lattice's by more than 1e-12 relative)\n";
   }
-  out += fmt::format("\n### Displacement and contribution to the strain, eq. (56)\n\nu_c = u_{1} - u_{0} = {2}\n\n"
-                     "contribution (1/V) u_c (x) h_c (gradient convention e_ij = du_i/dx_j; the thesis writes h u):\n\n",
-                     id_m, id_n, vec(uc));
+  out += fmt::format(
+      "\n### Displacement and contribution to the strain, eq. (56)\n\nu_c = u_{1} - u_{0} = {2}\n\n"
+      "contribution (1/V) u_c (x) h_c (gradient convention e_ij = du_i/dx_j; the thesis writes h u):\n\n",
+      id_m, id_n, vec(uc));
   out += matrix(math::outer(uc, h) * (1.0 / V));
   return out;
 }

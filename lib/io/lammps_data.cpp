@@ -97,7 +97,8 @@ LammpsData read_lammps_data(std::istream& is, const std::string& name) {
   }
   if (n_atoms < 0) throw std::runtime_error(fmt::format("{}:{}: the header has no \"N atoms\" line", name, r.line_no));
   for (std::size_t k = 0; k < 3; ++k)
-    if (!have_box[k]) throw std::runtime_error(fmt::format("{}:{}: the header has no \"{}lo {}hi\" line", name, r.line_no, "xyz"[k], "xyz"[k]));
+    if (!have_box[k])
+      throw std::runtime_error(fmt::format("{}:{}: the header has no \"{}lo {}hi\" line", name, r.line_no, "xyz"[k], "xyz"[k]));
   const auto n = static_cast<std::size_t>(n_atoms);
   std::map<long, std::size_t> index;  // id -> row in d
   bool have_atoms = false;

@@ -15,14 +15,14 @@
 namespace grainproof::io {
 
 struct LammpsData {
-  std::string title;                       // the first line
-  std::array<double, 6> box{};             // xlo xhi ylo yhi zlo zhi
-  std::string atom_style = "sphere";       // "sphere" | "atomic"
-  std::vector<long> id;                    // ascending
+  std::string title;                  // the first line
+  std::array<double, 6> box{};        // xlo xhi ylo yhi zlo zhi
+  std::string atom_style = "sphere";  // "sphere" | "atomic"
+  std::vector<long> id;               // ascending
   std::vector<int> type;
   std::vector<std::array<double, 3>> position;
-  std::vector<double> radius;              // sphere: diameter / 2; atomic: empty
-  std::vector<double> density;             // sphere only
+  std::vector<double> radius;                   // sphere: diameter / 2; atomic: empty
+  std::vector<double> density;                  // sphere only
   std::vector<std::array<double, 3>> velocity;  // empty without a Velocities section
 };
 

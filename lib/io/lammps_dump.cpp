@@ -125,9 +125,11 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
       for (std::size_t k = 0; k < 3; ++k) {
         double x = 0;
         if (cx[k] >= 0) {
-          if (!to_double(v[static_cast<std::size_t>(cx[k])], x)) r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cx[k])]));
+          if (!to_double(v[static_cast<std::size_t>(cx[k])], x))
+            r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cx[k])]));
         } else {
-          if (!to_double(v[static_cast<std::size_t>(cs[k])], x)) r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cs[k])]));
+          if (!to_double(v[static_cast<std::size_t>(cs[k])], x))
+            r.fail(fmt::format("a number in column {}", cols[static_cast<std::size_t>(cs[k])]));
           x = s.box[2 * k] + x * (s.box[2 * k + 1] - s.box[2 * k]);
         }
         pos[i][k] = x;
@@ -135,7 +137,8 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
       if (has_r) {
         const long c = crad >= 0 ? crad : cdia;
         double x = 0;
-        if (!to_double(v[static_cast<std::size_t>(c)], x) || !(x > 0)) r.fail("a positive number in column " + cols[static_cast<std::size_t>(c)]);
+        if (!to_double(v[static_cast<std::size_t>(c)], x) || !(x > 0))
+          r.fail("a positive number in column " + cols[static_cast<std::size_t>(c)]);
         rad[i] = crad >= 0 ? x : x / 2;
       }
       if (has_v)
@@ -150,8 +153,8 @@ std::vector<LammpsSnapshot> read_lammps_dump(std::istream& is, const std::string
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
     for (std::size_t k = 1; k < order.size(); ++k)
       if (ids[order[k]] == ids[order[k - 1]])
-        throw std::runtime_error(fmt::format("{}: snapshot at timestep {}: atom id {} appears twice (ids must be unique)", name,
-                                             s.timestep, ids[order[k]]));
+        throw std::runtime_error(
+            fmt::format("{}: snapshot at timestep {}: atom id {} appears twice (ids must be unique)", name, s.timestep, ids[order[k]]));
     for (const auto i : order) {
       s.id.push_back(ids[i]);
       s.position.push_back(pos[i]);
@@ -186,12 +189,18 @@ void write_lammps_dump(std::ostream& os, const LammpsSnapshot& s, const std::vec
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c) out += ' ';
       const auto& nm = columns[c];
-      if (nm == "id") out += std::to_string(s.id.empty() ? static_cast<long>(i + 1) : s.id[i]);
-      else if (nm == "type") out += "1";
-      else if (nm == "x" || nm == "y" || nm == "z") out += fmt::format("{:.{}g}", s.position[i][static_cast<std::size_t>(nm[0] - 'x')], digits);
-      else if (nm == "radius") out += fmt::format("{:.{}g}", s.radius.at(i), digits);
-      else if (nm == "vx" || nm == "vy" || nm == "vz") out += fmt::format("{:.{}g}", s.velocity.at(i)[static_cast<std::size_t>(nm[1] - 'x')], digits);
-      else throw std::invalid_argument("write_lammps_dump: column \"" + nm + "\" is not one of id, type, x, y, z, radius, vx, vy, vz");
+      if (nm == "id")
+        out += std::to_string(s.id.empty() ? static_cast<long>(i + 1) : s.id[i]);
+      else if (nm == "type")
+        out += "1";
+      else if (nm == "x" || nm == "y" || nm == "z")
+        out += fmt::format("{:.{}g}", s.position[i][static_cast<std::size_t>(nm[0] - 'x')], digits);
+      else if (nm == "radius")
+        out += fmt::format("{:.{}g}", s.radius.at(i), digits);
+      else if (nm == "vx" || nm == "vy" || nm == "vz")
+        out += fmt::format("{:.{}g}", s.velocity.at(i)[static_cast<std::size_t>(nm[1] - 'x')], digits);
+      else
+        throw std::invalid_argument("write_lammps_dump: column \"" + nm + "\" is not one of id, type, x, y, z, radius, vx, vy, vz");
     }
     out += '\n';
   }

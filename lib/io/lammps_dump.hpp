@@ -18,12 +18,12 @@ namespace grainproof::io {
 
 struct LammpsSnapshot {
   long timestep = 0;
-  std::array<double, 6> box{};          // xlo xhi ylo yhi zlo zhi
-  std::array<bool, 3> periodic{};       // BOX BOUNDS flag "pp" per axis
-  std::vector<long> id;                 // ascending
+  std::array<double, 6> box{};     // xlo xhi ylo yhi zlo zhi
+  std::array<bool, 3> periodic{};  // BOX BOUNDS flag "pp" per axis
+  std::vector<long> id;            // ascending
   std::vector<std::array<double, 3>> position;
-  std::vector<double> radius;           // empty when the file has neither radius nor diameter
-  std::vector<std::array<double, 3>> velocity;  // vx vy vz; empty when the file lacks any of them
+  std::vector<double> radius;                     // empty when the file has neither radius nor diameter
+  std::vector<std::array<double, 3>> velocity;    // vx vy vz; empty when the file lacks any of them
   std::vector<std::array<double, 4>> quaternion;  // quatw quati quatj quatk (orientation); empty when absent
 };
 

@@ -13,8 +13,8 @@ namespace grainproof::io {
 
 namespace {
 constexpr const char* kHeader = "# grainproof walls:";
-constexpr const char* kColumns[14] = {"step",  "time",  "xlo",   "xhi",   "ylo",   "yhi",   "zlo",
-                                      "zhi",   "F_xlo", "F_xhi", "F_ylo", "F_yhi", "F_zlo", "F_zhi"};
+constexpr const char* kColumns[14] = {"step", "time",  "xlo",   "xhi",   "ylo",   "yhi",   "zlo",
+                                      "zhi",  "F_xlo", "F_xhi", "F_ylo", "F_yhi", "F_zlo", "F_zhi"};
 }  // namespace
 
 std::vector<LammpsWallRecord> read_lammps_walls(std::istream& is, const std::string& name) {
@@ -26,7 +26,8 @@ std::vector<LammpsWallRecord> read_lammps_walls(std::istream& is, const std::str
   };
   if (!std::getline(is, line)) throw std::runtime_error(name + ": empty file (expected the header \"" + kHeader + " step time ...\")");
   line_no = 1;
-  if (line.rfind(kHeader, 0) != 0) fail("header", line, std::string("must start with \"") + kHeader + "\" (a wall file of grainproof export lammps)");
+  if (line.rfind(kHeader, 0) != 0)
+    fail("header", line, std::string("must start with \"") + kHeader + "\" (a wall file of grainproof export lammps)");
   while (std::getline(is, line)) {
     ++line_no;
     const auto f = text::split(line);
@@ -47,7 +48,8 @@ std::vector<LammpsWallRecord> read_lammps_walls(std::istream& is, const std::str
     }
     for (std::size_t k = 0; k < 3; ++k)
       if (!(r.position[2 * k] < r.position[2 * k + 1]))
-        fail(kColumns[3 + 2 * k], f[3 + 2 * k], fmt::format("must be above {} = {} (the walls enclose the spheres)", kColumns[2 + 2 * k], f[2 + 2 * k]));
+        fail(kColumns[3 + 2 * k], f[3 + 2 * k],
+             fmt::format("must be above {} = {} (the walls enclose the spheres)", kColumns[2 + 2 * k], f[2 + 2 * k]));
     if (!out.empty()) {
       const auto& p = out.back();
       if (r.step <= p.step) fail("step", f[0], fmt::format("must increase (line {} has step {})", p.line, p.step));

@@ -16,11 +16,11 @@
 namespace grainproof::io {
 
 struct LammpsWallRecord {
-  long step = 0;                    // the dump's TIMESTEP this line belongs to
-  double time = 0;                  // LAMMPS' simulated time at that step (s)
+  long step = 0;                     // the dump's TIMESTEP this line belongs to
+  double time = 0;                   // LAMMPS' simulated time at that step (s)
   std::array<double, 6> position{};  // xlo xhi ylo yhi zlo zhi (m)
   std::array<double, 6> force{};     // force of the spheres on each wall along its axis (N), same order
-  int line = 0;                     // line number in the file, for messages
+  int line = 0;                      // line number in the file, for messages
 };
 
 // Throws std::runtime_error "<name>:<line>: <what> = <value>: <rule>" (or "<name>: ..." for the whole file).

@@ -107,9 +107,9 @@ void write_ene_header(std::ostream& os) {
 }
 
 void write_ene(std::ostream& os, const EneRecord& r, int digits) {
-  os << g(r.time, digits) << ' ' << g(r.gravitational, digits) << ' ' << g(r.kinetic, digits) << ' '
-     << g(r.rotational, digits) << ' ' << g(r.elastic, digits) << ' ' << g(r.center_of_mass[0], digits) << ' '
-     << g(r.center_of_mass[1], digits) << ' ' << g(r.center_of_mass[2], digits) << '\n';
+  os << g(r.time, digits) << ' ' << g(r.gravitational, digits) << ' ' << g(r.kinetic, digits) << ' ' << g(r.rotational, digits) << ' '
+     << g(r.elastic, digits) << ' ' << g(r.center_of_mass[0], digits) << ' ' << g(r.center_of_mass[1], digits) << ' '
+     << g(r.center_of_mass[2], digits) << '\n';
 }
 
 std::vector<DataSnapshot> read_data(std::istream& is, const std::string& name) {

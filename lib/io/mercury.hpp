@@ -32,9 +32,9 @@ namespace grainproof::io {
 
 struct DataSnapshot {
   double time = 0;
-  std::array<double, 6> box{};                  // xmin ymin zmin xmax ymax zmax
+  std::array<double, 6> box{};                    // xmin ymin zmin xmax ymax zmax
   std::vector<std::array<double, 14>> particles;  // x y z vx vy vz r e1 e2 e3 wx wy wz info
-  int format = 14;                              // as read: 14, 7 or 8 (the writer always writes 14)
+  int format = 14;                                // as read: 14, 7 or 8 (the writer always writes 14)
 };
 
 struct FstatContact {

@@ -41,13 +41,20 @@ constexpr double kMaxSpheres = 2e7;  // ~1 GB of packing alone; beyond that use 
 std::string show(const toml::node& n) {
   std::ostringstream os;
   os.precision(17);
-  if (auto s = n.as_string()) os << '"' << s->get() << '"';
-  else if (auto d = n.as_floating_point()) os << d->get();
-  else if (auto i = n.as_integer()) os << i->get();
-  else if (auto b = n.as_boolean()) os << (b->get() ? "true" : "false");
-  else if (auto a = n.as_array()) os << toml::toml_formatter{*a};
-  else if (auto t = n.as_table()) os << toml::toml_formatter{*t};
-  else os << "<value>";
+  if (auto s = n.as_string())
+    os << '"' << s->get() << '"';
+  else if (auto d = n.as_floating_point())
+    os << d->get();
+  else if (auto i = n.as_integer())
+    os << i->get();
+  else if (auto b = n.as_boolean())
+    os << (b->get() ? "true" : "false");
+  else if (auto a = n.as_array())
+    os << toml::toml_formatter{*a};
+  else if (auto t = n.as_table())
+    os << toml::toml_formatter{*t};
+  else
+    os << "<value>";
   return os.str();
 }
 
@@ -56,9 +63,7 @@ struct Ctx {
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) const {
     throw std::invalid_argument(file + ": " + key + (value.empty() ? "" : " = " + value) + ": " + rule);
   }
-  [[noreturn]] void fail(const std::string& key, const toml::node& n, const std::string& rule) const {
-    fail(key, show(n), rule);
-  }
+  [[noreturn]] void fail(const std::string& key, const toml::node& n, const std::string& rule) const { fail(key, show(n), rule); }
 };
 
 std::string nearest(const std::string& key, const std::vector<std::string>& options) {
@@ -82,8 +87,7 @@ void check_keys(const Ctx& cx, const toml::table& t, const std::string& table) {
   }
 }
 
-double get_number(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
-                  double fallback) {
+double get_number(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required, double fallback) {
   const toml::node* n = t.get(key);
   const std::string full = table + "." + key;
   if (!n) {
@@ -95,17 +99,15 @@ double get_number(const Ctx& cx, const toml::table& t, const std::string& table,
   cx.fail(full, *n, "must be a number");
 }
 
-double positive(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
-                double fallback, bool allow_zero) {
+double positive(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required, double fallback,
+                bool allow_zero) {
   const double x = get_number(cx, t, table, key, required, fallback);
-  if (t.get(key) && !(allow_zero ? x >= 0 : x > 0) )
-    cx.fail(table + "." + key, *t.get(key), allow_zero ? "must be >= 0" : "must be > 0");
+  if (t.get(key) && !(allow_zero ? x >= 0 : x > 0)) cx.fail(table + "." + key, *t.get(key), allow_zero ? "must be >= 0" : "must be > 0");
   if (t.get(key) && !std::isfinite(x)) cx.fail(table + "." + key, *t.get(key), "must be finite");
   return x;
 }
 
-long get_int(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required,
-             long fallback) {
+long get_int(const Ctx& cx, const toml::table& t, const std::string& table, const std::string& key, bool required, long fallback) {
   const toml::node* n = t.get(key);
   const std::string full = table + "." + key;
   if (!n) {
@@ -163,9 +165,12 @@ std::array<double, 3> get_vec3(const Ctx& cx, const toml::table& t, const std::s
   if (!arr || arr->size() != 3) cx.fail(table + "." + key, *n, "must be an array of three numbers [x, y, z]");
   for (std::size_t k = 0; k < 3; ++k) {
     const auto& e = *arr->get(k);
-    if (auto d = e.as_floating_point()) v[k] = d->get();
-    else if (auto i = e.as_integer()) v[k] = static_cast<double>(i->get());
-    else cx.fail(table + "." + key, *n, "must be an array of three numbers [x, y, z]");
+    if (auto d = e.as_floating_point())
+      v[k] = d->get();
+    else if (auto i = e.as_integer())
+      v[k] = static_cast<double>(i->get());
+    else
+      cx.fail(table + "." + key, *n, "must be an array of three numbers [x, y, z]");
   }
   return v;
 }
@@ -248,17 +253,22 @@ Scene parse_scene(std::string_view text, const std::string& name) {
   // 4 n p q spheres (periodic; walls fewer): bounded before the packing is allocated (found by tests/fuzz)
   if (4.0 * double(n) * double(p) * double(q) > kMaxSpheres)
     cx.fail("packing.n", *pk.get("n"),
-            fmt::format("4 n p q = {:.3g} spheres (n = {}, p = {}, q = {}): must be <= {:.0e} on one machine", 4.0 * n * p * q, n, p, q, kMaxSpheres));
+            fmt::format("4 n p q = {:.3g} spheres (n = {}, p = {}, q = {}): must be <= {:.0e} on one machine", 4.0 * n * p * q, n, p, q,
+                        kMaxSpheres));
   sc.system.radius = positive(cx, pk, "packing", "radius", true, 0, false);
   sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
-  if (!(sc.system.overlap < sc.system.radius))
-    cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
+  if (!(sc.system.overlap < sc.system.radius)) cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
   try {
-    if (sc.lattice == "hcp" && sc.boundary == "periodic") sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
-    else if (sc.lattice == "hcp") sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
-    else if (sc.boundary == "walls") cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
-    else if (sc.lattice == "fcc") sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
-    else sc.system.packing = packing::sc_periodic(int(n), int(p), int(q));
+    if (sc.lattice == "hcp" && sc.boundary == "periodic")
+      sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
+    else if (sc.lattice == "hcp")
+      sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
+    else if (sc.boundary == "walls")
+      cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
+    else if (sc.lattice == "fcc")
+      sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
+    else
+      sc.system.packing = packing::sc_periodic(int(n), int(p), int(q));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(name + ": " + e.what());
   }
@@ -359,9 +369,11 @@ Scene parse_scene(std::string_view text, const std::string& name) {
       cx.fail("output.vtk_strain", *o->get("vtk_strain"), "needs \"vtk\" in output.files (the strains go into the .vtu files)");
     sc.output.vtk_strain_reference = get_string(cx, *o, "output", "vtk_strain_reference", {"initial", "relaxed"}, "initial");
     if (o->get("vtk_strain_reference") && sc.output.vtk_strain.empty())
-      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"), "needs output.vtk_strain (it is the reference of those strains)");
+      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"),
+              "needs output.vtk_strain (it is the reference of those strains)");
     if (sc.output.vtk_strain_reference == "relaxed" && !sc.relax.enabled)
-      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"), "needs a [relax] table (the reference is the state at the end of the relaxation)");
+      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"),
+              "needs a [relax] table (the reference is the state at the end of the relaxation)");
     if (sc.output.wants("wall_forces") && sc.boundary != "walls")
       cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
   }

@@ -20,13 +20,13 @@ struct RelaxSpec {
 };
 
 struct OutputSpec {
-  double every = 0.0;                     // s between snapshots; 0 = the final state only
-  std::vector<std::string> observables;   // energy, stress, contacts, positions, wall_forces, box
-  std::vector<std::string> files;         // ene, fstat, data (MercuryDPM formats), vtk (ParaView, lib/io/vtk.hpp)
-  std::vector<std::string> vtk_strain;    // bagi, bestfit: per-particle strain in the .vtu (lib/analysis/particle_strain.hpp)
+  double every = 0.0;                            // s between snapshots; 0 = the final state only
+  std::vector<std::string> observables;          // energy, stress, contacts, positions, wall_forces, box
+  std::vector<std::string> files;                // ene, fstat, data (MercuryDPM formats), vtk (ParaView, lib/io/vtk.hpp)
+  std::vector<std::string> vtk_strain;           // bagi, bestfit: per-particle strain in the .vtu (lib/analysis/particle_strain.hpp)
   std::string vtk_strain_reference = "initial";  // the strain's reference: "initial" (t = 0) or "relaxed" (end of [relax])
-  int digits = 17;                        // significant digits in the MercuryDPM files
-  std::string name = "grainproof";        // file stem: DIR/<name>.ene, ...
+  int digits = 17;                               // significant digits in the MercuryDPM files
+  std::string name = "grainproof";               // file stem: DIR/<name>.ene, ...
   bool wants(std::string_view observable) const;
   bool writes(std::string_view file) const;
 };

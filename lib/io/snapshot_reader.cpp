@@ -21,9 +21,10 @@ namespace grainproof::io {
 namespace fs = std::filesystem;
 
 std::string missing_wall_file_warning(const std::string& dump) {
-  return fmt::format("{} has no wall file (--walls, or grainproof.walls beside it): the walls are the dump's box, where they "
-                     "started (LAMMPS does not move the box with a region wall)",
-                     dump);
+  return fmt::format(
+      "{} has no wall file (--walls, or grainproof.walls beside it): the walls are the dump's box, where they "
+      "started (LAMMPS does not move the box with a region wall)",
+      dump);
 }
 
 std::pair<std::string, std::string> split_snapshot_name(const std::string& name) {
@@ -46,8 +47,7 @@ std::size_t pick(const std::string& which, const std::vector<double>& times, con
     char* end = nullptr;
     const long k = std::strtol(which.c_str() + 1, &end, 10);
     if (end == which.c_str() + 1 || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= n)
-      throw std::invalid_argument(fmt::format("snapshot {}:{}: index must be #0..#{} (the file has {} snapshots)", file, which,
-                                              n - 1, n));
+      throw std::invalid_argument(fmt::format("snapshot {}:{}: index must be #0..#{} (the file has {} snapshots)", file, which, n - 1, n));
     return static_cast<std::size_t>(k);
   }
   char* end = nullptr;
@@ -59,8 +59,8 @@ std::size_t pick(const std::string& which, const std::vector<double>& times, con
   const double tol = 1e-9 * std::max(scale, 1e-300);  // times are printed with up to 17 digits
   for (std::size_t k = 0; k < n; ++k)
     if (std::abs(times[k] - t) <= tol) return k;
-  throw std::invalid_argument(fmt::format("snapshot {}:{}: no snapshot at time {} (the file has {} from {} to {})", file, which,
-                                          t, n, times.front(), times.back()));
+  throw std::invalid_argument(fmt::format("snapshot {}:{}: no snapshot at time {} (the file has {} from {} to {})", file, which, t, n,
+                                          times.front(), times.back()));
 }
 
 // "walls" / "box" in a summary.json, if there is one.
@@ -78,8 +78,7 @@ std::optional<core::Boundary> boundary_from_summary(const fs::path& summary) {
   throw std::runtime_error(summary.string() + ": expected a \"box\" (periodic) or \"walls\" entry");
 }
 
-Snapshot from_data(const std::string& file, const std::string& which, std::optional<core::Boundary> boundary,
-                   const std::string& format) {
+Snapshot from_data(const std::string& file, const std::string& which, std::optional<core::Boundary> boundary, const std::string& format) {
   std::vector<DataSnapshot> all;
   try {
     all = read_data_file(file);
@@ -156,15 +155,17 @@ Snapshot from_dump(const std::string& file, const std::string& which, const Snap
           found = true;
         }
       if (!found)
-        throw std::runtime_error(fmt::format("{}: no line for TIMESTEP {} of {} (the wall file has one line per dump snapshot, "
-                                             "at its TIMESTEPs)",
-                                             wall_file, d.timestep, file));
+        throw std::runtime_error(
+            fmt::format("{}: no line for TIMESTEP {} of {} (the wall file has one line per dump snapshot, "
+                        "at its TIMESTEPs)",
+                        wall_file, d.timestep, file));
       out.walls = wall_file;
     }
   } else if (!o.walls.empty()) {
-    throw std::invalid_argument(fmt::format("wall file {}: {} is not a wall dump (its BOX BOUNDS are periodic); a wall file belongs to "
-                                            "a dump with no periodic axis (boundary f f f)",
-                                            o.walls, file));
+    throw std::invalid_argument(
+        fmt::format("wall file {}: {} is not a wall dump (its BOX BOUNDS are periodic); a wall file belongs to "
+                    "a dump with no periodic axis (boundary f f f)",
+                    o.walls, file));
   }
   for (std::size_t a = 0; a < 3; ++a) {
     ps.box_low[a] = box[2 * a];
@@ -195,13 +196,11 @@ Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
   if (fs::is_directory(path, ec)) {
     const fs::path dir(path);
     const fs::path summary = dir / "summary.json";
-    if (!fs::exists(summary, ec))
-      throw std::runtime_error(path + ": not a grainproof run directory (expected " + summary.string() + ")");
+    if (!fs::exists(summary, ec)) throw std::runtime_error(path + ": not a grainproof run directory (expected " + summary.string() + ")");
     std::vector<fs::path> data;
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && e.path().extension() == ".data") data.push_back(e.path());
-    if (data.empty())
-      throw std::runtime_error(path + ": the run wrote no .data file (the scene's [output] needs files = [\"data\"])");
+    if (data.empty()) throw std::runtime_error(path + ": the run wrote no .data file (the scene's [output] needs files = [\"data\"])");
     if (data.size() > 1) throw std::runtime_error(path + ": more than one .data file; name the file instead of the directory");
     const auto b = o.boundary ? o.boundary : boundary_from_summary(summary);
     s = from_data(data[0].string(), which, b, "grainproof-run");

@@ -31,23 +31,23 @@
 namespace grainproof::io {
 
 struct SnapshotOptions {
-  std::string default_which = "last";             // used when the name has no ":WHICH"
-  std::optional<core::Boundary> boundary;     // overrides what the files say
-  std::optional<double> radius;                   // for dumps without a radius column (and overrides none else)
-  std::string walls;                              // wall file of a wall dump; empty: grainproof.walls beside it, if any
+  std::string default_which = "last";      // used when the name has no ":WHICH"
+  std::optional<core::Boundary> boundary;  // overrides what the files say
+  std::optional<double> radius;            // for dumps without a radius column (and overrides none else)
+  std::string walls;                       // wall file of a wall dump; empty: grainproof.walls beside it, if any
 };
 
 struct Snapshot {
   core::PointSet<double> points;
-  std::string source;       // the file read
-  std::string format;       // "grainproof-run", "mercury-data", "lammps-dump"
-  std::size_t index = 0;    // which snapshot of the file (0-based)
-  std::size_t count = 0;    // snapshots in the file
-  double time = 0;          // .data: s; dump: the timestep
+  std::string source;                           // the file read
+  std::string format;                           // "grainproof-run", "mercury-data", "lammps-dump"
+  std::size_t index = 0;                        // which snapshot of the file (0-based)
+  std::size_t count = 0;                        // snapshots in the file
+  double time = 0;                              // .data: s; dump: the timestep
   std::vector<math::Mat3<double>> orientation;  // per sphere (.data); empty when the format carries none
   bool orientation_angles = false;              // some angle of this snapshot is nonzero
-  std::string walls;    // a wall dump's wall file that gave the box; empty: the file's own box
-  std::string warning;  // for the caller to print (a wall dump without a wall file); empty: none
+  std::string walls;                            // a wall dump's wall file that gave the box; empty: the file's own box
+  std::string warning;                          // for the caller to print (a wall dump without a wall file); empty: none
 };
 
 // Throws std::runtime_error naming the file (and line, for malformed input) and std::invalid_argument for a

@@ -16,8 +16,8 @@ std::string num(double x) { return fmt::format("{:.17g}", x); }
 void check(const VtkField& f, std::size_t count, const char* what) {
   if (f.components < 1) throw std::invalid_argument(fmt::format("VTK field \"{}\": components = {}: must be >= 1", f.name, f.components));
   if (f.values.size() != count * static_cast<std::size_t>(f.components))
-    throw std::invalid_argument(fmt::format("VTK field \"{}\": {} values for {} {} x {} components: must match", f.name,
-                                            f.values.size(), count, what, f.components));
+    throw std::invalid_argument(fmt::format("VTK field \"{}\": {} values for {} {} x {} components: must match", f.name, f.values.size(),
+                                            count, what, f.components));
   if (f.name.empty()) throw std::invalid_argument("VTK field: an empty name");
 }
 
@@ -54,11 +54,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -92,8 +101,9 @@ void write_vtp(std::ostream& os, const VtkLines& c) {
         throw std::invalid_argument(fmt::format("VTK line {}: point index {}: must be in [0, {})", k, e, c.points.size()));
   std::string out;
   header(out, "PolyData");
-  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                     c.points.size(), n);
+  out +=
+      fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+                  c.points.size(), n);
   points(out, c.points);
   out += "      <Lines>\n";
   int_array(out, "connectivity", 2 * n, [&](std::size_t k) { return c.lines[k / 2][k % 2]; });

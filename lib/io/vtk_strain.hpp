@@ -30,14 +30,17 @@ void add_vtk_strain(std::vector<VtkField>& out, const analysis::ParticleStrains<
 // The strains `names` (each "bagi" or "bestfit") of `current` against the system's reference, appended to `out`.
 // Throws std::invalid_argument naming an unknown definition, or what displacement_to throws.
 template <class T>
-void add_vtk_strains(std::vector<VtkField>& out, const analysis::ParticleStrainSystem<T>& system,
-                     const core::PointSet<T>& current, const std::vector<std::string>& names) {
+void add_vtk_strains(std::vector<VtkField>& out, const analysis::ParticleStrainSystem<T>& system, const core::PointSet<T>& current,
+                     const std::vector<std::string>& names) {
   if (names.empty()) return;
   const auto u = system.displacement_to(current);
   for (const auto& n : names) {
-    if (n == "bagi") add_vtk_strain(out, system.bagi_strain(u));
-    else if (n == "bestfit") add_vtk_strain(out, system.bestfit_strain(u));
-    else throw std::invalid_argument("VTK strain \"" + n + "\": must be one of \"bagi\", \"bestfit\"");
+    if (n == "bagi")
+      add_vtk_strain(out, system.bagi_strain(u));
+    else if (n == "bestfit")
+      add_vtk_strain(out, system.bestfit_strain(u));
+    else
+      throw std::invalid_argument("VTK strain \"" + n + "\": must be one of \"bagi\", \"bestfit\"");
   }
 }
 

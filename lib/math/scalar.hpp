@@ -22,9 +22,12 @@ enum class Precision { double_, quad, mpfr50 };
 
 inline const char* precision_name(Precision p) {
   switch (p) {
-    case Precision::double_: return "double";
-    case Precision::quad: return "quad";
-    case Precision::mpfr50: return "mpfr50";
+    case Precision::double_:
+      return "double";
+    case Precision::quad:
+      return "quad";
+    case Precision::mpfr50:
+      return "mpfr50";
   }
   return "?";
 }
@@ -56,8 +59,8 @@ T pi() {
 
 template <class T>
 bool is_finite(const T& x) {
-  using std::isfinite;
   using boost::multiprecision::isfinite;
+  using std::isfinite;
   return isfinite(x);
 }
 

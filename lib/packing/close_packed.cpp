@@ -29,7 +29,6 @@ Packing close_packed_periodic(const std::string& lattice, const std::string& sta
   return pk;
 }
 
-
 Fraction site_distance2(const Packing& pk, std::size_t i, std::size_t j, const Int3& image) {
   Int3 d{};
   for (std::size_t k = 0; k < 3; ++k) d[k] = pk.sites[j][k] - pk.sites[i][k] + image[k] * pk.box_units[k];

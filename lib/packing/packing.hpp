@@ -29,9 +29,9 @@ struct Packing {
   std::string lattice;  // "hcp", "fcc", "sc"
   BoundaryKind boundary = BoundaryKind::periodic;
   LatticeFrame frame;
-  std::vector<Int3> sites;  // sites[i] is the thesis' sphere number i + 1
-  std::vector<char> layer;  // 'A', 'B', 'C' for close-packed layers, 'S' for simple cubic
-  Int3 box_units{};         // periodic: box edge k is box_units[k] * w_k * l
+  std::vector<Int3> sites;      // sites[i] is the thesis' sphere number i + 1
+  std::vector<char> layer;      // 'A', 'B', 'C' for close-packed layers, 'S' for simple cubic
+  Int3 box_units{};             // periodic: box edge k is box_units[k] * w_k * l
   std::array<Wall, 6> walls{};  // walls: x-, x+, y-, y+, z-, z+ (index = MercuryDPM wall index)
   // Site (0,0,0) lies at origin_a * a + origin_delta * delta on every axis from the low box face / low
   // walls: 1/2 a for the periodic HCP (eq. 120), a - delta for the wall HCP (eq. 131).

@@ -21,9 +21,12 @@ namespace {
 std::string md_cell(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -61,17 +64,37 @@ std::string latex_escape(const std::string& text) {
       continue;
     }
     switch (c) {
-      case '_': out += "\\_"; break;
-      case '%': out += "\\%"; break;
-      case '&': out += "\\&"; break;
-      case '#': out += "\\#"; break;
-      case '{': out += "\\{"; break;
-      case '}': out += "\\}"; break;
-      case '~': out += "\\textasciitilde{}"; break;
-      case '^': out += "\\textasciicircum{}"; break;
-      case '\\': out += "\\textbackslash{}"; break;
-      case '`': break;  // Markdown code ticks have no meaning in LaTeX
-      default: out += c;
+      case '_':
+        out += "\\_";
+        break;
+      case '%':
+        out += "\\%";
+        break;
+      case '&':
+        out += "\\&";
+        break;
+      case '#':
+        out += "\\#";
+        break;
+      case '{':
+        out += "\\{";
+        break;
+      case '}':
+        out += "\\}";
+        break;
+      case '~':
+        out += "\\textasciitilde{}";
+        break;
+      case '^':
+        out += "\\textasciicircum{}";
+        break;
+      case '\\':
+        out += "\\textbackslash{}";
+        break;
+      case '`':
+        break;  // Markdown code ticks have no meaning in LaTeX
+      default:
+        out += c;
     }
   }
   return out;
@@ -82,9 +105,15 @@ std::string ReportBuilder::markdown() const {
   o << "# " << title_ << "\n\n";
   for (const auto& b : blocks_) {
     switch (b.kind) {
-      case Kind::heading: o << std::string(static_cast<std::size_t>(b.level + 1), '#') << ' ' << b.cells[0] << "\n\n"; break;
-      case Kind::paragraph: o << b.cells[0] << "\n\n"; break;
-      case Kind::math: o << "$$\n" << b.cells[0] << "\n$$\n\n"; break;
+      case Kind::heading:
+        o << std::string(static_cast<std::size_t>(b.level + 1), '#') << ' ' << b.cells[0] << "\n\n";
+        break;
+      case Kind::paragraph:
+        o << b.cells[0] << "\n\n";
+        break;
+      case Kind::math:
+        o << "$$\n" << b.cells[0] << "\n$$\n\n";
+        break;
       case Kind::bullets:
         for (const auto& i : b.cells) o << "- " << i << "\n";
         o << "\n";
@@ -102,7 +131,9 @@ std::string ReportBuilder::markdown() const {
         }
         o << "\n";
         break;
-      case Kind::figure: o << "![" << b.cells[1] << "](" << b.cells[0] << ")\n\n"; break;
+      case Kind::figure:
+        o << "![" << b.cells[1] << "](" << b.cells[0] << ")\n\n";
+        break;
       case Kind::code:
         for (const auto& l : b.cells) o << "    " << l << "\n";
         o << "\n";
@@ -125,8 +156,12 @@ std::string ReportBuilder::latex() const {
         o << "\\" << cmd << "*{" << latex_text(b.cells[0]) << "}\n";
         break;
       }
-      case Kind::paragraph: o << latex_text(b.cells[0]) << "\n\n"; break;
-      case Kind::math: o << "\\begin{equation*}\n" << b.cells[0] << "\n\\end{equation*}\n"; break;
+      case Kind::paragraph:
+        o << latex_text(b.cells[0]) << "\n\n";
+        break;
+      case Kind::math:
+        o << "\\begin{equation*}\n" << b.cells[0] << "\n\\end{equation*}\n";
+        break;
       case Kind::bullets:
         o << "\\begin{itemize}\n";
         for (const auto& i : b.cells) o << "\\item " << latex_text(i) << "\n";
@@ -141,7 +176,9 @@ std::string ReportBuilder::latex() const {
           for (std::size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], r[i].size());
         std::size_t total = 0;
         for (std::size_t w : width) total += w + 2;
-        o << (total > 185 ? "{\\tiny\\setlength{\\tabcolsep}{2pt}" : total > 150 ? "{\\scriptsize\\setlength{\\tabcolsep}{3pt}" : "{\\small")
+        o << (total > 185   ? "{\\tiny\\setlength{\\tabcolsep}{2pt}"
+              : total > 150 ? "{\\scriptsize\\setlength{\\tabcolsep}{3pt}"
+                            : "{\\small")
           << "\\begin{longtable}{" << std::string(b.cells.size(), 'l') << "}\n\\toprule\n";
         for (std::size_t i = 0; i < b.cells.size(); ++i) o << (i ? " & " : "") << latex_text(b.cells[i]);
         o << " \\\\\n\\midrule\n\\endhead\n";
@@ -153,8 +190,8 @@ std::string ReportBuilder::latex() const {
         break;
       }
       case Kind::figure:
-        o << "\\begin{figure}[h]\\centering\\includegraphics[width=0.7\\textwidth]{" << b.cells[0]
-          << "}\\caption*{" << latex_text(b.cells[1]) << "}\\end{figure}\n";
+        o << "\\begin{figure}[h]\\centering\\includegraphics[width=0.7\\textwidth]{" << b.cells[0] << "}\\caption*{"
+          << latex_text(b.cells[1]) << "}\\end{figure}\n";
         break;
       case Kind::code:
         o << "\\begin{verbatim}\n";
@@ -176,9 +213,12 @@ std::string radical_latex(const std::string& canonical) {
   bool first = true;
   while (i < canonical.size()) {
     std::string sign;
-    if (canonical.compare(i, 3, " + ") == 0) sign = " + ", i += 3;
-    else if (canonical.compare(i, 3, " - ") == 0) sign = " - ", i += 3;
-    else if (first && canonical[i] == '-') sign = "-", i += 1;
+    if (canonical.compare(i, 3, " + ") == 0)
+      sign = " + ", i += 3;
+    else if (canonical.compare(i, 3, " - ") == 0)
+      sign = " - ", i += 3;
+    else if (first && canonical[i] == '-')
+      sign = "-", i += 1;
     std::size_t j = i;
     while (j < canonical.size() && canonical.compare(j, 3, " + ") != 0 && canonical.compare(j, 3, " - ") != 0) ++j;
     std::string term = canonical.substr(i, j - i);
@@ -191,9 +231,12 @@ std::string radical_latex(const std::string& canonical) {
     while (k < num.size()) {  // factors separated by '*'
       std::size_t e = num.find('*', k);
       std::string f = num.substr(k, e == std::string::npos ? std::string::npos : e - k);
-      if (f == "pi") tex += "\\pi";
-      else if (f.rfind("sqrt(", 0) == 0) tex += "\\sqrt{" + f.substr(5, f.size() - 6) + "}";
-      else tex += f;
+      if (f == "pi")
+        tex += "\\pi";
+      else if (f.rfind("sqrt(", 0) == 0)
+        tex += "\\sqrt{" + f.substr(5, f.size() - 6) + "}";
+      else
+        tex += f;
       if (e == std::string::npos) break;
       k = e + 1;
     }

@@ -13,7 +13,7 @@ class ReportBuilder {
 
   void heading(int level, const std::string& text);  // level 1 = section
   void paragraph(const std::string& text);
-  void math_block(const std::string& latex);         // a displayed equation
+  void math_block(const std::string& latex);  // a displayed equation
   void bullets(const std::vector<std::string>& items);
   void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
   void figure(const std::string& path, const std::string& caption);

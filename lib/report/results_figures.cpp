@@ -57,7 +57,6 @@ double theory_value(const json& theory, const std::string& path) {
   return std::nan("");
 }
 
-
 constexpr std::size_t max_runs_per_figure = 6, max_stress_strain_figures = 12;
 
 }  // namespace
@@ -73,7 +72,10 @@ json page_data(const json& results, const std::string& page, const json& theory)
       for (const auto& ck : field(*c, "checks")) {
         if (str(ck, "observable") != "volume_fraction") continue;
         const json& run = run_of(*c, ck);
-        json p{{"N", num(run, "N")}, {"simulated", num(ck, "simulated")}, {"exact", num(ck, "exact_theory")}, {"precision", precision_of(*c, ck)}};
+        json p{{"N", num(run, "N")},
+               {"simulated", num(ck, "simulated")},
+               {"exact", num(ck, "exact_theory")},
+               {"precision", precision_of(*c, ck)}};
         if (ck.contains("thesis")) p["thesis"] = num(ck, "thesis");
         pts.push_back(p);
         eq142 = eq142 || str(ck, "thesis_formula").find("wall_fit_eq142") != std::string::npos;
@@ -81,18 +83,22 @@ json page_data(const json& results, const std::string& page, const json& theory)
       }
     if (!pts.empty()) {
       json f{{"id", page + "-volume-fraction"}, {"kind", "volume_fraction_vs_N"}, {"title", "Volume fraction against N"}, {"points", pts},
-             {"lines", json::array()}, {"hlines", json::array()}};
+             {"lines", json::array()},          {"hlines", json::array()}};
       if (eq142) {  // eq. 142: eta N = slope N + intercept, as printed and as fitted to the exact points
-        f["lines"].push_back({{"label", "thesis eq. 142 (printed)"}, {"slope", printed_number("wall_fit_eq142/slope")},
+        f["lines"].push_back({{"label", "thesis eq. 142 (printed)"},
+                              {"slope", printed_number("wall_fit_eq142/slope")},
                               {"intercept", printed_number("wall_fit_eq142/intercept")}});
-        f["lines"].push_back({{"label", "eq. 142 fitted to the exact points"}, {"slope", theory_value(theory, "wall_fit_eq142/slope")},
+        f["lines"].push_back({{"label", "eq. 142 fitted to the exact points"},
+                              {"slope", theory_value(theory, "wall_fit_eq142/slope")},
                               {"intercept", theory_value(theory, "wall_fit_eq142/intercept")}});
       }
       if (walls) {
         json curve = json::array();
-        for (const auto& w : field(theory, "wall_counts")) curve.push_back({{"N", num(w, "N")}, {"value", num(field(w, "volume_fraction"), "value")}});
+        for (const auto& w : field(theory, "wall_counts"))
+          curve.push_back({{"N", num(w, "N")}, {"value", num(field(w, "volume_fraction"), "value")}});
         f["exact_curve"] = curve;
-        f["hlines"].push_back({{"label", "exact large-N limit (sec. 5.2.1)"}, {"value", theory_value(theory, "wall_volume_fraction_limit")}});
+        f["hlines"].push_back(
+            {{"label", "exact large-N limit (sec. 5.2.1)"}, {"value", theory_value(theory, "wall_volume_fraction_limit")}});
       }
       data["figures"].push_back(f);
     }
@@ -107,7 +113,9 @@ json page_data(const json& results, const std::string& page, const json& theory)
         const json& s = field(field(run, "series"), which.c_str());
         has_stress_strain = has_stress_strain || field(field(run, "series"), "stress_strain").is_object();
         if (!s.is_object() || runs.size() >= max_runs_per_figure) continue;
-        runs.push_back({{"label", str(*c, "name") + ": " + str(run, "label")}, {"t", column(s, "t")}, {"E_kin", column(s, "E_kin")},
+        runs.push_back({{"label", str(*c, "name") + ": " + str(run, "label")},
+                        {"t", column(s, "t")},
+                        {"E_kin", column(s, "E_kin")},
                         {"E_pot", column(s, "E_pot")}});
       }
     if (runs.empty() || (which == "samples" && (has_stress_strain || relaxation))) continue;
@@ -138,11 +146,15 @@ json page_data(const json& results, const std::string& page, const json& theory)
       for (const char* k : kk) {
         const auto sig = column(s, std::string("sigma_") + k);
         const auto [slope, intercept] = figure_line(eps, sig);
-        json comp{{"name", std::string("sigma_") + k}, {"stress", sig}, {"fit_slope", slope}, {"fit_intercept", intercept}, {"theory", json::array()}};
+        json comp{{"name", std::string("sigma_") + k},
+                  {"stress", sig},
+                  {"fit_slope", slope},
+                  {"fit_intercept", intercept},
+                  {"theory", json::array()}};
         for (const auto& ck : field(*cases[ci], "checks")) {
           if (num(ck, "run_index", -1) != static_cast<double>(ri) || str(ck, "observable") != std::string("slope_") + k) continue;
           const std::string ref = str(ck, "reference");
-          const std::string label = ref.find("relaxed") != std::string::npos ? "relaxed theory"
+          const std::string label = ref.find("relaxed") != std::string::npos  ? "relaxed theory"
                                     : ref.find("affine") != std::string::npos ? "affine theory"
                                                                               : ref;
           comp["theory"].push_back({{"label", label}, {"slope", num(ck, "exact_theory")}});

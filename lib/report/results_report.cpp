@@ -54,8 +54,10 @@ std::string round_significant(const std::string& text, std::size_t digits) {
     if (up) {
       std::size_t k = digits;
       while (k > 0 && d[k - 1] == '9') d[--k] = '0';
-      if (k == 0) d.insert(d.begin(), '1'), d.pop_back(), ++e;
-      else ++d[k - 1];
+      if (k == 0)
+        d.insert(d.begin(), '1'), d.pop_back(), ++e;
+      else
+        ++d[k - 1];
     }
   }
   while (d.size() > 1 && d.back() == '0') d.pop_back();
@@ -69,8 +71,10 @@ std::string round_significant(const std::string& text, std::size_t digits) {
     out = "0." + std::string(static_cast<std::size_t>(-e - 1), '0') + d;
   } else {
     const auto ip = static_cast<std::size_t>(e + 1);
-    if (d.size() <= ip) out = d + std::string(ip - d.size(), '0');
-    else out = d.substr(0, ip) + "." + d.substr(ip);
+    if (d.size() <= ip)
+      out = d + std::string(ip - d.size(), '0');
+    else
+      out = d.substr(0, ip) + "." + d.substr(ip);
   }
   return sign + out;
 }
@@ -207,7 +211,9 @@ constexpr std::size_t table_digits = 21;
 }  // namespace
 
 std::vector<std::string> result_pages(const json& results) {
-  if (!results.is_array()) throw std::invalid_argument("results: expected the JSON array of `grainproof verify --json`, got a " + std::string(results.type_name()));
+  if (!results.is_array())
+    throw std::invalid_argument("results: expected the JSON array of `grainproof verify --json`, got a " +
+                                std::string(results.type_name()));
   std::set<std::string> pages;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const json& c = results[i];
@@ -215,7 +221,8 @@ std::vector<std::string> result_pages(const json& results) {
       throw std::invalid_argument("results[" + std::to_string(i) + "]: a case result needs the fields name and report (string)");
     const std::string p = c["report"].get<std::string>();
     if (p.empty() || p.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") != std::string::npos)
-      throw std::invalid_argument("results[" + std::to_string(i) + "].report = '" + p + "': a page name is lower-case letters, digits, '-' and '_'");
+      throw std::invalid_argument("results[" + std::to_string(i) + "].report = '" + p +
+                                  "': a page name is lower-case letters, digits, '-' and '_'");
     pages.insert(p);
   }
   return {pages.begin(), pages.end()};
@@ -230,8 +237,11 @@ void figures_section(ReportBuilder& r, const json& data, const json& figures) {
     for (const auto& f : data["figures"]) {
       const std::string id = f["id"].get<std::string>(), title = f["title"].get<std::string>();
       const json& st = field(figures, id.c_str());
-      if (st.is_string() && st.get<std::string>() == "drawn") r.figure("figures/" + id + ".png", title);
-      else r.paragraph("Figure not drawn (" + title + "): " + (st.is_string() ? st.get<std::string>() : std::string("reports/plot.py was not run")) + ".");
+      if (st.is_string() && st.get<std::string>() == "drawn")
+        r.figure("figures/" + id + ".png", title);
+      else
+        r.paragraph("Figure not drawn (" + title +
+                    "): " + (st.is_string() ? st.get<std::string>() : std::string("reports/plot.py was not run")) + ".");
     }
   }
 }
@@ -251,7 +261,8 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
       const json& run = run_of(*cases[ci], ck);
       const std::string prec = precision_of(*cases[ci], ck);
       has_quad = has_quad || prec == "quad", has_mpfr = has_mpfr || prec == "mpfr50";
-      const std::string key = str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "run") + "\x1f" + g(num(run, "N"), 12);
+      const std::string key =
+          str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "run") + "\x1f" + g(num(run, "N"), 12);
       auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& w) { return w.key == key && !w.by_precision.count(prec); });
       if (it == rows.end()) rows.push_back({key, {}, {}}), it = rows.end() - 1;
       it->refs.push_back(number(ci, ck));
@@ -286,8 +297,10 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
         if (thesis.empty() && ck.contains("thesis")) {
           thesis = g(num(ck, "thesis"), 6) + (ck.contains("thesis_minus_simulated_pp") ? " %" : "");
           const auto errata = errata_of(theory, str(ck, "thesis_formula"));
-          if (!errata.empty()) thesis += " (erratum)";
-          else if (confirmed_by_theory(theory, str(ck, "thesis_formula"))) thesis += " (confirmed)";
+          if (!errata.empty())
+            thesis += " (erratum)";
+          else if (confirmed_by_theory(theory, str(ck, "thesis_formula")))
+            thesis += " (confirmed)";
         }
       }
       const json& run = run_of(*firstcase, *first);
@@ -318,18 +331,18 @@ void case_section(ReportBuilder& r, const std::vector<const json*>& cases, std::
   std::string labels;
   for (const auto& l : field(c, "labels")) labels += (labels.empty() ? "" : ", ") + l.get<std::string>();
   const bool pass = field(c, "pass").is_boolean() && c["pass"].get<bool>();
-  std::vector<std::string> items{"case `" + str(c, "name") + "` (labels: " + labels + "): " + (pass ? "PASS" : "FAIL") + " in " + g(num(c, "seconds"), 3) + " s",
-                                 "thesis: " + str(c, "where")};
+  std::vector<std::string> items{
+      "case `" + str(c, "name") + "` (labels: " + labels + "): " + (pass ? "PASS" : "FAIL") + " in " + g(num(c, "seconds"), 3) + " s",
+      "thesis: " + str(c, "where")};
   if (!str(c, "failure").empty()) items.push_back("failure: " + str(c, "failure"));
   r.bullets(items);
   std::vector<std::vector<std::string>> runs;
   std::vector<std::string> stages;  // as a list: too long for a table cell of the LaTeX rendering
   for (const auto& run : field(c, "runs")) {
     std::string saved;
-    if (run.contains("saving_seconds"))
-      saved = g(num(run, "saving_seconds"), 3) + " s (" + g(num(run, "saving_steps"), 12) + " steps)";
-    runs.push_back({str(run, "label"), str(run, "precision"), g(num(run, "N"), 12), g(num(run, "steps"), 12), g(num(run, "dt"), 4), g(num(run, "seconds"), 3),
-                    saved, str(run, "error").empty() ? "" : "yes"});
+    if (run.contains("saving_seconds")) saved = g(num(run, "saving_seconds"), 3) + " s (" + g(num(run, "saving_steps"), 12) + " steps)";
+    runs.push_back({str(run, "label"), str(run, "precision"), g(num(run, "N"), 12), g(num(run, "steps"), 12), g(num(run, "dt"), 4),
+                    g(num(run, "seconds"), 3), saved, str(run, "error").empty() ? "" : "yes"});
     std::string st = str(run, "label") + ": " + stages_text(run);
     if (!str(run, "error").empty()) st += ". Refused/stopped: " + str(run, "error");
     stages.push_back(st);
@@ -345,12 +358,14 @@ void case_section(ReportBuilder& r, const std::vector<const json*>& cases, std::
   for (const auto& ck : field(c, "checks")) {
     const std::string id = local(ci, ck);
     if (!seen.insert(id).second) continue;
-    std::string s = id + ": `" + str(ck, "observable") + "` against `" + str(ck, "reference") + "`, |deviation| " + tolerance_text(ck) + ". " + str(ck, "reason");
+    std::string s = id + ": `" + str(ck, "observable") + "` against `" + str(ck, "reference") + "`, |deviation| " + tolerance_text(ck) +
+                    ". " + str(ck, "reason");
     if (ck.contains("thesis")) {
       s += ". Thesis: `" + str(ck, "thesis_formula") + "`";
       if (std::isfinite(num(ck, "thesis_vs_simulated"))) s += ", relative to grainproof " + g(num(ck, "thesis_vs_simulated"), 3);
       if (std::isfinite(num(ck, "thesis_vs_theory"))) s += ", relative to the theory " + g(num(ck, "thesis_vs_theory"), 3);
-      if (ck.contains("thesis_minus_simulated_pp")) s += " (a deviation in %; printed minus ours " + g(num(ck, "thesis_minus_simulated_pp"), 3) + " percentage points)";
+      if (ck.contains("thesis_minus_simulated_pp"))
+        s += " (a deviation in %; printed minus ours " + g(num(ck, "thesis_minus_simulated_pp"), 3) + " percentage points)";
       for (const auto& e : errata_of(theory, str(ck, "thesis_formula"))) s += ". Erratum of the thesis, " + e;
     }
     if (!str(ck, "note").empty()) s += ". " + str(ck, "note");
@@ -372,8 +387,8 @@ Page results_page(const json& results, const std::string& page, const json& theo
   const PageInfo* info = info_of(page);
   int passed = 0;
   for (const json* c : cases) passed += field(*c, "pass").is_boolean() && (*c)["pass"].get<bool>();
-  r.paragraph(std::string(info ? info->intro : "Results of the validation cases that name this page.") + " " + std::to_string(passed) + " of " +
-              std::to_string(cases.size()) + " cases passed.");
+  r.paragraph(std::string(info ? info->intro : "Results of the validation cases that name this page.") + " " + std::to_string(passed) +
+              " of " + std::to_string(cases.size()) + " cases passed.");
   r.paragraph(
       "Generated by `grainproof report` from the results of `grainproof verify --json`. A check fails only when "
       "grainproof and the exact theory disagree beyond the tolerance; the thesis' printed value is shown beside it and "

@@ -23,8 +23,7 @@ nlohmann::json page_data(const nlohmann::json& results, const std::string& page,
 struct Page {
   std::string title, markdown, latex;
 };
-Page results_page(const nlohmann::json& results, const std::string& page, const nlohmann::json& theory,
-                  const nlohmann::json& figures);
+Page results_page(const nlohmann::json& results, const std::string& page, const nlohmann::json& theory, const nlohmann::json& figures);
 
 // The index of reports/: one entry per page file (name without .md), its title and, for the pages of
 // the results, how many cases passed.

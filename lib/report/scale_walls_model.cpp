@@ -12,9 +12,9 @@ namespace grainproof::report::scale {
 using nlohmann::json;
 
 Study study_of(const json& j) {
-  Study s{j.at("period").get<double>(),   j.at("amplitude").get<double>(), j.at("radius").get<double>(),
-          j.at("overlap").get<double>(),  j.at("stiffness").get<double>(), j.at("density").get<double>(),
-          j.at("stiff_wall").get<double>(), j.at("samples").get<int>(),    {}};
+  Study s{j.at("period").get<double>(),     j.at("amplitude").get<double>(), j.at("radius").get<double>(),
+          j.at("overlap").get<double>(),    j.at("stiffness").get<double>(), j.at("density").get<double>(),
+          j.at("stiff_wall").get<double>(), j.at("samples").get<int>(),      {}};
   for (const auto& z : j.at("sizes")) s.sizes.push_back({z[0].get<int>(), z[1].get<int>(), z[2].get<int>()});
   return s;
 }
@@ -42,7 +42,7 @@ Row analyse(const ScaleRun& run, const Study& st, double theory_caa) {
     const json& box = ser["box"][k];
     const double L = box["high"][r.ia].get<double>() - box["low"][r.ia].get<double>();
     if (!L0) L0 = L;
-    xs.push_back((L - *L0) / *L0);        // eps_aa (negative: compression)
+    xs.push_back((L - *L0) / *L0);               // eps_aa (negative: compression)
     ys.push_back(sk[r.ia][r.ia].get<double>());  // sigma_aa, tension positive (eq. 11)
   }
   const auto f = math::fit_line(xs, ys);
@@ -77,7 +77,8 @@ Statics load_static(const json& statics, const json& relaxed) {
   Statics out;
   if (!statics.is_array()) return out;
   for (const auto& j : statics) {
-    StaticRow s{j, j.at("axis").get<std::string>(), j.at("n").get<int>(), j.at("wall_k_over_k").get<double>(), j.at("caa_kl").get<double>(), 0};
+    StaticRow s{j, j.at("axis").get<std::string>(), j.at("n").get<int>(), j.at("wall_k_over_k").get<double>(), j.at("caa_kl").get<double>(),
+                0};
     const int i = s.axis == "x" ? 0 : s.axis == "y" ? 1 : 2;
     s.dev = s.caa_kl / relaxed[i][i]["value"].get<double>() - 1;
     out.insert_or_assign({s.axis, s.n, s.wall_k_over_k}, s);

@@ -64,14 +64,14 @@ double dem_hours(double N, const Row& big);
 // Everything the page's sections read.
 struct Data {
   Study st;
-  nlohmann::json rel, aff;                        // theory emt_prestressed stress_strain_{relaxed,affine}_voigt
+  nlohmann::json rel, aff;                       // theory emt_prestressed stress_strain_{relaxed,affine}_voigt
   std::map<std::string, std::vector<Row>> rows;  // per axis, smallest first
-  std::vector<std::string> axes;        // the measured axes
-  std::vector<Row> all;                 // every run, axis by axis
-  Row big;                              // the biggest packing; of its runs the least disturbed
+  std::vector<std::string> axes;                 // the measured axes
+  std::vector<Row> all;                          // every run, axis by axis
+  Row big;                                       // the biggest packing; of its runs the least disturbed
   Statics statics;
   std::map<std::string, std::vector<StaticRow>> srows;  // static solves with k_w = k per axis, by n
-  std::map<std::string, SizeFit> fits;  // DEM size fits per axis
+  std::map<std::string, SizeFit> fits;                  // DEM size fits per axis
   double rel_ii(int i) const { return rel[i][i]["value"].get<double>(); }
   const StaticRow* stat(const Row& r, double kw) const {
     auto it = statics.find({r.axis, r.n, kw});

@@ -36,37 +36,41 @@ void size_limits(ReportBuilder& r, const Data& d) {
   for (const auto& ax : d.axes)
     if (d.fits.count(ax) && d.fits.at(ax).three)
       dem_runs.push_back(ax + " " + pct((*d.fits.at(ax).three)[0]) + " (n <= " + std::to_string(d.rows.at(ax).back().n) + ")");
-  r.paragraph("Its limits n -> infinity, three-point (two-point): " + join(lim, ", ") +
-              ": the wall packings tend to the theory's C_aa, to within the " + fmt("%.1f", 100 * spread) +
-              " % by which the two fits differ (the C/n^2 term is not small at n ~ 50). Fitted at the DEM sizes only (n <= " + std::to_string(nd) +
-              "), the static values give " + join(dem_sizes, ", ") + " (three-point; the DEM runs: " + join(dem_runs, ", ") +
-              "): the extrapolated limits move toward the theory as bigger packings "
-              "enter, as they do when the theory is the limit and the fits' higher orders are still at work.");
+  r.paragraph(
+      "Its limits n -> infinity, three-point (two-point): " + join(lim, ", ") +
+      ": the wall packings tend to the theory's C_aa, to within the " + fmt("%.1f", 100 * spread) +
+      " % by which the two fits differ (the C/n^2 term is not small at n ~ 50). Fitted at the DEM sizes only (n <= " + std::to_string(nd) +
+      "), the static values give " + join(dem_sizes, ", ") + " (three-point; the DEM runs: " + join(dem_runs, ", ") +
+      "): the extrapolated limits move toward the theory as bigger packings "
+      "enter, as they do when the theory is the limit and the fits' higher orders are still at work.");
 }
 }  // namespace
 
 void size_section(ReportBuilder& r, const Data& d) {
   r.heading(1, "Size dependence, per axis");
-  r.paragraph("A boundary layer of fixed thickness gives dev ~ A/n (+ C/n^2 from the edges), n spheres a row "
-              "(the packings here have p = q = n/2, so n/L_a is the same for every size and axis).");
+  r.paragraph(
+      "A boundary layer of fixed thickness gives dev ~ A/n (+ C/n^2 from the edges), n spheres a row "
+      "(the packings here have p = q = n/2, so n/L_a is the same for every size and axis).");
   std::vector<std::vector<std::string>> t;
   auto add = [&](const std::string& ax, const std::string& label, const std::vector<std::pair<int, double>>& nd) {
     if (nd.empty()) return;
     const SizeFit f = size_fits(nd);
     std::vector<std::string> ns;
     for (const auto& [n, dev] : nd) ns.push_back(std::to_string(n));
-    t.push_back({ax, label + " (n = " + join(ns, ", ") + ")", pct(nd.back().second) + " (n = " + std::to_string(nd.back().first) + ")", two_text(f),
-                 f.two ? percent((*f.two)[0], 1) : "-", three_text(f), f.three ? percent((*f.three)[0], 1) : "-"});
+    t.push_back({ax, label + " (n = " + join(ns, ", ") + ")", pct(nd.back().second) + " (n = " + std::to_string(nd.back().first) + ")",
+                 two_text(f), f.two ? percent((*f.two)[0], 1) : "-", three_text(f), f.three ? percent((*f.three)[0], 1) : "-"});
   };
   for (const auto& ax : d.axes) {
     add(ax, "DEM", n_dev(d.rows.at(ax)));
     add(ax, "static", n_dev(d.srows.at(ax)));
   }
-  r.table({"axis", "data", "dev at the biggest n", "two biggest: dev = B + A/n", "B (n -> infinity)", "three biggest: B + A/n + C/n^2 (exact)", "B"}, t);
+  r.table({"axis", "data", "dev at the biggest n", "two biggest: dev = B + A/n", "B (n -> infinity)",
+           "three biggest: B + A/n + C/n^2 (exact)", "B"},
+          t);
   if (d.fits.count("x") && d.fits.at("x").two) {
     const auto [B, A] = *d.fits.at("x").two;
-    std::string s = "By the two-point law of x, a packing of 50,000 spheres (n ~ 37, the thesis' wish) would still be " + fmt("%+.0f", 100 * (B + A / 37)) +
-                    " % off in C11.";
+    std::string s = "By the two-point law of x, a packing of 50,000 spheres (n ~ 37, the thesis' wish) would still be " +
+                    fmt("%+.0f", 100 * (B + A / 37)) + " % off in C11.";
     if (!d.srows.at("x").empty()) {
       const StaticRow& last = d.srows.at("x").back();
       const double N = last.j.at("N").get<double>();
@@ -78,6 +82,5 @@ void size_section(ReportBuilder& r, const Data& d) {
   }
   size_limits(r, d);
 }
-
 
 }  // namespace grainproof::report::scale

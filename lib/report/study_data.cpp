@@ -37,7 +37,8 @@ SerialPair serial_pair(const fs::path& dir) {
   std::smatch m;
   const std::string log = read_text(dir / "log.serial");
   static const std::regex loop(R"((^|\n)Loop time of ([\d.eE+-]+) on 1 procs)");
-  if (!std::regex_search(log, m, loop)) throw std::invalid_argument((dir / "log.serial").string() + ": no 'Loop time of ... on 1 procs' line");
+  if (!std::regex_search(log, m, loop))
+    throw std::invalid_argument((dir / "log.serial").string() + ": no 'Loop time of ... on 1 procs' line");
   s.lammps_loop_s = std::stod(m[2].str());
   s.grainproof_wall_s = read_json(dir / "own" / "summary.json").at("wall_seconds").get<double>();
   std::istringstream lines(read_text(dir / "timing.txt"));

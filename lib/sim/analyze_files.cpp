@@ -18,13 +18,9 @@ namespace {
 using analysis::ExplainKind;
 using json = nlohmann::json;
 
-const char* explain_name(ExplainKind k) {
-  return k == ExplainKind::bagi ? "bagi" : k == ExplainKind::satake ? "satake" : "bestfit";
-}
+const char* explain_name(ExplainKind k) { return k == ExplainKind::bagi ? "bagi" : k == ExplainKind::satake ? "satake" : "bestfit"; }
 
-analysis::AnalysisSnapshot analysis_snapshot(const io::Snapshot& s) {
-  return {s.points, s.orientation, s.orientation_angles};
-}
+analysis::AnalysisSnapshot analysis_snapshot(const io::Snapshot& s) { return {s.points, s.orientation, s.orientation_angles}; }
 
 // The spheres at their current positions with id, radius, displacement and the per-particle strains.
 void write_particle_vtk(const std::string& file, const core::PointSet<double>& C, const analysis::ParticleStrainResult& p) {
@@ -53,13 +49,17 @@ std::string explanation(const AnalyzeFilesResult& r, const ExplainRequest& e) {
 }
 
 json snapshot_json(const io::Snapshot& s) {
-  json j = {{"source", s.source}, {"format", s.format}, {"index", s.index}, {"snapshots", s.count}, {"time", s.time},
+  json j = {{"source", s.source},
+            {"format", s.format},
+            {"index", s.index},
+            {"snapshots", s.count},
+            {"time", s.time},
             {"spheres", s.points.size()},
             {"box_low", {s.points.box_low[0], s.points.box_low[1], s.points.box_low[2]}},
             {"box_length", {s.points.box_length[0], s.points.box_length[1], s.points.box_length[2]}},
             {"boundary", s.points.boundary == core::Boundary::periodic ? "periodic"
                          : s.points.boundary == core::Boundary::walls  ? "walls"
-                                                                            : "open"}};
+                                                                       : "open"}};
   if (s.format == "lammps-dump" && s.points.boundary == core::Boundary::walls)
     j["walls"] = s.walls.empty() ? "the dump's box (no wall file: a moved wall stays at its start)" : s.walls;
   return j;
@@ -129,9 +129,10 @@ std::string analyze_files_text(const AnalyzeFilesResult& r) {
   if (!r.explanation.empty()) return r.explanation;
   const auto& ref = r.reference;
   const auto& cur = r.current;
-  return fmt::format("grainproof analyze: ref {} (snapshot {} of {}, t = {}), cur {} (snapshot {} of {}, t = {}), {} spheres, selection {}\n",
-                     ref.source, ref.index, ref.count, ref.time, cur.source, cur.index, cur.count, cur.time, ref.points.size(),
-                     r.request.selection) +
+  return fmt::format(
+             "grainproof analyze: ref {} (snapshot {} of {}, t = {}), cur {} (snapshot {} of {}, t = {}), {} spheres, selection {}\n",
+             ref.source, ref.index, ref.count, ref.time, cur.source, cur.index, cur.count, cur.time, ref.points.size(),
+             r.request.selection) +
          explain::analysis_text(r.request, r.result, {r.vtk_file, r.volume_fraction_text});
 }
 

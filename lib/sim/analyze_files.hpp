@@ -22,20 +22,20 @@ struct ExplainRequest {
 };
 
 struct AnalyzeFilesRequest {
-  std::string reference, current;     // snapshot names PATH[:WHICH]; without WHICH the first and the last
-  io::SnapshotOptions snapshot;           // boundary, radius and wall file (default_which is set per snapshot)
+  std::string reference, current;      // snapshot names PATH[:WHICH]; without WHICH the first and the last
+  io::SnapshotOptions snapshot;        // boundary, radius and wall file (default_which is set per snapshot)
   analysis::AnalysisRequest analysis;  // what to compute; its snapshots are filled from the files
-  std::string vtk_file;               // non-empty: the per-particle strains go there (.vtu)
-  std::string volume_fraction_text;   // the volume-fraction box as written, for the report
+  std::string vtk_file;                // non-empty: the per-particle strains go there (.vtu)
+  std::string volume_fraction_text;    // the volume-fraction box as written, for the report
   ExplainRequest explain;
   std::function<void(const std::string&)> on_warning;  // a reader's warning (may be empty)
 };
 
 struct AnalyzeFilesResult {
-  io::Snapshot reference, current;     // the files' snapshots (their points also in `request.analysis`)
+  io::Snapshot reference, current;  // the files' snapshots (their points also in `request.analysis`)
   analysis::AnalysisRequest request;
   analysis::AnalysisResult result;
-  std::string explanation;         // Markdown, when an explanation was asked
+  std::string explanation;          // Markdown, when an explanation was asked
   std::vector<std::string> stages;  // read_ref, read_cur, the pipeline's, explain_<kind>
   std::string vtk_file, volume_fraction_text;
 };

@@ -98,9 +98,10 @@ std::string data_file(const Scene& sc, const dem::Engine<double>& e) {
   const double a = e.radius();
   const std::size_t n = e.size();
   const auto box = data_box(e);
-  std::string data = fmt::format("LAMMPS data file written by grainproof export lammps from {} ({})\n\n{} atoms\n1 atom types\n\n",
-                                 sc.path, sc.description, n);
-  for (std::size_t k = 0; k < 3; ++k) data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(box[2 * k]), exact_decimal(box[2 * k + 1]));
+  std::string data = fmt::format("LAMMPS data file written by grainproof export lammps from {} ({})\n\n{} atoms\n1 atom types\n\n", sc.path,
+                                 sc.description, n);
+  for (std::size_t k = 0; k < 3; ++k)
+    data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(box[2 * k]), exact_decimal(box[2 * k + 1]));
   data += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < n; ++i) {
     const auto x = periodic ? e.wrapped_position(i) : e.position(i);
@@ -127,19 +128,26 @@ std::string deck_setup(const Scene& sc, const LammpsMapping& m, const LammpsExpo
   if (sc.precision != math::Precision::double_)
     in += fmt::format("# note: the scene asks for precision {}; LAMMPS runs in double\n", math::precision_name(sc.precision));
   in += "units si\natom_style sphere\natom_modify map array\n";
-  in += pk.boundary == packing::BoundaryKind::periodic ? "boundary p p p\n" : pk.boundary == packing::BoundaryKind::walls ? "boundary f f f\n" : "boundary s s s\n";
+  in += pk.boundary == packing::BoundaryKind::periodic ? "boundary p p p\n"
+        : pk.boundary == packing::BoundaryKind::walls  ? "boundary f f f\n"
+                                                       : "boundary s s s\n";
   in += "comm_modify vel yes\n";
   in += fmt::format("read_data {}\n", opt.data_name);
-  in += fmt::format("# contact law f = k delta + gamma0 d(delta)/dt, frictionless: kn = k = {} N/m, gamma_n = gamma0/(m/2) = {} 1/s "
-                    "(m = {} kg), xmu = 0\n", exact_decimal(m.kn), exact_decimal(m.gamma_n_pair), exact_decimal(m.mass));
+  in += fmt::format(
+      "# contact law f = k delta + gamma0 d(delta)/dt, frictionless: kn = k = {} N/m, gamma_n = gamma0/(m/2) = {} 1/s "
+      "(m = {} kg), xmu = 0\n",
+      exact_decimal(m.kn), exact_decimal(m.gamma_n_pair), exact_decimal(m.mass));
   in += fmt::format("pair_style gran/hooke {} NULL {} NULL 0.0 0\npair_coeff * *\n", exact_decimal(m.kn), exact_decimal(m.gamma_n_pair));
   in += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes\n", exact_decimal(m.skin));
   in += fmt::format("timestep {}\n", exact_decimal(m.dt));
   in += "fix integrate all nve/sphere\n";
-  if (spec.material.background_damping != 0) in += fmt::format("fix background all viscous {}\n", exact_decimal(spec.material.background_damping));
+  if (spec.material.background_damping != 0)
+    in += fmt::format("fix background all viscous {}\n", exact_decimal(spec.material.background_damping));
   const auto& g = spec.gravity;
   const double gm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-  if (gm > 0) in += fmt::format("fix gravity all gravity {} vector {} {} {}\n", exact_decimal(gm), exact_decimal(g[0] / gm), exact_decimal(g[1] / gm), exact_decimal(g[2] / gm));
+  if (gm > 0)
+    in += fmt::format("fix gravity all gravity {} vector {} {} {}\n", exact_decimal(gm), exact_decimal(g[0] / gm), exact_decimal(g[1] / gm),
+                      exact_decimal(g[2] / gm));
   return in;
 }
 
@@ -214,7 +222,8 @@ std::string deck_outputs(bool walls, const LammpsMapping& m, const LammpsExportO
     for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $({}:%.17g)", wall_at[w]);
     for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $(-c_wf_{}:%.17g)", wall_names[w]);
     if (m.dump_every > 0)
-      in += fmt::format("fix walls all print {} \"{}\" file {} screen no title \"{}\"\n", m.dump_every, wall_line, opt.walls_name, kWallsHeader);
+      in += fmt::format("fix walls all print {} \"{}\" file {} screen no title \"{}\"\n", m.dump_every, wall_line, opt.walls_name,
+                        kWallsHeader);
     else
       in += fmt::format("print \"{}\" file {} screen no\n", kWallsHeader, opt.walls_name);
   }
@@ -222,7 +231,8 @@ std::string deck_outputs(bool walls, const LammpsMapping& m, const LammpsExportO
 }
 
 // The protocol (protocol.hpp) in LAMMPS: [relax] as a first run with fix halt, then the loads from its end.
-std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m, const LammpsExportOptions& opt, const std::string& wall_line) {
+std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m, const LammpsExportOptions& opt,
+                            const std::string& wall_line) {
   std::string in;
   if (sc.relax.enabled) {
     in += "# [relax]: ends at a check when E_kin < kinetic_energy_below, or after time_limit\n";
@@ -238,9 +248,10 @@ std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m,
     // one (printed already, as the dump, which LAMMPS does not write twice): from here on the wall file's
     // steps come from a variable, the next multiple of N after the current step
     if (m.dump_every > 0)
-      in += fmt::format("unfix walls\nvariable walls_next equal (floor(step/{0})+1)*{0}\n"
-                        "fix walls all print v_walls_next \"{1}\" append {2} screen no title \"# the loading, from the end of the relaxation\"\n",
-                        m.dump_every, wall_line, opt.walls_name);
+      in += fmt::format(
+          "unfix walls\nvariable walls_next equal (floor(step/{0})+1)*{0}\n"
+          "fix walls all print v_walls_next \"{1}\" append {2} screen no title \"# the loading, from the end of the relaxation\"\n",
+          m.dump_every, wall_line, opt.walls_name);
   }
   return in;
 }

@@ -1,5 +1,6 @@
 // A scene (lib/io/scene.hpp) as a LAMMPS input deck and data file: the same packing, material, loads, time step,
-// output times and protocol (protocol.hpp: relaxation, then the loads; the step counts of schedule.hpp), for `grainproof export lammps SCENE.toml --out DIR` and the round trip of tests/lammps.
+// output times and protocol (protocol.hpp: relaxation, then the loads; the step counts of schedule.hpp), for `grainproof export lammps
+// SCENE.toml --out DIR` and the round trip of tests/lammps.
 //
 // The mapping (every line of the deck comes from one of these; README section "LAMMPS bridge"):
 //   units si, atom_style sphere, atom_modify map array; one atom type; data file line
@@ -31,9 +32,9 @@
 //     write_dump. Later lines starting with '#' are comments (the second fix print's title). Positions: a
 //     fixed wall is the decimal the fix was given; a moved one is $(p+v_loadN:%.17g), the region's plane
 //     point plus its displacement (LAMMPS reads v_loadN back through 15 digits there: 1e-15 of a
-//     displacement <= A, far below the last digit of the position; the region itself uses all digits). Forces: minus `compute reduce sum` of columns 2-4 of the wall
-//     fix's per-atom `contacts` array (the wall's force on each sphere, spring and dashpot; LAMMPS 2021),
-//     also in the thermo output so that they are current at the final line.
+//     displacement <= A, far below the last digit of the position; the region itself uses all digits). Forces: minus `compute reduce sum`
+//     of columns 2-4 of the wall fix's per-atom `contacts` array (the wall's force on each sphere, spring and dashpot; LAMMPS 2021), also
+//     in the thermo output so that they are current at the final line.
 //   Periodic loads (eq. 119 on x+/y+/z+): fix deform 1 x variable v_dL v_rate remap x|none, dL(t) = -A sin^2
 //     (omega (t - t0 - start) / 2) for 0 <= omega (t - ...) <= pi, -A afterwards: the same box length as ours.
 //     Difference: LAMMPS changes the box symmetrically about its center (lo += -dL/2, hi += dL/2), ours keeps
@@ -64,7 +65,7 @@ namespace grainproof::sim {
 using io::Scene;
 
 struct LammpsExportOptions {
-  bool forces = false;                 // dump fx fy fz too
+  bool forces = false;  // dump fx fy fz too
   std::string input_name = "in.grainproof";
   std::string data_name = "grainproof.data";
   std::string dump_name = "grainproof.dump";

@@ -84,8 +84,8 @@ bool Protocol<T>::run(const std::vector<Observer<T>*>& observers, bool resumed) 
     }
     if (!phase_.relaxing && s >= end_step()) break;
     // the next step anyone needs: the next calm check or the time limit while relaxing, else the end
-    std::int64_t target = phase_.relaxing ? std::min(schedule_.relax_limit, (s / schedule_.relax_check + 1) * schedule_.relax_check)
-                                          : end_step();
+    std::int64_t target =
+        phase_.relaxing ? std::min(schedule_.relax_limit, (s / schedule_.relax_check + 1) * schedule_.relax_check) : end_step();
     for (const std::int64_t n : next) target = std::min(target, n);
     e.advance(target - s);  // Engine::advance is `steps` calls of step(): the chunk does not change the trajectory
     bool go = true;

@@ -32,7 +32,8 @@ nlohmann::json mat(const math::Mat3<T>& m) {
 template <class T>
 nlohmann::json box_json(const dem::Engine<T>& e) {
   const auto lo = e.box_low(), hi = e.box_high();
-  return {{"low", {to_double(lo[0]), to_double(lo[1]), to_double(lo[2])}}, {"high", {to_double(hi[0]), to_double(hi[1]), to_double(hi[2])}}};
+  return {{"low", {to_double(lo[0]), to_double(lo[1]), to_double(lo[2])}},
+          {"high", {to_double(hi[0]), to_double(hi[1]), to_double(hi[2])}}};
 }
 
 template <class T>
@@ -64,8 +65,20 @@ io::DataSnapshot data_snapshot(const dem::Engine<T>& e) {
   s.particles.resize(e.size());
   for (std::size_t i = 0; i < e.size(); ++i) {
     const auto x = e.wrapped_position(i), v = e.velocity(i);
-    s.particles[i] = {to_double(x[0]), to_double(x[1]), to_double(x[2]), to_double(v[0]), to_double(v[1]), to_double(v[2]),
-                      to_double(e.radius()), 0, 0, 0, 0, 0, 0, 0};
+    s.particles[i] = {to_double(x[0]),
+                      to_double(x[1]),
+                      to_double(x[2]),
+                      to_double(v[0]),
+                      to_double(v[1]),
+                      to_double(v[2]),
+                      to_double(e.radius()),
+                      0,
+                      0,
+                      0,
+                      0,
+                      0,
+                      0,
+                      0};
   }
   return s;
 }
@@ -102,7 +115,8 @@ io::FstatSnapshot fstat_snapshot(const dem::Engine<T>& e) {
 template <class T>
 io::VtkParticles vtk_particles(const dem::Engine<T>& e) {
   io::VtkParticles p;
-  io::VtkField radius{"radius", 1, {}, false}, velocity{"velocity", 3, {}, false}, disp{"displacement", 3, {}, false}, id{"id", 1, {}, true};
+  io::VtkField radius{"radius", 1, {}, false}, velocity{"velocity", 3, {}, false}, disp{"displacement", 3, {}, false},
+      id{"id", 1, {}, true};
   for (std::size_t i = 0; i < e.size(); ++i) {
     const auto x = e.wrapped_position(i), v = e.velocity(i), d = e.displacement(i);
     p.points.push_back({to_double(x[0]), to_double(x[1]), to_double(x[2])});

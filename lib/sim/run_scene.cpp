@@ -25,10 +25,10 @@ namespace grainproof::sim {
 
 namespace {
 
-using nlohmann::json;
 using math::to_double;
+using nlohmann::json;
 
-constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '3'};  // 003: + the relaxed strain reference
+constexpr char kMagic[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '3'};     // 003: + the relaxed strain reference
 constexpr char kMagic002[8] = {'G', 'P', 'R', 'U', 'N', '0', '0', '2'};  // 002: + the VTK file list (still read)
 
 using dem::serialize::read_scalar;  // lib/dem/serialize.hpp: the encoding of the engine's own checkpoint
@@ -56,7 +56,8 @@ class SceneWriter final : public Observer<T> {
     const bool strain = sc.output.writes("vtk") && !sc.output.vtk_strain.empty();
     strain_relaxed_ = strain && sc.output.vtk_strain_reference == "relaxed";
     if (strain_relaxed_ && !sc.relax.enabled)  // the parser says so too; a scene built in code may not
-      throw std::invalid_argument("output.vtk_strain_reference = \"relaxed\": needs a [relax] table (the reference is the state at the end of the relaxation)");
+      throw std::invalid_argument(
+          "output.vtk_strain_reference = \"relaxed\": needs a [relax] table (the reference is the state at the end of the relaxation)");
     if (strain && !strain_relaxed_) strain_ref_.emplace(engine_points(engine()));
   }
 
@@ -128,10 +129,10 @@ class SceneWriter final : public Observer<T> {
   Protocol<T>& protocol_;
   std::int64_t every_ = 0, ckpt_ = 0;
   json series_;
-  json vtk_ = json::array();  // per VTK output time: {time, particles, contacts}
+  json vtk_ = json::array();                                     // per VTK output time: {time, particles, contacts}
   std::optional<analysis::ParticleStrainSystem<T>> strain_ref_;  // output.vtk_strain: the reference state
-  bool strain_relaxed_ = false;                                    // output.vtk_strain_reference = "relaxed"
-  core::PointSet<T> strain_ref_points_;                        // "relaxed": the reference's points (for the checkpoint)
+  bool strain_relaxed_ = false;                                  // output.vtk_strain_reference = "relaxed"
+  core::PointSet<T> strain_ref_points_;                          // "relaxed": the reference's points (for the checkpoint)
   std::map<std::string, io::GrowingFile> files_;
 };
 
@@ -243,7 +244,8 @@ json SceneWriter<T>::summary_json(double wall_seconds) const {
   if (sc_.relax.enabled) j["relaxed_at"] = relaxed_at;
   if (sc_.output.writes("vtk")) j["vtk"] = {{"pvd", sc_.output.name + ".pvd"}, {"outputs", vtk_.size()}};
   if (strain_ref_) {
-    j["vtk"]["strain"] = {{"definitions", sc_.output.vtk_strain}, {"reference", sc_.output.vtk_strain_reference},
+    j["vtk"]["strain"] = {{"definitions", sc_.output.vtk_strain},
+                          {"reference", sc_.output.vtk_strain_reference},
                           {"reference_time", strain_relaxed_ ? relaxed_at : 0.0}};
     if (strain_relaxed_) j["vtk"]["strain"]["before_reference"] = "zeros with valid = 0 (the relaxation is not over)";
   }
@@ -385,9 +387,12 @@ RunResult run_scene(const io::Scene& scene, const RunOptions& options) {
     }
   };
   switch (scene.precision) {
-    case math::Precision::double_: return wrap(run_in<double>);
-    case math::Precision::quad: return wrap(run_in<math::quad>);
-    case math::Precision::mpfr50: return wrap(run_in<math::mpfr50>);
+    case math::Precision::double_:
+      return wrap(run_in<double>);
+    case math::Precision::quad:
+      return wrap(run_in<math::quad>);
+    case math::Precision::mpfr50:
+      return wrap(run_in<math::mpfr50>);
   }
   throw std::logic_error("run_scene: unknown precision");
 }

@@ -15,8 +15,8 @@ namespace grainproof::sim {
 
 struct RunOptions {
   std::string out_dir;
-  double checkpoint_every = 0.0;    // s of simulated time between checkpoints (DIR/checkpoint.bin); 0 = none
-  bool resume = false;              // continue from DIR/checkpoint.bin
+  double checkpoint_every = 0.0;       // s of simulated time between checkpoints (DIR/checkpoint.bin); 0 = none
+  bool resume = false;                 // continue from DIR/checkpoint.bin
   std::int64_t stop_after_steps = -1;  // testing: stop at this step as if the process died (no commit)
   // Called every `progress_every` steps with (steps done, steps expected: relaxation limit + run phase).
   std::function<void(std::int64_t, std::int64_t)> progress;

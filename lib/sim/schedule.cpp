@@ -7,9 +7,7 @@ namespace grainproof::sim {
 
 std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
 
-std::int64_t interval_steps(double seconds, double dt) {
-  return seconds > 0 ? std::max<std::int64_t>(1, steps_for(seconds, dt)) : 0;
-}
+std::int64_t interval_steps(double seconds, double dt) { return seconds > 0 ? std::max<std::int64_t>(1, steps_for(seconds, dt)) : 0; }
 
 Schedule schedule(const io::Scene& sc, double dt) {
   Schedule s;

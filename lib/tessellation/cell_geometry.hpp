@@ -11,7 +11,7 @@ namespace grainproof::tessellation {
 
 template <class T>
 struct CellGeometry {
-  T volume;                      // e_1 . (e_2 x e_3) / 6, > 0 for a positively oriented cell
+  T volume;                        // e_1 . (e_2 x e_3) / 6, > 0 for a positively oriented cell
   std::array<math::Vec3<T>, 4> b;  // eq. (15): outward area vector of the face opposite node k
 };
 
@@ -22,9 +22,9 @@ CellGeometry<T> cell_geometry(const std::array<math::Vec3<T>, 4>& x) {
   CellGeometry<T> g;
   const math::Vec3<T> c23 = math::cross(e2, e3);
   g.volume = math::dot(e1, c23) / T(6);
-  g.b[1] = math::cross(e3, e2) / T(2);  // face (0, 2, 3), away from node 1
-  g.b[2] = math::cross(e1, e3) / T(2);  // face (0, 1, 3)
-  g.b[3] = math::cross(e2, e1) / T(2);  // face (0, 1, 2)
+  g.b[1] = math::cross(e3, e2) / T(2);   // face (0, 2, 3), away from node 1
+  g.b[2] = math::cross(e1, e3) / T(2);   // face (0, 1, 3)
+  g.b[3] = math::cross(e2, e1) / T(2);   // face (0, 1, 2)
   g.b[0] = -(g.b[1] + g.b[2] + g.b[3]);  // the closed surface: sum of the b^k is zero
   return g;
 }
@@ -47,8 +47,8 @@ math::Vec3<T> power_center(const std::array<math::Vec3<T>, 4>& x, const std::arr
 // eq. (44) on a face: the power center of the triangle (x_0, x_1, x_2) in its plane,
 // D - x_0 = (A (e_2 x n) + B (n x e_1)) / |n|^2 with n = e_1 x e_2, A = (|e_1|^2 + w_0 - w_1)/2, B likewise.
 template <class T>
-math::Vec3<T> power_center(const math::Vec3<T>& x0, const math::Vec3<T>& x1, const math::Vec3<T>& x2, const T& w0,
-                           const T& w1, const T& w2) {
+math::Vec3<T> power_center(const math::Vec3<T>& x0, const math::Vec3<T>& x1, const math::Vec3<T>& x2, const T& w0, const T& w1,
+                           const T& w2) {
   const math::Vec3<T> e1 = x1 - x0, e2 = x2 - x0;
   const math::Vec3<T> n = math::cross(e1, e2);
   const T A = (math::norm2(e1) + w0 - w1) / T(2);

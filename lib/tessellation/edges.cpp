@@ -10,9 +10,7 @@ namespace grainproof::tessellation {
 
 namespace {
 
-Image minus(const Image& a, const Image& b) {
-  return {std::int8_t(a[0] - b[0]), std::int8_t(a[1] - b[1]), std::int8_t(a[2] - b[2])};
-}
+Image minus(const Image& a, const Image& b) { return {std::int8_t(a[0] - b[0]), std::int8_t(a[1] - b[1]), std::int8_t(a[2] - b[2])}; }
 Image negate(const Image& a) { return {std::int8_t(-a[0]), std::int8_t(-a[1]), std::int8_t(-a[2])}; }
 
 }  // namespace
@@ -35,7 +33,7 @@ EdgeTable edge_table(const Tessellation& t, const std::vector<char>& use_cell) {
   constexpr std::size_t slots = 8;
   std::vector<Entry, HugePageAllocator<Entry>> table(t.spheres * slots);
   std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> used(t.spheres, 0);  // edges per first sphere
-  std::vector<std::vector<Entry>> overflow;  // allocated on first use
+  std::vector<std::vector<Entry>> overflow;                                         // allocated on first use
   e.edges.reserve(t.cells.size() * 7 / 6 + 16);
   for (std::size_t c = 0; c < t.cells.size(); ++c) {
     if (!use_cell.empty() && !use_cell[c]) continue;

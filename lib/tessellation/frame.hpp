@@ -92,11 +92,10 @@ Displacement<T> affine_displacement(const Frame<T>& f, const math::Mat3<T>& E) {
 // nearest, in fractional box coordinates, to its reference position. Throws std::invalid_argument if the
 // snapshots differ in size or boundary kind.
 template <class T>
-Displacement<T> displacement_between(const core::PointSet<T>& ref, const Frame<T>& f,
-                                     const core::PointSet<T>& cur) {
+Displacement<T> displacement_between(const core::PointSet<T>& ref, const Frame<T>& f, const core::PointSet<T>& cur) {
   if (cur.size() != ref.size())
-    throw std::invalid_argument("displacement: current snapshot has " + std::to_string(cur.size()) +
-                                " spheres, reference " + std::to_string(ref.size()) + " (must be the same spheres)");
+    throw std::invalid_argument("displacement: current snapshot has " + std::to_string(cur.size()) + " spheres, reference " +
+                                std::to_string(ref.size()) + " (must be the same spheres)");
   if (cur.boundary != ref.boundary)
     throw std::invalid_argument("displacement: current and reference snapshots have different boundary kinds");
   Displacement<T> d;

@@ -13,7 +13,7 @@
 namespace grainproof::tessellation {
 
 namespace huge_pages {
-void* allocate(std::size_t bytes);               // throws std::bad_alloc
+void* allocate(std::size_t bytes);  // throws std::bad_alloc
 void deallocate(void* p, std::size_t bytes) noexcept;
 }  // namespace huge_pages
 

@@ -137,8 +137,7 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
       for (auto it = lo; it != hi; ++it) {
         const auto o = it->cell;
         std::array<int, 3> s{};
-        if (image_shift(c, o, s) <= tol &&
-            std::none_of(group.begin(), group.end(), [&](const auto& g) { return g.first == o; }))
+        if (image_shift(c, o, s) <= tol && std::none_of(group.begin(), group.end(), [&](const auto& g) { return g.first == o; }))
           group.push_back({o, s});
       }
     };
@@ -203,8 +202,8 @@ std::size_t resplit_degenerate_octahedra(const Input& in, Tessellation& t, doubl
     for (std::size_t k = 0; k < 4; ++k) {
       Cell cell{p, q, ring[k], ring[(k + 1) % 4]};
       const D3 x0 = node_position(in, cell[0]);
-      const double o = dot(sub(node_position(in, cell[1]), x0),
-                           cross(sub(node_position(in, cell[2]), x0), sub(node_position(in, cell[3]), x0)));
+      const double o =
+          dot(sub(node_position(in, cell[1]), x0), cross(sub(node_position(in, cell[2]), x0), sub(node_position(in, cell[3]), x0)));
       if (o < 0) std::swap(cell[2], cell[3]);
       // canonical translate: the smallest node at image (0, 0, 0)
       const Node best = *std::min_element(cell.begin(), cell.end(), node_less);

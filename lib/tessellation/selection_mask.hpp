@@ -25,9 +25,8 @@ std::vector<char> selection_mask(const core::PointSet<T>& ps, const Frame<T>& f,
   if (sel.kind == core::Selection::Kind::box) {
     for (std::size_t a = 0; a < 3; ++a)
       if (!(sel.box[2 * a] <= sel.box[2 * a + 1]))
-        throw std::invalid_argument("selection box: " + std::string(1, "xyz"[a]) + "0 = " + std::to_string(sel.box[2 * a]) +
-                                    " > " + std::string(1, "xyz"[a]) + "1 = " + std::to_string(sel.box[2 * a + 1]) +
-                                    " (need low <= high)");
+        throw std::invalid_argument("selection box: " + std::string(1, "xyz"[a]) + "0 = " + std::to_string(sel.box[2 * a]) + " > " +
+                                    std::string(1, "xyz"[a]) + "1 = " + std::to_string(sel.box[2 * a + 1]) + " (need low <= high)");
     for (std::size_t i = 0; i < n; ++i) {
       bool in = true;
       for (std::size_t a = 0; a < 3; ++a) {
@@ -38,8 +37,8 @@ std::vector<char> selection_mask(const core::PointSet<T>& ps, const Frame<T>& f,
     }
   } else if (sel.kind == core::Selection::Kind::center) {
     if (sel.center_count == 0 || sel.center_count > n)
-      throw std::invalid_argument("selection center:" + std::to_string(sel.center_count) + ": must be 1.." +
-                                  std::to_string(n) + " (the number of spheres)");
+      throw std::invalid_argument("selection center:" + std::to_string(sel.center_count) + ": must be 1.." + std::to_string(n) +
+                                  " (the number of spheres)");
     math::Vec3<T> center;
     if (ps.boundary == core::Boundary::open) {
       math::Vec3<T> lo = f.x[0], hi = f.x[0];

@@ -59,7 +59,7 @@ struct Input {
 struct Options {
   // Spheres in this order (a permutation of 0..N-1); empty = 0..N-1. For the insertion-order tests.
   std::vector<std::uint32_t> order;
-  bool one_at_a_time = false;   // insert one point at a time in `order` (no spatial sort)
+  bool one_at_a_time = false;    // insert one point at a time in `order` (no spatial sort)
   double margin_spacings = 3.0;  // initial margin in mean spacings (V/N)^(1/3)
   // Delaunay only: re-split degenerate octahedra (co-spherical up to rounding) along the exact theory's
   // "cgal" diagonal (lib/tessellation/resplit.hpp), so a perfect lattice is split alike in every layer gap.
@@ -87,8 +87,8 @@ Tessellation tessellate(const Input& input, Kind kind, const Options& options = 
 
 // The 6 edges of a cell as (i, j, k, l): even permutations of (0, 1, 2, 3), so that (i, j, k, l) is
 // positively oriented like the cell; the edge runs from node i to node j.
-inline constexpr std::array<std::array<int, 4>, 6> cell_edges{{
-    {0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}}};
+inline constexpr std::array<std::array<int, 4>, 6> cell_edges{
+    {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}}};
 
 // An edge, once per translation class: from sphere m (image 0) to sphere n at image r, m <= n, and for
 // m == n the shift r is lexicographically positive. Its branch vector is l = x_n + r (x) L - x_m.

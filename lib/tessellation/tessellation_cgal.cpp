@@ -72,9 +72,7 @@ std::pair<D3, double> test_ball(const std::array<const Site*, 4>& s, double w_ma
     for (int a = 0; a < 3; ++a) e[k][a] = s[k + 1]->q[a] - s[0]->q[a];
     rhs[k] = 0.5 * (e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2] + s[0]->w - s[k + 1]->w);
   }
-  auto cross = [](const D3& a, const D3& b) {
-    return D3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
+  auto cross = [](const D3& a, const D3& b) { return D3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
   const D3 c12 = cross(e[1], e[2]), c20 = cross(e[2], e[0]), c01 = cross(e[0], e[1]);
   const double det = e[0][0] * c12[0] + e[0][1] * c12[1] + e[0][2] * c12[2];
   D3 c;
@@ -145,16 +143,16 @@ Tessellation tessellate_open(const std::vector<Site>& sites, const Options& opt,
 
 // Periodic packing through images (see the header for the completeness argument).
 template <class Tr>
-bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>& order, const Options& opt,
-                               double margin, Tessellation& t) {
+bool tessellate_periodic_round(const Input& in, const std::vector<std::uint32_t>& order, const Options& opt, double margin,
+                               Tessellation& t) {
   const std::size_t n = in.position.size();
   const double lmax = std::max({in.box_length[0], in.box_length[1], in.box_length[2]});
   std::array<int, 3> kmax{};
   for (std::size_t a = 0; a < 3; ++a) {
     kmax[a] = int(std::ceil(margin / in.box_length[a]));
     if (kmax[a] > 60)
-      throw std::runtime_error("tessellate: the margin " + std::to_string(margin) + " needs " + std::to_string(kmax[a]) +
-                               " images along " + axis_name(a) + " (at most 60): too few spheres in the box");
+      throw std::runtime_error("tessellate: the margin " + std::to_string(margin) + " needs " + std::to_string(kmax[a]) + " images along " +
+                               axis_name(a) + " (at most 60): too few spheres in the box");
   }
   const int kk = std::max({kmax[0], kmax[1], kmax[2]});
   // Dyadic grid: all |q + k L| < (2K + 3) L_max < 2^50 h, so sums of grid values are exact doubles.
@@ -324,18 +322,18 @@ Tessellation tessellate(const Input& in, Kind kind, const Options& opt) {
     for (std::size_t a = 0; a < 3; ++a) {
       const double x = in.position[i][a];
       if (!std::isfinite(x))
-        throw std::invalid_argument("tessellate: position " + axis_name(a) + " of sphere " + std::to_string(i + 1) +
-                                    " is " + std::to_string(x) + " (must be finite)");
+        throw std::invalid_argument("tessellate: position " + axis_name(a) + " of sphere " + std::to_string(i + 1) + " is " +
+                                    std::to_string(x) + " (must be finite)");
       if (in.boundary == core::Boundary::periodic && !(x >= 0 && x <= in.box_length[a]))
         throw std::invalid_argument("tessellate: position " + axis_name(a) + " = " + std::to_string(x) + " of sphere " +
-                                    std::to_string(i + 1) + " is outside the periodic box [0, " +
-                                    std::to_string(in.box_length[a]) + "] (wrap positions first)");
+                                    std::to_string(i + 1) + " is outside the periodic box [0, " + std::to_string(in.box_length[a]) +
+                                    "] (wrap positions first)");
     }
   if (in.boundary == core::Boundary::periodic)
     for (std::size_t a = 0; a < 3; ++a)
       if (!(in.box_length[a] > 0) || !std::isfinite(in.box_length[a]))
-        throw std::invalid_argument("tessellate: box length along " + axis_name(a) + " is " +
-                                    std::to_string(in.box_length[a]) + " (must be finite and > 0)");
+        throw std::invalid_argument("tessellate: box length along " + axis_name(a) + " is " + std::to_string(in.box_length[a]) +
+                                    " (must be finite and > 0)");
   Tessellation t;
   t.kind = kind;
   t.boundary = in.boundary;

@@ -21,13 +21,20 @@ struct Ctx {
 
 std::string show(const toml::node& n) {
   std::ostringstream os;
-  if (auto s = n.as_string()) os << '"' << s->get() << '"';
-  else if (n.is_table()) os << "{...}";
-  else if (n.is_array()) os << "[...]";
-  else if (auto f = n.as_floating_point()) os << f->get();
-  else if (auto i = n.as_integer()) os << i->get();
-  else if (auto b = n.as_boolean()) os << (b->get() ? "true" : "false");
-  else os << "?";
+  if (auto s = n.as_string())
+    os << '"' << s->get() << '"';
+  else if (n.is_table())
+    os << "{...}";
+  else if (n.is_array())
+    os << "[...]";
+  else if (auto f = n.as_floating_point())
+    os << f->get();
+  else if (auto i = n.as_integer())
+    os << i->get();
+  else if (auto b = n.as_boolean())
+    os << (b->get() ? "true" : "false");
+  else
+    os << "?";
   return os.str();
 }
 
@@ -42,8 +49,7 @@ void check_keys(const Ctx& cx, const toml::table& t, const std::string& where, c
   }
 }
 
-std::string str(const Ctx& cx, const toml::table& t, const std::string& where, const char* key, bool required,
-                std::string fallback = {}) {
+std::string str(const Ctx& cx, const toml::table& t, const std::string& where, const char* key, bool required, std::string fallback = {}) {
   const toml::node* n = t.get(key);
   if (!n) {
     if (required) cx.fail(where + key, "", "is required");
@@ -57,9 +63,12 @@ double num(const Ctx& cx, const toml::table& t, const std::string& where, const 
   const toml::node* n = t.get(key);
   if (!n) return fallback;
   double v;
-  if (auto f = n->as_floating_point()) v = f->get();
-  else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-  else cx.fail(where + key, show(*n), "must be a number");
+  if (auto f = n->as_floating_point())
+    v = f->get();
+  else if (auto i = n->as_integer())
+    v = static_cast<double>(i->get());
+  else
+    cx.fail(where + key, show(*n), "must be a number");
   if (positive && !(v > 0)) cx.fail(where + key, show(*n), "must be > 0");
   return v;
 }
@@ -131,7 +140,9 @@ Case load_case(const std::string& path) {
   if (const toml::node* sn = root.get("setup")) {
     const toml::table* s = sn->as_table();
     if (!s) cx.fail("setup", show(*sn), "must be a table");
-    check_keys(cx, *s, "setup.", {"override", "sweep", "dynamics", "measure_saving", "measure_tessellation_saving", "dt_factor", "dt_limit", "samples", "expect_error"});
+    check_keys(cx, *s, "setup.",
+               {"override", "sweep", "dynamics", "measure_saving", "measure_tessellation_saving", "dt_factor", "dt_limit", "samples",
+                "expect_error"});
     if (const toml::node* o = s->get("override")) {
       if (!o->as_table()) cx.fail("setup.override", show(*o), "must be a table of \"table.key\" = value");
       for (const auto& [k, v] : *o->as_table()) {
@@ -149,9 +160,12 @@ Case load_case(const std::string& path) {
       const toml::array* vals = (*t)["values"].as_array();
       if (!vals || vals->empty()) cx.fail("setup.sweep.values", "", "is required: a list of numbers");
       for (const auto& v : *vals) {
-        if (auto f = v.as_floating_point()) c.sweep_values.push_back(f->get());
-        else if (auto i = v.as_integer()) c.sweep_values.push_back(static_cast<double>(i->get()));
-        else cx.fail("setup.sweep.values", show(v), "must be numbers");
+        if (auto f = v.as_floating_point())
+          c.sweep_values.push_back(f->get());
+        else if (auto i = v.as_integer())
+          c.sweep_values.push_back(static_cast<double>(i->get()));
+        else
+          cx.fail("setup.sweep.values", show(v), "must be numbers");
       }
       const std::string ts = str(cx, *t, "setup.sweep.", "time_scale", false, "none");
       if (ts != "none" && ts != "stiffness") cx.fail("setup.sweep.time_scale", '"' + ts + '"', "must be \"none\" or \"stiffness\"");
@@ -164,7 +178,8 @@ Case load_case(const std::string& path) {
     if (c.measure_saving && c.dynamics) cx.fail("setup.measure_saving", "true", "needs setup.dynamics = false");
     c.measure_tessellation_saving = flag(cx, *s, "setup.", "measure_tessellation_saving", false);
     if (c.measure_tessellation_saving && !c.dynamics)
-      cx.fail("setup.measure_tessellation_saving", "true", "needs setup.dynamics = true (it times the tessellations of a strain between two states)");
+      cx.fail("setup.measure_tessellation_saving", "true",
+              "needs setup.dynamics = true (it times the tessellations of a strain between two states)");
     c.dt_factor = num(cx, *s, "setup.", "dt_factor", 0.0, true);
     c.dt_limit = str(cx, *s, "setup.", "dt_limit", false, "engine");
     if (c.dt_limit != "engine" && c.dt_limit != "two_body")
@@ -187,7 +202,8 @@ Case load_case(const std::string& path) {
     const toml::table* t = (*checks)[i].as_table();
     const std::string w = "check[" + std::to_string(i) + "].";
     if (!t) cx.fail(w, "", "must be a table");
-    check_keys(cx, *t, w, {"observable", "reference", "expect", "tolerance", "tolerance_kind", "reason", "thesis", "thesis_kind", "sweep_spread"});
+    check_keys(cx, *t, w,
+               {"observable", "reference", "expect", "tolerance", "tolerance_kind", "reason", "thesis", "thesis_kind", "sweep_spread"});
     Check ck;
     ck.observable = str(cx, *t, w, "observable", true);
     ck.reference = str(cx, *t, w, "reference", true);
@@ -202,7 +218,8 @@ Case load_case(const std::string& path) {
     if (ck.reason.size() < 10) cx.fail(w + "reason", '"' + ck.reason + '"', "must say why the tolerance is what it is");
     ck.thesis = str(cx, *t, w, "thesis", false);
     const std::string tk = str(cx, *t, w, "thesis_kind", false, "value");
-    if (tk != "value" && tk != "percent_deviation") cx.fail(w + "thesis_kind", '"' + tk + '"', "must be \"value\" or \"percent_deviation\"");
+    if (tk != "value" && tk != "percent_deviation")
+      cx.fail(w + "thesis_kind", '"' + tk + '"', "must be \"value\" or \"percent_deviation\"");
     ck.thesis_is_percent_deviation = tk == "percent_deviation";
     ck.sweep_spread = num(cx, *t, w, "sweep_spread", -1.0, true);
     c.checks.push_back(std::move(ck));

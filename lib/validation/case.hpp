@@ -21,15 +21,15 @@ struct CaseRun {
 
 // One comparison, evaluated for every run of the case.
 struct Check {
-  std::string observable;           // a formula over the observables and run variables (verify/cases/README.md)
-  std::string reference;            // a formula over theory('path') and the run variables
-  std::string expect = "agree";     // "agree": |deviation| <= tolerance; "differ": |deviation| > tolerance
+  std::string observable;        // a formula over the observables and run variables (verify/cases/README.md)
+  std::string reference;         // a formula over theory('path') and the run variables
+  std::string expect = "agree";  // "agree": |deviation| <= tolerance; "differ": |deviation| > tolerance
   double tolerance = 0.0;
-  bool relative = true;             // deviation = (sim - ref)/ref, or sim - ref when "absolute"
-  std::string reason;               // why the tolerance is what it is
-  std::string thesis;               // optional formula over printed('path'): reported, never judged
+  bool relative = true;                      // deviation = (sim - ref)/ref, or sim - ref when "absolute"
+  std::string reason;                        // why the tolerance is what it is
+  std::string thesis;                        // optional formula over printed('path'): reported, never judged
   bool thesis_is_percent_deviation = false;  // the printed value is |sim/ref - 1| in % (not a value)
-  double sweep_spread = -1.0;       // > 0: all runs must give the same observable to this relative spread
+  double sweep_spread = -1.0;                // > 0: all runs must give the same observable to this relative spread
 };
 
 struct Case {
@@ -38,16 +38,16 @@ struct Case {
   std::vector<std::string> labels;  // "quick", "full"
   std::vector<CaseRun> runs;
   nlohmann::json overrides = nlohmann::json::object();  // "table.key" -> value, applied to every scene
-  std::string sweep_key;                // e.g. "material.stiffness": one run per value, per scene
+  std::string sweep_key;                                // e.g. "material.stiffness": one run per value, per scene
   std::vector<double> sweep_values;
-  bool time_scale_with_stiffness = false;  // sweep: scale every time (and the dashpot) to keep k t^2/m
-  bool dynamics = true;                 // false: build the packing and the engine only (no time step)
-  bool measure_saving = false;          // with dynamics = false: also time the scene's dynamics
+  bool time_scale_with_stiffness = false;    // sweep: scale every time (and the dashpot) to keep k t^2/m
+  bool dynamics = true;                      // false: build the packing and the engine only (no time step)
+  bool measure_saving = false;               // with dynamics = false: also time the scene's dynamics
   bool measure_tessellation_saving = false;  // strain without Bagi/Satake: also time their tessellations
-  double dt_factor = 0.0;               // > 0: dt = dt_factor * the limit named by dt_limit
-  std::string dt_limit = "engine";      // "engine" (Engine::stability_limit) | "two_body" (2/omega0 of one contact)
-  int samples = 101;                    // state samples over the run (stress-strain slopes, energies)
-  std::string expect_error;             // non-empty: the run must be refused/stopped with this in its message
+  double dt_factor = 0.0;                    // > 0: dt = dt_factor * the limit named by dt_limit
+  std::string dt_limit = "engine";           // "engine" (Engine::stability_limit) | "two_body" (2/omega0 of one contact)
+  int samples = 101;                         // state samples over the run (stress-strain slopes, energies)
+  std::string expect_error;                  // non-empty: the run must be refused/stopped with this in its message
   std::vector<Check> checks;
 };
 

@@ -41,8 +41,7 @@ using Lookup = std::function<std::string(const std::string& function, const std:
 template <class T>
 class Formula {
  public:
-  Formula(std::string_view text, const std::map<std::string, T>& vars, Lookup lookup)
-      : s_(text), vars_(vars), lookup_(std::move(lookup)) {}
+  Formula(std::string_view text, const std::map<std::string, T>& vars, Lookup lookup) : s_(text), vars_(vars), lookup_(std::move(lookup)) {}
 
   T evaluate() {
     pos_ = 0;
@@ -70,17 +69,23 @@ class Formula {
   T expr() {
     T v = term();
     for (;;) {
-      if (eat('+')) v = v + term();
-      else if (eat('-')) v = v - term();
-      else return v;
+      if (eat('+'))
+        v = v + term();
+      else if (eat('-'))
+        v = v - term();
+      else
+        return v;
     }
   }
   T term() {
     T v = unary();
     for (;;) {
-      if (eat('*')) v = v * unary();
-      else if (eat('/')) v = v / unary();
-      else return v;
+      if (eat('*'))
+        v = v * unary();
+      else if (eat('/'))
+        v = v / unary();
+      else
+        return v;
     }
   }
   T unary() {

@@ -29,8 +29,8 @@ namespace grainproof::validation {
 // run variable sphere = ID (the thesis' 1-based number): sphere_contacts, sphere_layer_B, sphere_normal_error,
 // sphere_overlap_mean, sphere_overlap_spread.
 inline bool wants_contacts(const Case& c) {
-  static const char* names[] = {"contacts_m", "pair_contacts", "overlap_mean", "spheres_A", "spheres_B", "normal_error",
-                                "force_imbalance", "stress_pairs_", "stress_walls_", "sphere_"};
+  static const char* names[] = {"contacts_m",   "pair_contacts",   "overlap_mean",  "spheres_A",     "spheres_B",
+                                "normal_error", "force_imbalance", "stress_pairs_", "stress_walls_", "sphere_"};
   for (const auto& ck : c.checks)
     for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis})
       for (const char* n : names)
@@ -42,7 +42,8 @@ inline bool wants_contacts(const Case& c) {
 // each is the exact value correctly rounded, so comparing in double adds at most an ulp.
 inline std::vector<std::array<double, 3>> theory_normals(const nlohmann::json& doc, const std::string& which) {
   std::vector<std::array<double, 3>> out;
-  for (const auto& n : doc.at(which)) out.push_back({n[0].at("value").get<double>(), n[1].at("value").get<double>(), n[2].at("value").get<double>()});
+  for (const auto& n : doc.at(which))
+    out.push_back({n[0].at("value").get<double>(), n[1].at("value").get<double>(), n[2].at("value").get<double>()});
   return out;
 }
 
@@ -132,12 +133,14 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
   if (s != vars.end()) {
     const double id = math::to_double(s->second);
     if (!(id >= 1 && id <= static_cast<double>(N)) || id != std::floor(id))
-      throw std::invalid_argument(c.path + ": run variable sphere = " + digits_of(id) + ": must be a sphere number 1.." + std::to_string(N) + " (the thesis' numbering)");
+      throw std::invalid_argument(c.path + ": run variable sphere = " + digits_of(id) + ": must be a sphere number 1.." +
+                                  std::to_string(N) + " (the thesis' numbering)");
     const auto i = static_cast<std::size_t>(id) - 1;
     const auto& ov = overlaps[i];
     vars["sphere_contacts"] = T(static_cast<double>(ov.size()));
     if (layer[i] < 0)
-      throw std::invalid_argument(c.path + ": sphere " + std::to_string(i + 1) + " has " + std::to_string(ov.size()) + " sphere contacts, not the 12 of an HCP site: sphere_layer_B is undefined");
+      throw std::invalid_argument(c.path + ": sphere " + std::to_string(i + 1) + " has " + std::to_string(ov.size()) +
+                                  " sphere contacts, not the 12 of an HCP site: sphere_layer_B is undefined");
     vars["sphere_layer_B"] = T(static_cast<double>(layer[i]));
     vars["sphere_normal_error"] = T(normal_set_error(normals[i], layer[i] ? nB : nA));
     T mean(0), var(0);
@@ -149,6 +152,5 @@ void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<s
   }
   rec.stages.push_back({"contact network (" + std::to_string(cs.size()) + " contacts)", since(t), 0});
 }
-
 
 }  // namespace grainproof::validation

@@ -48,9 +48,13 @@ void extreme_observables(const Case& c, const core::PointSet<T>* reference, Curr
   using Clock = std::chrono::steady_clock;
   if (c.measure_tessellation_saving) {
     if (case_names_any(c, {"strain_bagi_", "strain_satake_"}))
-      throw std::invalid_argument(c.path + ": setup.measure_tessellation_saving = true: the case asks for a Bagi or Satake strain, so the tessellation is not left out (nothing to save)");
+      throw std::invalid_argument(c.path +
+                                  ": setup.measure_tessellation_saving = true: the case asks for a Bagi or Satake strain, so the "
+                                  "tessellation is not left out (nothing to save)");
     if (!reference)
-      throw std::invalid_argument(c.path + ": setup.measure_tessellation_saving = true needs a strain observable (e.g. strain_bestfit_11): it times the tessellations of the strain's reference state");
+      throw std::invalid_argument(c.path +
+                                  ": setup.measure_tessellation_saving = true needs a strain observable (e.g. strain_bestfit_11): it times "
+                                  "the tessellations of the strain's reference state");
     const core::PointSet<T> cur = current();
     auto t = Clock::now();
     {

@@ -81,8 +81,10 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 template <class T>
 T from_decimal(const std::string& s) {
-  if constexpr (std::is_same_v<T, double>) return std::stod(s);
-  else return T(s);
+  if constexpr (std::is_same_v<T, double>)
+    return std::stod(s);
+  else
+    return T(s);
 }
 
 // The twelve exact normals of a layer in the thesis' row order (theory/hcp/contacts.hpp), in T.
@@ -94,7 +96,6 @@ std::array<math::Vec3<T>, 12> exact_normals(theory::Layer layer) {
     for (std::size_t k = 0; k < 3; ++k) out[r][k] = from_decimal<T>(ns[r][k].decimal(40));
   return out;
 }
-
 
 // |B n box| by slices: two hemispheres (directions +m and -m, m off every axis) integrated by adaptive
 // Gauss-Kronrod over the areas of their disk sections in the box -- independent of the closed form.
@@ -152,7 +153,8 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
       vars[base + "_independent"] = independent / T(K);
       vars[base + "_slices_error"] = worst;  // largest |closed form - slices| over the K cells
     }
-    rec.stages.push_back({"moving average (4 directions x " + std::to_string(K) + " cells, closed form and slices)", sd::seconds_since(t), 0});
+    rec.stages.push_back(
+        {"moving average (4 directions x " + std::to_string(K) + " cells, closed form and slices)", sd::seconds_since(t), 0});
   }
 
   if (!want_emt && !want_rows) return;
@@ -212,14 +214,16 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
     if (s == vars.end()) throw std::invalid_argument(c.path + ": sphere_row_ observables need the run variable sphere = ID");
     const double id = static_cast<double>(s->second);
     if (!(id >= 1 && id <= static_cast<double>(ps.size())) || id != std::floor(id))
-      throw std::invalid_argument(c.path + ": run variable sphere = " + std::to_string(id) + ": must be a sphere number 1.." + std::to_string(ps.size()));
+      throw std::invalid_argument(c.path + ": run variable sphere = " + std::to_string(id) + ": must be a sphere number 1.." +
+                                  std::to_string(ps.size()));
     // Row R is the contact whose normal is nearest to the theory's normal R of the sphere's layer (each used
     // once; the layer whose largest distance is smaller): the theory lists normals_A / normals_B in the
     // thesis' row order, and matching by direction keeps a relaxed normal whose n_1 of a few 1e-6 in its row.
     const std::size_t p = static_cast<std::size_t>(id) - 1;
     const auto& mine = net.of_sphere[p];
     if (mine.size() != 12)
-      throw std::invalid_argument(c.path + ": sphere " + std::to_string(p + 1) + " has " + std::to_string(mine.size()) + " sphere contacts, not the 12 rows of Tables 9-12");
+      throw std::invalid_argument(c.path + ": sphere " + std::to_string(p + 1) + " has " + std::to_string(mine.size()) +
+                                  " sphere contacts, not the 12 rows of Tables 9-12");
     const std::array<math::Vec3<T>, 12> exact[2] = {sd::exact_normals<T>(theory::Layer::A), sd::exact_normals<T>(theory::Layer::B)};
     std::array<std::size_t, 12> row_of[2];
     T err[2] = {T(0), T(0)};

@@ -43,7 +43,6 @@ inline StrainWants strain_wants(const Case& c) {
   return w;
 }
 
-
 // The B sublattice of a perfect HCP reference (theory/hcp/lattice.hpp: B = A + hcp_b_offset, whose in-plane
 // part is (a1 + a2)/3): the in-plane class round(3 alpha) mod 3 of alpha a1 + beta a2 = x - x_0, a1 = (l, 0),
 // a2 = (l/2, sqrt3 l/2). An HCP has two classes c and c + 1 (mod 3): the second is B. Throws if the reference
@@ -61,12 +60,15 @@ std::vector<char> b_sublattice(const core::PointSet<T>& ps, double l) {
     const double c3 = 3 * alpha;
     // the classes are 1 apart in 3 alpha: 0.1 accepts a relaxed packing (a wall HCP: displacements < 1e-3 l)
     if (std::abs(c3 - std::round(c3)) > 0.1 || std::abs(3 * beta - std::round(3 * beta)) > 0.1)
-      throw std::invalid_argument("strain observables: sphere " + std::to_string(p + 1) + " is not within 0.03 l of an HCP site of the reference (the best-fit lever needs the crystal)");
+      throw std::invalid_argument("strain observables: sphere " + std::to_string(p + 1) +
+                                  " is not within 0.03 l of an HCP site of the reference (the best-fit lever needs the crystal)");
     cls[p] = ((static_cast<long>(std::llround(c3)) % 3) + 3) % 3;
     seen[cls[p]] = true;
   }
   const int present = seen[0] + seen[1] + seen[2];
-  if (present != 2) throw std::invalid_argument("strain observables: the reference has " + std::to_string(present) + " in-plane site classes, an HCP has 2");
+  if (present != 2)
+    throw std::invalid_argument("strain observables: the reference has " + std::to_string(present) +
+                                " in-plane site classes, an HCP has 2");
   int a = 0;
   while (!(seen[a] && seen[(a + 1) % 3])) ++a;  // A = c, B = c + 1 (mod 3)
   std::vector<char> b(N);
@@ -76,9 +78,8 @@ std::vector<char> b_sublattice(const core::PointSet<T>& ps, double l) {
 
 // The strain observables of one selection (suffix "" or "_center").
 template <class T>
-void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, const core::PointSet<T>& cur,
-                        const core::Selection& sel, const std::string& suffix, const T& l, std::map<std::string, T>& vars,
-                        RunRecord& rec) {
+void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, const core::PointSet<T>& cur, const core::Selection& sel,
+                        const std::string& suffix, const T& l, std::map<std::string, T>& vars, RunRecord& rec) {
   static const char* kk[3] = {"11", "22", "33"};
   auto put = [&](const std::string& name, const math::Mat3<T>& e) {
     for (std::size_t k = 0; k < 3; ++k) vars["strain_" + name + "_" + kk[k] + suffix] = e(k, k);

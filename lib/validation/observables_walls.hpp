@@ -45,7 +45,8 @@ namespace grainproof::validation {
 
 // Whether a case asks for any of the observables above (only then are they computed).
 inline bool wants_wall_observables(const Case& c) {
-  static const char* names[] = {"wall_span_", "wall_gap_", "wall_touching_", "wall_overlap_change_", "strain_layers_", "wall_nonaffine_", "wall_bestfit_weight_"};
+  static const char* names[] = {"wall_span_",     "wall_gap_",       "wall_touching_",      "wall_overlap_change_",
+                                "strain_layers_", "wall_nonaffine_", "wall_bestfit_weight_"};
   for (const auto& ck : c.checks)
     for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis})
       for (const char* n : names)
@@ -55,8 +56,8 @@ inline bool wants_wall_observables(const Case& c) {
 
 // ref: the sphere centers and walls of the reference state (before the load); engine: the final state.
 template <class T>
-void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::Engine<T>& engine,
-                      std::map<std::string, T>& vars, RunRecord& rec) {
+void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::Engine<T>& engine, std::map<std::string, T>& vars,
+                      RunRecord& rec) {
   if (!wants_wall_observables(c)) return;
   using std::abs;
   const auto t0 = std::chrono::steady_clock::now();

@@ -35,11 +35,12 @@ std::string summary_table(const std::vector<CaseResult>& results) {
     }
     for (const auto& c : r.checks) {
       const Check& ck = *c.check;
-      os << "| " << r.name << " | " << c.run << " | `" << ck.observable << "` | " << g(c.simulated, 10) << " | " << g(c.reference, 10) << " | "
-         << g(c.deviation, 3) << (ck.relative ? " rel" : " abs") << " | " << (ck.expect == "agree" ? "<= " : "> ") << g(ck.tolerance, 3) << " | "
-         << (c.pass ? "PASS" : "FAIL") << " | " << (c.has_thesis ? g(c.thesis, 6) + (ck.thesis_is_percent_deviation ? " %" : "") : "")
-         << " | " << (c.has_thesis ? g(c.thesis_vs_simulated, 3) + (ck.thesis_is_percent_deviation ? " pp" : "") : "") << " | "
-         << g(r.seconds, 3) << " |\n";
+      os << "| " << r.name << " | " << c.run << " | `" << ck.observable << "` | " << g(c.simulated, 10) << " | " << g(c.reference, 10)
+         << " | " << g(c.deviation, 3) << (ck.relative ? " rel" : " abs") << " | " << (ck.expect == "agree" ? "<= " : "> ")
+         << g(ck.tolerance, 3) << " | " << (c.pass ? "PASS" : "FAIL") << " | "
+         << (c.has_thesis ? g(c.thesis, 6) + (ck.thesis_is_percent_deviation ? " %" : "") : "") << " | "
+         << (c.has_thesis ? g(c.thesis_vs_simulated, 3) + (ck.thesis_is_percent_deviation ? " pp" : "") : "") << " | " << g(r.seconds, 3)
+         << " |\n";
     }
     if (!r.failure.empty()) os << "| " << r.name << " | | " << r.failure << " | | | | | FAIL | | | " << g(r.seconds, 3) << " |\n";
   }
@@ -54,7 +55,7 @@ nlohmann::json to_json(const CaseResult& r) {
   if (!r.failure.empty()) j["failure"] = r.failure;
   for (const auto& run : r.runs) {
     nlohmann::json rj{{"label", run.label}, {"scene", run.scene}, {"precision", run.precision}, {"N", run.N},
-                      {"steps", run.steps}, {"dt", run.dt}, {"seconds", run.seconds}};
+                      {"steps", run.steps}, {"dt", run.dt},       {"seconds", run.seconds}};
     for (const auto& s : run.stages) rj["stages"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"steps", s.steps}});
     if (run.saving_seconds >= 0) rj["saving_seconds"] = run.saving_seconds, rj["saving_steps"] = run.saving_steps;
     if (!run.error.empty()) rj["error"] = run.error;
@@ -63,10 +64,18 @@ nlohmann::json to_json(const CaseResult& r) {
   }
   for (const auto& c : r.checks) {
     const Check& ck = *c.check;
-    nlohmann::json cj{{"run", c.run}, {"observable", ck.observable}, {"reference", ck.reference}, {"expect", ck.expect},
-                      {"simulated", c.simulated_decimal}, {"exact_theory", c.reference_decimal}, {"deviation", c.deviation},
-                      {"tolerance", ck.tolerance}, {"tolerance_kind", ck.relative ? "relative" : "absolute"},
-                      {"reason", ck.reason}, {"pass", c.pass}, {"run_index", c.run_index}};
+    nlohmann::json cj{{"run", c.run},
+                      {"observable", ck.observable},
+                      {"reference", ck.reference},
+                      {"expect", ck.expect},
+                      {"simulated", c.simulated_decimal},
+                      {"exact_theory", c.reference_decimal},
+                      {"deviation", c.deviation},
+                      {"tolerance", ck.tolerance},
+                      {"tolerance_kind", ck.relative ? "relative" : "absolute"},
+                      {"reason", ck.reason},
+                      {"pass", c.pass},
+                      {"run_index", c.run_index}};
     if (c.has_thesis) {
       cj["thesis"] = c.thesis;
       cj["thesis_formula"] = ck.thesis;

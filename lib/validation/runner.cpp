@@ -45,10 +45,14 @@ std::string scene_text(const std::string& file, const nlohmann::json& overrides)
     const auto dot = key.find('.');
     const std::string table = key.substr(0, dot), name = key.substr(dot + 1);
     auto set = [&](toml::table& t) {
-      if (value.is_string()) t.insert_or_assign(name, value.get<std::string>());
-      else if (value.is_boolean()) t.insert_or_assign(name, value.get<bool>());
-      else if (value.is_number_integer()) t.insert_or_assign(name, value.get<long long>());
-      else t.insert_or_assign(name, value.get<double>());
+      if (value.is_string())
+        t.insert_or_assign(name, value.get<std::string>());
+      else if (value.is_boolean())
+        t.insert_or_assign(name, value.get<bool>());
+      else if (value.is_number_integer())
+        t.insert_or_assign(name, value.get<long long>());
+      else
+        t.insert_or_assign(name, value.get<double>());
     };
     if (table == "load") {
       toml::array* loads = root["load"].as_array();
@@ -65,7 +69,6 @@ std::string scene_text(const std::string& file, const nlohmann::json& overrides)
   os << root;
   return os.str();
 }
-
 
 // The run variables every formula may use (verify/cases/README.md), from the engine before its first step.
 template <class T>
@@ -102,8 +105,9 @@ void strain_measurements(const Case& c, const io::Scene& sc, const dem::Engine<T
   // step may fall up to dt/2 short of the half period: -amplitude/L0 would then be off by (pi dt/period)^2)
   vars["strain_imposed"] = (T(engine.box_high()[axis] - engine.box_low()[axis]) - r.L0()) / r.L0();
   if (r.run_start_time() + sc.duration < r.load_end() * (1 - 1e-12))
-    throw std::invalid_argument(c.path + ": strain observables: run.duration = " + digits_of(sc.duration) + " ends before the load's half period (" +
-                                digits_of(r.load_end() - r.run_start_time()) + " s): the imposed strain is not reached");
+    throw std::invalid_argument(c.path + ": strain observables: run.duration = " + digits_of(sc.duration) +
+                                " ends before the load's half period (" + digits_of(r.load_end() - r.run_start_time()) +
+                                " s): the imposed strain is not reached");
   const core::PointSet<T> cur = sim::engine_points(engine);
   const T l = engine.branch();
   strain_observables(sw, *r.reference(), cur, core::Selection{}, "", l, vars, rec);
@@ -113,7 +117,8 @@ void strain_measurements(const Case& c, const io::Scene& sc, const dem::Engine<T
   sel.kind = core::Selection::Kind::center;
   const double n = static_cast<double>(center->second);
   if (!(n >= 4) || n != std::floor(n))
-    throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) + ": must be an integer >= 4 (spheres of the center selection)");
+    throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) +
+                                ": must be an integer >= 4 (spheres of the center selection)");
   sel.center_count = static_cast<std::size_t>(n);
   strain_observables(sw, *r.reference(), cur, sel, "_center", l, vars, rec);
 }
@@ -131,14 +136,17 @@ void final_observables(const Case& c, const io::Scene& sc, const dem::Engine<T>&
   wall_observables(c, r.reference(), engine, vars, rec);
   static_observables(c, engine, vars, rec);  // Table 7, Table 14, eqs. 148-151, 156-158, Tables 9-12 rows
   if (r.load_axis() >= 0) {
-    if (r.strains().size() < 3) throw std::invalid_argument(c.path + ": setup.samples: fewer than 3 samples during the loading half period");
+    if (r.strains().size() < 3)
+      throw std::invalid_argument(c.path + ": setup.samples: fewer than 3 samples during the loading half period");
     vars["L0"] = r.L0();
     const auto s = r.stresses();
-    for (std::size_t k = 0; k < 3; ++k) vars["slope_" + std::string(k == 0 ? "11" : k == 1 ? "22" : "33")] = math::fit_line(r.strains(), *s[k]).slope;
+    for (std::size_t k = 0; k < 3; ++k)
+      vars["slope_" + std::string(k == 0 ? "11" : k == 1 ? "22" : "33")] = math::fit_line(r.strains(), *s[k]).slope;
   }
   if (sw.any) strain_measurements(c, sc, engine, r, sw, rec, vars);
   // last (peak RSS after every measurement; tessellation saving): observables_extreme.hpp
-  extreme_observables(c, r.reference(), [&] { return sim::engine_points(engine); }, vars, rec);
+  extreme_observables(
+      c, r.reference(), [&] { return sim::engine_points(engine); }, vars, rec);
 }
 
 // One run of a case: the protocol (lib/sim/protocol.hpp, as `grainproof run`) with the recorder, then the
@@ -241,8 +249,8 @@ io::Scene case_scene(const Case& c, const CaseRun& run, double sweep_value, cons
     spec.material.background_damping /= s;
   }
   if (c.dt_factor > 0) {
-    spec.dt = c.dt_factor * (c.dt_limit == "two_body" ? two_body_stability_limit(spec)
-                                                      : math::to_double(dem::Engine<double>::stability_limit(spec)));
+    spec.dt = c.dt_factor *
+              (c.dt_limit == "two_body" ? two_body_stability_limit(spec) : math::to_double(dem::Engine<double>::stability_limit(spec)));
   }
   rec.precision = math::precision_name(sc.precision);
   return sc;
@@ -266,12 +274,19 @@ void run_and_judge(const Case& c, const io::Scene& sc, const CaseRun& run, const
     judge<T>(c, vars, rec.label, res, spread);
   };
   switch (sc.precision) {
-    case math::Precision::double_: go(double{}); break;
-    case math::Precision::quad: go(math::quad{}); break;
-    case math::Precision::mpfr50: go(math::mpfr50{}); break;
+    case math::Precision::double_:
+      go(double{});
+      break;
+    case math::Precision::quad:
+      go(math::quad{});
+      break;
+    case math::Precision::mpfr50:
+      go(math::mpfr50{});
+      break;
   }
   if (c.expect_error.empty()) return;
-  if (rec.error.empty()) res.failure += rec.label + ": the run completed, but it must be refused or stopped with \"" + c.expect_error + "\"; ";
+  if (rec.error.empty())
+    res.failure += rec.label + ": the run completed, but it must be refused or stopped with \"" + c.expect_error + "\"; ";
   else if (rec.error.find(c.expect_error) == std::string::npos)
     res.failure += rec.label + ": the run failed with \"" + rec.error + "\", which does not contain \"" + c.expect_error + "\"; ";
 }

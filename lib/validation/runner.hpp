@@ -16,13 +16,13 @@
 namespace grainproof::validation {
 
 struct Stage {
-  std::string name;   // "scene", "engine setup", "dynamics", "dynamics (timed for the saving only)"
+  std::string name;  // "scene", "engine setup", "dynamics", "dynamics (timed for the saving only)"
   double seconds = 0;
   long long steps = 0;
 };
 
 struct CheckResult {
-  std::string run;              // the run's label: scene stem and sweep value
+  std::string run;  // the run's label: scene stem and sweep value
   const Check* check = nullptr;
   double simulated = 0, reference = 0, deviation = 0;  // deviation evaluated in the run's precision
   std::string simulated_decimal, reference_decimal;    // all digits of the run's precision

@@ -19,14 +19,15 @@ const nlohmann::json& theory_for(double radius, double overlap) {
   auto it = cache.find({radius, overlap});
   if (it != cache.end()) return it->second;
   theory::ThesisParameters p = theory::thesis_parameters();
-  p.radius = mpq_class(radius);    // the scene's IEEE double, exactly
+  p.radius = mpq_class(radius);  // the scene's IEEE double, exactly
   p.overlap = mpq_class(overlap);
   return cache.emplace(std::pair{radius, overlap}, theory::theory_document(p)).first->second;
 }
 
 std::string theory_decimal(const nlohmann::json& doc, const std::string& path) {
   if (path.rfind("thesis_parameters", 0) == 0)
-    throw std::invalid_argument("theory('" + path + "'): thesis_parameters/ holds the thesis' SI values; write the formula with the run variables k, delta, a, l");
+    throw std::invalid_argument(
+        "theory('" + path + "'): thesis_parameters/ holds the thesis' SI values; write the formula with the run variables k, delta, a, l");
   const nlohmann::json* node = theory::resolve_path(doc, path);
   if (!node) throw std::invalid_argument("theory('" + path + "'): no such quantity in the theory document (theory/CONVENTIONS.md)");
   if (node->is_number()) return nlohmann::json(*node).dump();
@@ -55,7 +56,8 @@ std::string printed_decimal(const std::string& path) {
     for (auto& e : entries) {
       for (const std::size_t i : index) {
         if (!e.is_array() || i >= e.size())
-          throw std::invalid_argument("printed('" + path + "'): the printed value of '" + quantity + "' has no element " + std::to_string(i) + " there");
+          throw std::invalid_argument("printed('" + path + "'): the printed value of '" + quantity + "' has no element " +
+                                      std::to_string(i) + " there");
         nlohmann::json sub = e[i];
         e = std::move(sub);
       }

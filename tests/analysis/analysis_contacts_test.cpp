@@ -151,7 +151,8 @@ TEST(Contacts, CheckReportsTheLargestDeviationAndMissingContacts) {
   const auto check = ga::check_hcp_network(hcp.ps, net);
   EXPECT_NEAR(check.largest_deviation, 1e-5, 1e-5 * 1e-3);  // first order in eps/l; second order is 1e-5 of it
   bool near_q = check.worst_sphere == q;
-  for (std::size_t ci : net.of_sphere[q]) near_q = near_q || check.worst_sphere == net.contacts[ci].i || check.worst_sphere == net.contacts[ci].j;
+  for (std::size_t ci : net.of_sphere[q])
+    near_q = near_q || check.worst_sphere == net.contacts[ci].i || check.worst_sphere == net.contacts[ci].j;
   EXPECT_TRUE(near_q);
   // Remove a sphere: its 12 neighbours have 11 contacts.
   auto holed = perfect_hcp<double>(6, 4, 4);
@@ -248,8 +249,8 @@ TEST(Selection, ParseAcceptsTheDocumentedForms) {
 }
 
 TEST(Selection, ParseRejectsBadTextNamingIt) {
-  for (const char* bad : {"", "center", "center:", "center:0", "center:-3", "center:2x", "box:1,2,3", "box:0,1,0,1,1,0",
-                          "box:0,1,0,1,0,zz", "ball:3"}) {
+  for (const char* bad :
+       {"", "center", "center:", "center:0", "center:-3", "center:2x", "box:1,2,3", "box:0,1,0,1,1,0", "box:0,1,0,1,0,zz", "ball:3"}) {
     try {
       grainproof::core::Selection::parse(bad);
       ADD_FAILURE() << "accepted \"" << bad << "\"";

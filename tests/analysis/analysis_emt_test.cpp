@@ -273,8 +273,8 @@ TEST(EmtSlopes, AffineRunsRecoverTheAffineColumns) {
   EXPECT_GT(off, 1e-4);
   EXPECT_LT(off, 3e-3);
   std::printf("affine slopes vs eq. (79) without pre-stress: max deviation %.3e of max|C|\n", off);
-  std::printf("C11 = %.10e  C12 = %.10e  C13 = %.10e  C33 = %.10e  C44 = %.10e  C66 = %.10e (k/l units: %.10f)\n", C(0, 0),
-              C(0, 1), C(0, 2), C(2, 2), C(3, 3), C(5, 5), C(0, 0) / (hcp.k / hcp.l));
+  std::printf("C11 = %.10e  C12 = %.10e  C13 = %.10e  C33 = %.10e  C44 = %.10e  C66 = %.10e (k/l units: %.10f)\n", C(0, 0), C(0, 1),
+              C(0, 2), C(2, 2), C(3, 3), C(5, 5), C(0, 0) / (hcp.k / hcp.l));
 }
 
 TEST(EmtSlopes, RelaxedRunsRecoverTheRelaxedColumns) {

@@ -47,7 +47,8 @@ Mat3<T> random_gradient(unsigned seed) {
 // The Delaunay edges of a test: the contacts plus extra nearby pairs (1.2 l .. 1.5 l apart) -- the
 // definition takes the edge list as input, so any pair list must give E back for an affine field.
 template <class T>
-std::vector<std::pair<std::size_t, std::size_t>> test_edges(const grainproof::core::PointSet<T>& ps, const ga::ContactNetwork<T>& net, const T& l) {
+std::vector<std::pair<std::size_t, std::size_t>> test_edges(const grainproof::core::PointSet<T>& ps, const ga::ContactNetwork<T>& net,
+                                                            const T& l) {
   std::vector<std::pair<std::size_t, std::size_t>> e;
   for (const auto& c : net.contacts) e.emplace_back(c.i, c.j);
   const auto cell = ga::Cell<T>::of(ps);
@@ -139,7 +140,7 @@ TEST(BestFit, FiniteRigidRotationWithSpheresGivesZeroLiao) {
   const auto hcp = perturbed_hcp<double>(13);
   const double th = 0.3;
   const Vec3<double> axis = Vec3<double>{1.0, -2.0, 2.0} * (1.0 / 3.0);  // unit
-  Mat3<double> K;  // [axis]x
+  Mat3<double> K;                                                        // [axis]x
   K(0, 1) = -axis[2], K(1, 0) = axis[2], K(0, 2) = axis[1], K(2, 0) = -axis[1], K(1, 2) = -axis[0], K(2, 1) = axis[0];
   const Mat3<double> Q = Mat3<double>::identity() + K * std::sin(th) + (K * K) * (1 - std::cos(th));  // Rodrigues
   const Mat3<double> QmI = Q - Mat3<double>::identity();
@@ -189,8 +190,7 @@ TEST(BestFit, SpinsWithoutTranslationGiveLiaoOfEq42) {
 TEST(Rotation, EulerAnglesAreRollPitchYaw) {
   // Rz(e3) Ry(e2) Rx(e1): each angle alone is the plain rotation about its axis.
   const double t = 0.7, c = std::cos(t), s = std::sin(t);
-  const auto Rx = ga::euler_xyz_orientation(t, 0, 0), Ry = ga::euler_xyz_orientation(0, t, 0),
-             Rz = ga::euler_xyz_orientation(0, 0, t);
+  const auto Rx = ga::euler_xyz_orientation(t, 0, 0), Ry = ga::euler_xyz_orientation(0, t, 0), Rz = ga::euler_xyz_orientation(0, 0, t);
   EXPECT_EQ(Rx(1, 1), c);
   EXPECT_EQ(Rx(2, 1), s);
   EXPECT_EQ(Ry(0, 2), s);
@@ -321,8 +321,7 @@ TEST(InternalShift, WhatEachDefinitionReturns) {
   const auto bf = ga::bestfit_translations(hcp.ps, u);
   EXPECT_LT(ga::frobenius<double>(bf.gradient - bf_expect), 1e-12 * sl) << "w_y/4 = " << (wy / Q23(4)).str();
   std::printf("bestfit: e = s (x) (0, %s, %s)/l = s (x) (0, %.6f, %.6f)/l for %dx%dx%d (N = %zu)\n", (wy / Q23(4)).str().c_str(),
-              (wz / Q23(4)).str().c_str(), (wy / Q23(4)).to_double(), (wz / Q23(4)).to_double(), hcp.nx, hcp.ny, hcp.nz,
-              hcp.ps.size());
+              (wz / Q23(4)).str().c_str(), (wy / Q23(4)).to_double(), (wz / Q23(4)).to_double(), hcp.nx, hcp.ny, hcp.nz, hcp.ps.size());
 
   // (2) Liao and Cambou on contacts: sum_c Delta u l^T = s l sum_{A->B bonds} n^T = 0, since the six A->B
   // normals of every A sphere sum to zero. Exactly zero in theory; round-off ~1e-16 of s/l here.

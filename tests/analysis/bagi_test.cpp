@@ -15,10 +15,10 @@ namespace {
 
 template <class T>
 std::vector<gp::core::PointSet<T>> lattices() {
-  return {gp::testing::periodic_hcp<T>(4, 2, 2),         // perfect (degenerate) HCP, 64 spheres
-          gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2),   // randomly perturbed HCP
-          gp::testing::periodic_cubic<T>(3, true),       // FCC, 108 spheres
-          gp::testing::periodic_cubic<T>(4, false)};     // simple cubic, 64 (8 co-spherical points per cube)
+  return {gp::testing::periodic_hcp<T>(4, 2, 2),        // perfect (degenerate) HCP, 64 spheres
+          gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2),  // randomly perturbed HCP
+          gp::testing::periodic_cubic<T>(3, true),      // FCC, 108 spheres
+          gp::testing::periodic_cubic<T>(4, false)};    // simple cubic, 64 (8 co-spherical points per cube)
 }
 
 // u = E x gives back E; the relative error is round-off of O(100) terms of size |E| l^3: 1e-13 in double
@@ -141,11 +141,9 @@ TEST(Bagi, InternalShiftOfTheBSublattice) {
   const double l = gp::testing::thesis_branch<double>();
   const gp::math::Vec3<double> s{1e-3 * l, -2e-3 * l, 5e-4 * l};
   gp::tessellation::Displacement<double> u;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    u.u.push_back(gp::testing::hcp_is_b(i, ni, nr) ? s : gp::math::Vec3<double>{});
+  for (std::size_t i = 0; i < ps.size(); ++i) u.u.push_back(gp::testing::hcp_is_b(i, ni, nr) ? s : gp::math::Vec3<double>{});
   const auto r = b.strain(u);
-  const gp::theory::V3 sq{gp::exact::Q23::rational(1, 1000), gp::exact::Q23::rational(-2, 1000),
-                          gp::exact::Q23::rational(5, 10000)};
+  const gp::theory::V3 sq{gp::exact::Q23::rational(1, 1000), gp::exact::Q23::rational(-2, 1000), gp::exact::Q23::rational(5, 10000)};
   const auto theory = gp::theory::bagi_gradient_internal_shift(gp::theory::space_cells("cgal"), sq);
   Mat3<double> expected;  // theory in units of l: gradient is dimensionless, s in units of l
   for (std::size_t i = 0; i < 3; ++i)

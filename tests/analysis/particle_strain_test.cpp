@@ -22,7 +22,7 @@ namespace {
 template <class T>
 std::vector<gp::core::PointSet<T>> packings() {
   auto walls = gp::testing::periodic_hcp<T>(5, 3, 2, 1e-2, 7);
-  walls.boundary = gp::core::Boundary::walls;  // all finite cells of the hull: surface spheres included
+  walls.boundary = gp::core::Boundary::walls;           // all finite cells of the hull: surface spheres included
   return {gp::testing::periodic_hcp<T>(4, 2, 2),        // perfect (degenerate) periodic HCP, 64 spheres
           gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2),  // perturbed periodic HCP
           walls};
@@ -110,9 +110,7 @@ TEST(ParticleStrain, AffineFieldAtEverySphereDouble) { affine_everywhere<double>
 TEST(ParticleStrain, AffineFieldAtEverySphereMpfr50) { affine_everywhere<gp::math::mpfr50>(gp::math::mpfr50("1e-47")); }
 
 TEST(ParticleStrain, TributaryVolumesSumToTheBagiVolumeDouble) { identity_with_global_bagi<double>(1e-14); }
-TEST(ParticleStrain, TributaryVolumesSumToTheBagiVolumeMpfr50) {
-  identity_with_global_bagi<gp::math::mpfr50>(gp::math::mpfr50("1e-48"));
-}
+TEST(ParticleStrain, TributaryVolumesSumToTheBagiVolumeMpfr50) { identity_with_global_bagi<gp::math::mpfr50>(gp::math::mpfr50("1e-48")); }
 
 // A translation gives exactly zero at every sphere (every Delta u is exactly 0); an infinitesimal rigid
 // rotation u = W x (W antisymmetric) gives W with a zero symmetric part, to the round-off of the affine test
@@ -213,8 +211,10 @@ TEST(ParticleStrain, SpheresOutsideTheSelectionAreNotComputable) {
     EXPECT_LT(s.valid_count(), ps.size()) << s.name;
     for (std::size_t p = 0; p < ps.size(); ++p) {
       EXPECT_EQ(bool(s.valid[p]), bool(in_cell[p])) << s.name << " " << p;
-      if (s.valid[p]) EXPECT_LT(max_abs<double>(s.gradient[p] - E) / max_abs(E), 1e-13) << s.name << " " << p;
-      else EXPECT_EQ(s.gradient[p], Mat3<double>{}) << s.name << " " << p;
+      if (s.valid[p])
+        EXPECT_LT(max_abs<double>(s.gradient[p] - E) / max_abs(E), 1e-13) << s.name << " " << p;
+      else
+        EXPECT_EQ(s.gradient[p], Mat3<double>{}) << s.name << " " << p;
     }
   }
 }

@@ -27,8 +27,8 @@ std::vector<gp::core::PointSet<T>> lattices() {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> r(0.8, 1.0);
   for (auto& x : poly.radius) x *= T(r(rng));
-  return {gp::testing::periodic_hcp<T>(4, 2, 2), gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2), poly,
-          gp::testing::periodic_cubic<T>(3, true), gp::testing::periodic_cubic<T>(4, false)};
+  return {gp::testing::periodic_hcp<T>(4, 2, 2), gp::testing::periodic_hcp<T>(4, 2, 2, 2e-2), poly, gp::testing::periodic_cubic<T>(3, true),
+          gp::testing::periodic_cubic<T>(4, false)};
 }
 
 // Tolerances as for Bagi (tests/analysis/bagi_test.cpp): round-off of a few hundred terms.
@@ -95,8 +95,7 @@ TEST(Satake, PerfectHcpMatchesTheDirichletCell) {
       }
       ASSERT_GE(match, 0) << "edge " << e << " is no HCP contact";
       ++contacts;
-      for (std::size_t a = 0; a < 3; ++a)
-        EXPECT_NEAR(s.dual_branch()[e][a] / (l * l), h[match][a].to_double(), 1e-14) << "face " << match;
+      for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(s.dual_branch()[e][a] / (l * l), h[match][a].to_double(), 1e-14) << "face " << match;
       EXPECT_NEAR(s.contact_volume()[e] / (l * l * l), vc[match].to_double(), 1e-14 * vc[match].to_double());
     }
   }
@@ -113,10 +112,8 @@ TEST(Satake, InternalShiftOfTheBSublattice) {
   const double l = gp::testing::thesis_branch<double>();
   const gp::math::Vec3<double> shift{1e-3 * l, -2e-3 * l, 5e-4 * l};
   gp::tessellation::Displacement<double> u;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    u.u.push_back(gp::testing::hcp_is_b(i, ni, nr) ? shift : gp::math::Vec3<double>{});
-  const gp::theory::V3 sq{gp::exact::Q23::rational(1, 1000), gp::exact::Q23::rational(-2, 1000),
-                          gp::exact::Q23::rational(5, 10000)};
+  for (std::size_t i = 0; i < ps.size(); ++i) u.u.push_back(gp::testing::hcp_is_b(i, ni, nr) ? shift : gp::math::Vec3<double>{});
+  const gp::theory::V3 sq{gp::exact::Q23::rational(1, 1000), gp::exact::Q23::rational(-2, 1000), gp::exact::Q23::rational(5, 10000)};
   const auto theory = gp::theory::satake_strain_of_internal_shift(sq);
   Mat3<double> expected;
   for (std::size_t i = 0; i < 3; ++i)

@@ -71,7 +71,7 @@ H disk_rectangle_area(const H& rho, H x0, H x1, const H& y0, const H& y1) {
     const H p = xs[i], q = xs[i + 1];
     if (!(q > p)) continue;
     const H sm = s(H((p + q) / 2));
-    const bool upper_is_circle = sm < y1, lower_is_circle = -sm > y0;
+    const bool upper_is_circle = sm<y1, lower_is_circle = -sm> y0;
     const H up = upper_is_circle ? sm : y1, lo = lower_is_circle ? H(-sm) : y0;
     if (!(up > lo)) continue;
     const H chord = F(q) - F(p);
@@ -85,10 +85,10 @@ H disk_rectangle_area(const H& rho, H x0, H x1, const H& y0, const H& y1) {
 // C++20 (no GNU extensions) cannot compile.
 template <class H, class F>
 H tanh_sinh(const F& f, const H& tol) {
+  using std::abs;
   using std::cosh;
   using std::sinh;
   using std::tanh;
-  using std::abs;
   const H half_pi = boost::math::constants::pi<H>() / 2;
   // Points with a weight below tol^2 (times the integrand's bound, pi here) are dropped.
   const H w_min = tol * tol;
@@ -170,9 +170,7 @@ struct Rng {
   }
 };
 
-AlignedBox<double> make_box(double x0, double x1, double y0, double y1, double z0, double z1) {
-  return {{x0, y0, z0}, {x1, y1, z1}};
-}
+AlignedBox<double> make_box(double x0, double x1, double y0, double y1, double z0, double z1) { return {{x0, y0, z0}, {x1, y1, z1}}; }
 
 // ---- the orthant function and its closed form ----------------------------------------------------------
 
@@ -190,8 +188,7 @@ TEST(OrthantVolume, MatchesTheIndependentQuadrature) {
   }
   bool cap = false;
   // Symmetric in its arguments and zero outside the ball (exactly).
-  EXPECT_NEAR(analysis::detail::orthant_volume(0.1, 0.3, 0.5, cap), analysis::detail::orthant_volume(0.5, 0.1, 0.3, cap),
-              4 * u);
+  EXPECT_NEAR(analysis::detail::orthant_volume(0.1, 0.3, 0.5, cap), analysis::detail::orthant_volume(0.5, 0.1, 0.3, cap), 4 * u);
   EXPECT_EQ(analysis::detail::orthant_volume(0.6, 0.6, 0.6, cap), 0.0);
   // Q(0,0,0) = pi/6 (the octant), Q(0,0,c) a quarter cap.
   EXPECT_NEAR(analysis::detail::orthant_volume(0.0, 0.0, 0.0, cap), pi / 6, 2 * u);
@@ -215,13 +212,18 @@ TEST(OrthantVolume, RoundingErrorIsFarBelowTheStatedConstant) {
         c *= s / n;
         break;
       }
-      case 2: a *= std::pow(10.0, -16 * rng()); break;
+      case 2:
+        a *= std::pow(10.0, -16 * rng());
+        break;
       case 3:
         a *= std::pow(10.0, -16 * rng());
         b *= std::pow(10.0, -16 * rng());
         break;
-      case 4: a = b = 0; break;
-      default: break;
+      case 4:
+        a = b = 0;
+        break;
+      default:
+        break;
     }
     bool cap = false;
     const double qd = analysis::detail::orthant_volume(a, b, c, cap);
@@ -245,8 +247,8 @@ TEST(SphereBoxVolume, SpecialCasesWithKnownClosedForms) {
   auto V = [&](const AlignedBox<double>& b) { return analysis::sphere_box_volume(c, r, b).volume; };
   const double big = 10;
   // Tolerance 8 u V: the cap/octant formula and the r^3 scaling round a handful of times each.
-  EXPECT_NEAR(V(make_box(-big, big, -big, big, -big, big)), ball, 8 * u * ball);  // whole sphere
-  EXPECT_NEAR(V(make_box(c[0], big, -big, big, -big, big)), ball / 2, 8 * u * ball);  // half
+  EXPECT_NEAR(V(make_box(-big, big, -big, big, -big, big)), ball, 8 * u * ball);       // whole sphere
+  EXPECT_NEAR(V(make_box(c[0], big, -big, big, -big, big)), ball / 2, 8 * u * ball);   // half
   EXPECT_NEAR(V(make_box(-big, c[0], c[1], big, -big, big)), ball / 4, 8 * u * ball);  // quarter
   EXPECT_NEAR(V(make_box(c[0], big, -big, c[1], c[2], big)), ball / 8, 8 * u * ball);  // octant
   // Box inside the sphere: its own volume, exactly as computed from its widths.
@@ -463,8 +465,7 @@ TEST(LensBoxVolume, TiltedLensIsAdditiveOverAPartitionOfItsBoundingBox) {
       for (int j = 0; j < 2; ++j)
         for (int k = 0; k < 2; ++k)
           sum += analysis::lens_box_volume(ci, a, cj, a,
-                                           make_box(cuts[0][i], cuts[0][i + 1], cuts[1][j], cuts[1][j + 1], cuts[2][k],
-                                                    cuts[2][k + 1]))
+                                           make_box(cuts[0][i], cuts[0][i + 1], cuts[1][j], cuts[1][j + 1], cuts[2][k], cuts[2][k + 1]))
                      .volume;
     EXPECT_NEAR(sum, lens, 1e-9 * lens) << "partition " << it;
   }
@@ -712,8 +713,8 @@ TEST(SubCells, PeriodicHcpCenterCellsOfWholeCellsAreExact) {
   const auto c2 = analysis::volume_fraction(s.ps, analysis::center_cell(whole, 2));
   EXPECT_NEAR(c2.fraction, phi, c2.error_bound + 8 * u);
   EXPECT_NEAR(c2.spheres, 216.0 / 27, 1e-11);
-  for (auto dir : {analysis::ShiftDirection::x, analysis::ShiftDirection::y, analysis::ShiftDirection::z,
-                   analysis::ShiftDirection::diagonal}) {
+  for (auto dir :
+       {analysis::ShiftDirection::x, analysis::ShiftDirection::y, analysis::ShiftDirection::z, analysis::ShiftDirection::diagonal}) {
     analysis::MovingAverageOptions opt;
     opt.direction = dir;
     const auto ma = analysis::moving_average(s.ps, opt);
@@ -738,9 +739,8 @@ TEST(SubCells, MovingAverageCellsFollowFig25) {
     EXPECT_NEAR(mid.low[k], center.low[k], tol);    // the middle sample is the center cell
     EXPECT_NEAR(mid.high[k], center.high[k], tol);
     for (int smp = 1; smp < 11; ++smp)  // ten equal steps of 2L/30
-      EXPECT_NEAR(analysis::moving_average_cell(whole, opt, smp).low[k] -
-                      analysis::moving_average_cell(whole, opt, smp - 1).low[k],
-                  L / 15, tol);
+      EXPECT_NEAR(analysis::moving_average_cell(whole, opt, smp).low[k] - analysis::moving_average_cell(whole, opt, smp - 1).low[k], L / 15,
+                  tol);
   }
   opt.direction = analysis::ShiftDirection::y;
   const auto y0 = analysis::moving_average_cell(whole, opt, 0);

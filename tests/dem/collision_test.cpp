@@ -40,7 +40,8 @@ Measured collide(double dashpot, int steps_per_contact) {
   dem::Engine<T> e(spec);
   const T h = e.dt();
   auto overlap = [&]() -> T {  // -> T: an mpfr expression template must not outlive its operands
-    return e.displacement(0)[0] - e.displacement(1)[0]; };  // 2a - |x1 - x0|
+    return e.displacement(0)[0] - e.displacement(1)[0];
+  };  // 2a - |x1 - x0|
   auto rate = [&]() -> T { return e.velocity(0)[0] - e.velocity(1)[0]; };
   const T v0 = rate();
   T dn = overlap(), vn = rate(), tn = e.time();
@@ -119,7 +120,7 @@ TEST(DemCollision, WallCollisionAndWallForce) {
   s.packing = gp::open_packing(gp::cubic_frame(), {{0, 0, 0}});
   s.packing.boundary = gp::BoundaryKind::walls;
   // Walls a - delta = a beyond site coordinates: the x- wall touches the sphere, the others are 10 l away.
-  s.packing.walls = {gp::Wall{0, -1, 0}, gp::Wall{0, +1, 10}, gp::Wall{1, -1, -10},
+  s.packing.walls = {gp::Wall{0, -1, 0},  gp::Wall{0, +1, 10},  gp::Wall{1, -1, -10},
                      gp::Wall{1, +1, 10}, gp::Wall{2, -1, -10}, gp::Wall{2, +1, 10}};
   s.radius = 1e-3;
   s.overlap = 0.0;

@@ -30,7 +30,7 @@ TEST(DemEngine, StaticPeriodicHcpKeepsEq114AndStaysAtRest) {
   const double u114 = 3 * std::sqrt(2.0) * k * d * d / (l * l * l);
   // The box of eqs. 127-129 in physical units: its volume is N l^3 / sqrt2 (eq. 113 per two spheres).
   EXPECT_NEAR(e.volume(), 216 * l * l * l / std::sqrt(2.0), 1e-15 * e.volume());  // a few roundings of l^3
-  EXPECT_EQ(e.contact_count(), 6u * 216u);  // 12 contacts a sphere, each counted once
+  EXPECT_EQ(e.contact_count(), 6u * 216u);                                        // 12 contacts a sphere, each counted once
   for (int block = 0; block < 10; ++block) {
     e.advance(200);
     const double u = e.potential_energy() / e.volume();
@@ -60,7 +60,8 @@ TEST(DemEngine, ContactNormalsOfSpheres445And545MatchEqs66And67) {
       bool ok = false;
       for (int m = 2; m <= 13; ++m) {
         double err = 0;
-        for (std::size_t k = 0; k < 3; ++k) err = std::max(err, std::abs(sign * c.normal[k] - ex[static_cast<std::size_t>(m)][k].to_double()));
+        for (std::size_t k = 0; k < 3; ++k)
+          err = std::max(err, std::abs(sign * c.normal[k] - ex[static_cast<std::size_t>(m)][k].to_double()));
         if (err <= 1e-15) {  // eps-level: n = s/|b| with s exact to 1 ulp and |b| to 1 ulp
           ok = true;
           matched.insert(m);
@@ -82,8 +83,7 @@ TEST(DemEngine, StaticPeriodicStressIsIsotropicEq11) {
   const double p = 2 * std::sqrt(2.0) * k * d / (l * l);
   const auto s = e.stress();
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j)
-      EXPECT_NEAR(s(i, j), i == j ? -p : 0.0, 1e-13 * p) << i << j;  // sums of 384 terms of size p/64
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_NEAR(s(i, j), i == j ? -p : 0.0, 1e-13 * p) << i << j;  // sums of 384 terms of size p/64
 }
 
 // Undamped periodic HCP with a small random velocity (displacements ~1e-2 delta: contacts never open, the

@@ -91,8 +91,9 @@ TEST(DemLattices, CompressedPeriodicOverlapsMatchAbsolutePositionsInQuad) {
     dem::Engine<math::quad> e(spec);
     e.advance(150);
     const auto hi = e.box_high();
-    const math::quad L0 = math::quad(spec.packing.box_units[0]) * math::quad(e.branch()) *
-                         boost::multiprecision::sqrt(math::quad(spec.packing.frame.unit_sq[0].num) / math::quad(spec.packing.frame.unit_sq[0].den));
+    const math::quad L0 =
+        math::quad(spec.packing.box_units[0]) * math::quad(e.branch()) *
+        boost::multiprecision::sqrt(math::quad(spec.packing.frame.unit_sq[0].num) / math::quad(spec.packing.frame.unit_sq[0].den));
     EXPECT_LT(hi[0], L0 - math::quad(1e-7));  // the box was compressed (by ~ 2e-6 sin^2(150/400 pi))
     std::size_t checked = 0;
     math::quad worst = 0;

@@ -101,7 +101,7 @@ TEST(DemNeighborList, KindsGiveTheExactBranchVectorOfEachPair) {
       EXPECT_NEAR(k.s[c] + p.d[3 * q.j + c] - p.d[3 * q.i + c], b, 4 * 2.2e-16 * 10 * 2 * a);
       s2 += k.s[c] * k.s[c];
     }
-    EXPECT_NEAR(k.l2q, s2, 8 * 2.2e-16 * s2);  // q l^2 against the sum of the rounded s_c^2: a few eps each
+    EXPECT_NEAR(k.l2q, s2, 8 * 2.2e-16 * s2);                       // q l^2 against the sum of the rounded s_c^2: a few eps each
     EXPECT_NEAR(k.c0, 4 * a * a - k.l2q, 4 * 2.2e-16 * 4 * a * a);  // c0 = (2a)^2 - |s|^2
   }
 }

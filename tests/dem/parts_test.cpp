@@ -50,7 +50,7 @@ TEST(DemParts, StabilityLimitOfTwoSpheresIsTwoOverTheirModeFrequency) {
 }
 
 TEST(DemParts, StabilityLimitTakesTheHigherOfNetworkAndSingleContact) {
-  const auto low = dem::stability_limit(1e5, 2e-5, 10.0);   // network slower than one contact: omega0 wins
+  const auto low = dem::stability_limit(1e5, 2e-5, 10.0);  // network slower than one contact: omega0 wins
   EXPECT_DOUBLE_EQ(low.omega0, std::sqrt(1e5 / 1e-5));
   EXPECT_DOUBLE_EQ(low.omega_max, low.omega0);
   EXPECT_DOUBLE_EQ(low.dt_max, 2 / low.omega0);

@@ -67,8 +67,8 @@ TEST(DemPrecision, OverlapOf1em12RadiusSurvivesInDouble) {
     }
     naive_worst = std::max(naive_worst, std::abs(2 * spec.radius - std::sqrt(r2) - spec.overlap) / spec.overlap);
   }
-  EXPECT_LE(worst, 4 * eps);         // c0 = delta (4a - delta) and one division: 3 roundings
-  EXPECT_GT(naive_worst, 1e-4);      // absolute positions lose ~eps l / delta = 4.4e-4 (measured 8e-4)
+  EXPECT_LE(worst, 4 * eps);     // c0 = delta (4a - delta) and one division: 3 roundings
+  EXPECT_GT(naive_worst, 1e-4);  // absolute positions lose ~eps l / delta = 4.4e-4 (measured 8e-4)
   EXPECT_NEAR(e.potential_energy() / e.volume(), eq114<double>(spec), 1e-12 * eq114<double>(spec));
 }
 

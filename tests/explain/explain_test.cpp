@@ -24,9 +24,7 @@ std::string vec(const V3& v) { return "(" + v[0].str() + ", " + v[1].str() + ", 
 
 constexpr int nx = 4, ny = 4, nz = 4;  // 64 spheres: every octahedron class appears in several translates
 
-V3 exact_box() {
-  return {Q23(nx), Q23(ny) * Q23::sqrt3() / Q23(2), Q23(nz) * Q23::rational(2, 3).sqrt().value()};
-}
+V3 exact_box() { return {Q23(nx), Q23(ny) * Q23::sqrt3() / Q23(2), Q23(nz) * Q23::rational(2, 3).sqrt().value()}; }
 
 // Edges whose double d differs from the exact theory's "cgal" d by more than 1e-14 relative.
 std::size_t mismatched_edges(bool resplit, std::size_t* octahedra = nullptr) {
@@ -100,8 +98,8 @@ TEST(Explain, BagiEdge18ThesisSplitPrintsTheExactComplementaryAreaVector) {
   const auto u = sys.affine(E);
   const std::string md = grainproof::explain::explain_bagi_edge(sys, s.ps, u, id1, id8, "thesis");
   const auto thesis = theory::space_cells("thesis");
-  const V3 d18 = theory::complementary_area(thesis, theory::thesis_spheres(theory::Layer::A)[1],
-                                            theory::thesis_spheres(theory::Layer::A)[8]);
+  const V3 d18 =
+      theory::complementary_area(thesis, theory::thesis_spheres(theory::Layer::A)[1], theory::thesis_spheres(theory::Layer::A)[8]);
   EXPECT_NE(md.find("exact: d^{" + std::to_string(id1) + "-" + std::to_string(id8) + "} = " + vec(d18) + " l^2"), std::string::npos) << md;
   EXPECT_NE(md.find("the same"), std::string::npos) << md;
   // Table 16: six cells contain the 1-8 edge in the thesis split, named by the thesis numbers
@@ -148,9 +146,7 @@ TEST(Explain, SatakeEdgeExactFaceOfAnInPlaneContact) {
   EXPECT_NE(md.find("h_c = " + vec(h[std::size_t(c)]) + " l^2"), std::string::npos) << md;
   // The face vertices are printed in cyclic order: the polygon's exact vector area in the printed order is h_c
   // (in any other order of a face with 4 distinct corners it would not be).
-  EXPECT_NE(md.find("exact polygon area vector in the order above = " + vec(h[std::size_t(c)]) + " l^2 (= h_c"),
-            std::string::npos)
-      << md;
+  EXPECT_NE(md.find("exact polygon area vector in the order above = " + vec(h[std::size_t(c)]) + " l^2 (= h_c"), std::string::npos) << md;
 }
 
 TEST(Explain, SatakeEdge18RhombusFaceInCyclicOrder) {

@@ -58,7 +58,7 @@ TEST(LammpsData, SphereStyleSortedByIdWithImagesAndVelocities) {
   EXPECT_EQ(d.position[0][2], 3e-3);
   EXPECT_EQ(d.position[1][0], 0.004 + 0.01);  // ix = 1: + Lx
   EXPECT_EQ(d.position[1][1], 0.5);
-  EXPECT_EQ(d.position[1][2], 1.25 - 4.0);    // iz = -1: - Lz
+  EXPECT_EQ(d.position[1][2], 1.25 - 4.0);  // iz = -1: - Lz
   ASSERT_EQ(d.velocity.size(), 2u);
   EXPECT_EQ(d.velocity[0][2], 3e-3);  // the Velocities lines are matched by id, not by order
   EXPECT_EQ(d.velocity[1][0], 1.5);
@@ -88,7 +88,8 @@ TEST(LammpsData, ErrorsNameFileLineAndRule) {
   EXPECT_NE(error_of(dup).find("id 1 appears twice"), std::string::npos) << error_of(dup);
   const std::string neg = "t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms\n\n1 1 -0.1 1 0 0 0\n";
   EXPECT_NE(error_of(neg).find("t.data:9: expected a positive diameter"), std::string::npos) << error_of(neg);
-  EXPECT_NE(error_of("t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms # ellipsoid\n\n").find("sphere or atomic"), std::string::npos);
+  EXPECT_NE(error_of("t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms # ellipsoid\n\n").find("sphere or atomic"),
+            std::string::npos);
   EXPECT_NE(error_of("").find("empty file"), std::string::npos);
 }
 

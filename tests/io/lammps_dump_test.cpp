@@ -27,7 +27,7 @@ TEST(LammpsDump, AnyColumnOrderRoundTripsExactly) {
   for (const std::vector<std::string>& cols : {std::vector<std::string>{"id", "type", "radius", "x", "y", "z", "vx", "vy", "vz"},
                                                std::vector<std::string>{"vz", "z", "radius", "vy", "x", "id", "vx", "type", "y"}}) {
     std::ostringstream os;
-    write_lammps_dump(os, s, cols, {2, 0, 1});  // processor order: not sorted by id
+    write_lammps_dump(os, s, cols, {2, 0, 1});   // processor order: not sorted by id
     std::istringstream in(os.str() + os.str());  // two snapshots
     const auto r = read_lammps_dump(in, "t.dump");
     ASSERT_EQ(r.size(), 2u);
@@ -73,8 +73,9 @@ TEST(LammpsDump, ErrorsNameFileLineAndRule) {
   EXPECT_NE(error_of(head + "ITEM: ATOMS id x y z vx vy vz\n1 0 0 0 0 0 0\n").find("e.dump:11: file ends early: expected atom line 2 of 2"),
             std::string::npos)
       << error_of(head + "ITEM: ATOMS id x y z vx vy vz\n1 0 0 0 0 0 0\n");
-  EXPECT_NE(error_of(head + "ITEM: ATOMS id x y z vx vy vz\n1 0 0 0 0 0 0\n2 0 0 0 a 0 0\n").find("e.dump:11: expected a number in column vx"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "ITEM: ATOMS id x y z vx vy vz\n1 0 0 0 0 0 0\n2 0 0 0 a 0 0\n").find("e.dump:11: expected a number in column vx"),
+      std::string::npos);
 }
 
 // A corrupt atom count (fuzzer finding: 1e14 atoms announced, one line given) must not allocate for the

@@ -120,12 +120,14 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
   EXPECT_TRUE(has_line(d.input, "compute wf_xhi all reduce sum f_wall_load0[2]"));
   EXPECT_TRUE(has_line(d.input, "compute wf_yhi all reduce sum f_wall_yhi[3]"));
   EXPECT_TRUE(has_line(d.input, "compute wf_zlo all reduce sum f_wall_zlo[4]"));
-  EXPECT_TRUE(has_line(d.input, "thermo_style custom step time c_ke pe press lx ly lz c_wf_xlo c_wf_xhi c_wf_ylo c_wf_yhi c_wf_zlo c_wf_zhi"));
+  EXPECT_TRUE(
+      has_line(d.input, "thermo_style custom step time c_ke pe press lx ly lz c_wf_xlo c_wf_xhi c_wf_ylo c_wf_yhi c_wf_zlo c_wf_zhi"));
   // the wall file: fix print at the dump's interval from before the relaxation, 14 fields, the moved wall as
   // the region's point plus its displacement; the final state's line after the run when the dump writes it
   const std::string line = "$(step) $(time:%.17g) $(" + exact_decimal(w[0]) + ":%.17g) $(" + exact_decimal(w[1]) + "+v_load0:%.17g) $(" +
                            exact_decimal(w[2]) + ":%.17g) $(" + exact_decimal(w[3]) + ":%.17g) $(" + exact_decimal(w[4]) + ":%.17g) $(" +
-                           exact_decimal(w[5]) + ":%.17g) $(-c_wf_xlo:%.17g) $(-c_wf_xhi:%.17g) $(-c_wf_ylo:%.17g) $(-c_wf_yhi:%.17g) "
+                           exact_decimal(w[5]) +
+                           ":%.17g) $(-c_wf_xlo:%.17g) $(-c_wf_xhi:%.17g) $(-c_wf_ylo:%.17g) $(-c_wf_yhi:%.17g) "
                            "$(-c_wf_zlo:%.17g) $(-c_wf_zhi:%.17g)";
   const std::string every = std::to_string(d.mapping.dump_every);
   const std::string fix_print = "fix walls all print " + every + " \"" + line +
@@ -136,7 +138,8 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
   EXPECT_LT(pos("dump out all custom " + every + " "), pos(fix_print));  // the same interval N as the dump
   EXPECT_TRUE(has_line(d.input, "if \"$(step%" + every + ") != 0\" then \"print '" + line + "' append grainproof.walls screen no\""));
   // after the relaxation (which may end on a dump step, printed already) the next print is the next multiple of N
-  const std::string second = "fix walls all print v_walls_next \"" + line + "\" append grainproof.walls screen no title \"# the loading, from the end of the relaxation\"";
+  const std::string second = "fix walls all print v_walls_next \"" + line +
+                             "\" append grainproof.walls screen no title \"# the loading, from the end of the relaxation\"";
   EXPECT_TRUE(has_line(d.input, "variable walls_next equal (floor(step/" + every + ")+1)*" + every));
   EXPECT_TRUE(has_line(d.input, second)) << d.input;
   EXPECT_GT(pos("unfix walls\n"), pos("\nrun " + std::to_string(d.mapping.relax_steps) + "\n"));
@@ -144,7 +147,8 @@ TEST(LammpsExport, WallsRelaxationAndMovingWall) {
   // [relax]: fix halt on E_kin every check_every, then the run phase
   EXPECT_EQ(d.mapping.relax_steps, std::lround(0.5 / e.dt()));
   EXPECT_EQ(d.mapping.relax_check, std::lround(1e-3 / e.dt()));
-  EXPECT_NE(d.input.find("fix relax all halt " + std::to_string(d.mapping.relax_check) + " v_ke < 1e-24 error continue\n"), std::string::npos)
+  EXPECT_NE(d.input.find("fix relax all halt " + std::to_string(d.mapping.relax_check) + " v_ke < 1e-24 error continue\n"),
+            std::string::npos)
       << d.input;
   // the box is the walls (boundary f: the sphere centers lie inside)
   std::istringstream in(d.data);

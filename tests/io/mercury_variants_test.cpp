@@ -128,7 +128,8 @@ TEST(MercuryVariants, EneMercuryHeaderAlignedWithLeadingBlanks) {
 
 TEST(MercuryVariants, EneExtraColumnsPickedByName) {
   // a coupled code's header: time mass momentum_X..Z angMomentum_X..Z, then the usual eight
-  std::vector<std::string> names = {"time", "mass", "momentum_X", "momentum_Y", "momentum_Z", "angMomentum_X", "angMomentum_Y", "angMomentum_Z"};
+  std::vector<std::string> names = {"time",       "mass",          "momentum_X",    "momentum_Y",
+                                    "momentum_Z", "angMomentum_X", "angMomentum_Y", "angMomentum_Z"};
   names.insert(names.end(), kEne.begin() + 1, kEne.end());
   const auto r = ene(mercury_ene_header(names) + mercury_ene_row({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
   ASSERT_EQ(r.size(), 1u);
@@ -148,7 +149,8 @@ TEST(MercuryVariants, EneRepeatedOrMissingHeaderAndNan) {
   const auto headerless = ene("0 1 2 3 4 5 6 7\n");  // a restarted (appended) file's own part
   ASSERT_EQ(headerless.size(), 1u);
   EXPECT_EQ(headerless[0].center_of_mass[2], 7.0);
-  const auto hashed = ene("# time gravitEnergy traKineticEnergy rotKineticEnergy elasticEnergy centerOfMassX centerOfMassY centerOfMassZ\n0 1 2 3 4 5 6 7\n");
+  const auto hashed = ene(
+      "# time gravitEnergy traKineticEnergy rotKineticEnergy elasticEnergy centerOfMassX centerOfMassY centerOfMassZ\n0 1 2 3 4 5 6 7\n");
   EXPECT_EQ(hashed.size(), 1u);
 }
 
@@ -166,7 +168,8 @@ void expect_error(F read, const std::string& text, const std::string& where, con
 }
 
 TEST(MercuryVariants, MalformedAndTruncatedFilesNameFileLineAndExpectation) {
-  expect_error(data, "3 0 0 0 0 1 1 1\n0 0 0 0 0 0 0.1 0 0 0 0 0 0 0\n", "v.data:2", "3 particle lines after the header at line 1 (read 1)");
+  expect_error(data, "3 0 0 0 0 1 1 1\n0 0 0 0 0 0 0.1 0 0 0 0 0 0 0\n", "v.data:2",
+               "3 particle lines after the header at line 1 (read 1)");
   expect_error(data, "1 0 0 0 0 1 1 1\n0 0 zz 0 0 0 0.1 0 0 0 0 0 0 0\n", "v.data:2", "3D particle line");
   expect_error(data, "1 0 0 0 0 1 1 1\n0 0 0 0 0 0 0.1 0 0 0 0 0 0\n", "v.data:2", "14 numbers, or 8");
   expect_error(data, "2 0 0 0 0 1 1 1\n0 0 0 0 0 0 0.1 0 0 0 0 0 0 0\n1 2 3 4 5 6 7 8\n", "v.data:3", "14 numbers");

@@ -1,6 +1,6 @@
 // Bad scenes, the rules scene_test.cpp does not cover: each gives an error naming the file, the key,
-// the value and the rule (numbers printed to 17 significant digits, as the scene holds them). Engine-level rules (box against the cutoff, load amplitude, skin) are checked
-// on the engine, which names the field the same way.
+// the value and the rule (numbers printed to 17 significant digits, as the scene holds them). Engine-level rules (box against the cutoff,
+// load amplitude, skin) are checked on the engine, which names the field the same way.
 #include <gtest/gtest.h>
 
 #include "tests/fixtures/scenes.hpp"
@@ -57,7 +57,8 @@ TEST(SceneRules, PackingRules) {
     const std::string msg = error_of(replace(kBase, c.from, c.to));
     EXPECT_NE(msg.find(c.expect), std::string::npos) << "expected: " << c.expect << "\ngot: " << msg;
   }
-  EXPECT_NE(error_of(replace(kBase, "[material]\ndensity = 2000.0\nstiffness = 1e5\ndashpot = 4e-2\n", "")).find("[material]: missing table (required)"),
+  EXPECT_NE(error_of(replace(kBase, "[material]\ndensity = 2000.0\nstiffness = 1e5\ndashpot = 4e-2\n", ""))
+                .find("[material]: missing table (required)"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kBase, "description = \"rules\"", "description = 3")).find("bad.toml: description = 3: must be a string"),
             std::string::npos);
@@ -72,7 +73,8 @@ TEST(SceneRules, RunRules) {
       {"dt = \"auto\"", "dt = 0.0", "bad.toml: run.dt = 0: must be > 0"},
       {"dt = \"auto\"", "dt = \"auto\"\nskin = 0.0", "bad.toml: run.skin = 0: must be > 0"},
       {"dt = \"auto\"", "dt = \"auto\"\nremap = 1", "bad.toml: run.remap = 1: must be true or false"},
-      {"dt = \"auto\"", "dt = \"auto\"\ngravity = [0.0, -9.81]", "bad.toml: run.gravity = [ 0.0, -9.8100000000000005 ]: must be an array of three numbers [x, y, z]"},
+      {"dt = \"auto\"", "dt = \"auto\"\ngravity = [0.0, -9.81]",
+       "bad.toml: run.gravity = [ 0.0, -9.8100000000000005 ]: must be an array of three numbers [x, y, z]"},
       {"dt = \"auto\"", "dt = \"auto\"\nduraton = 1.0", "run.duraton = 1: unknown key; did you mean run.duration?"},
   };
   for (const auto& c : cases) {

@@ -82,13 +82,15 @@ TEST(SceneFile, EachRuleHasAClearError) {
       {"n = 3", "n = 3.5", "bad.toml: packing.n = 3.5: must be an integer"},
       {"radius = 1.07e-3", "radius = -1.0", "bad.toml: packing.radius = -1: must be > 0"},
       {"overlap = 1e-6", "overlap = 2e-3", "bad.toml: packing.overlap = 0.002: must be smaller than packing.radius"},
-      {"lattice = \"hcp\"", "lattice = \"hpc\"", "packing.lattice = \"hpc\": must be one of \"hcp\", \"fcc\", \"sc\"; did you mean \"hcp\"?"},
+      {"lattice = \"hcp\"", "lattice = \"hpc\"",
+       "packing.lattice = \"hpc\": must be one of \"hcp\", \"fcc\", \"sc\"; did you mean \"hcp\"?"},
       {"boundary = \"periodic\"", "boundary = \"wall\"", "did you mean \"walls\"?"},
       {"stiffness = 1e5", "stiffness = 0", "bad.toml: material.stiffness = 0: must be > 0"},
       {"stiffness = 1e5", "stiffness = \"stiff\"", "bad.toml: material.stiffness = \"stiff\": must be a number"},
       {"dt = \"auto\"", "dt = \"fast\"", "run.dt = \"fast\": must be \"auto\""},
       {"duration = 1e-4\n", "", "bad.toml: run.duration: missing (required)"},
-      {"dt = \"auto\"", "dt = \"auto\"\nprecision = \"float\"", "run.precision = \"float\": must be one of \"double\", \"quad\", \"mpfr50\""},
+      {"dt = \"auto\"", "dt = \"auto\"\nprecision = \"float\"",
+       "run.precision = \"float\": must be one of \"double\", \"quad\", \"mpfr50\""},
       {"[material]", "[material]\nbackground_damping = -1.0", "material.background_damping = -1: must be >= 0"},
       {"n = 3", "n = 3\nn2 = 3", "packing.n2 = 3: unknown key; did you mean packing.n?"},
   };
@@ -100,8 +102,9 @@ TEST(SceneFile, EachRuleHasAClearError) {
   EXPECT_NE(error_of(std::string(kBase) + "[[load]]\nboundary = \"x-\"\namplitude = 1e-5\nperiod = 0.1\n")
                 .find("load.boundary = \"x-\": must be one of \"x+\", \"y+\", \"z+\""),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kBase) + "[[load]]\nboundary = \"x+\"\namplitude = 1e-5\nperiod = 0\n").find("load.period = 0: must be > 0"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(kBase) + "[[load]]\nboundary = \"x+\"\namplitude = 1e-5\nperiod = 0\n").find("load.period = 0: must be > 0"),
+      std::string::npos);
   EXPECT_NE(error_of(std::string(kBase) + "[[load]]\nboundary = \"x+\"\namplitude = 1e-5\nperod = 0.1\n").find("did you mean load.period?"),
             std::string::npos);
   EXPECT_NE(error_of(std::string(kBase) + "[output]\nobservables = [\"energie\"]\n").find("did you mean \"energy\"?"), std::string::npos);

@@ -30,16 +30,13 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 io::DataSnapshot data_snapshot(double t, double shift) {
   io::DataSnapshot s;
   s.time = t;
   s.box = {0, 0, 0, 1, 2, 3};
-  for (int i = 0; i < 5; ++i)
-    s.particles.push_back({0.1 * i + shift, 0.3, 0.1 + 0.5 * i, 0, 0, 0, 0.05 + 0.01 * i, 0, 0, 0, 0, 0, 0, 0});
+  for (int i = 0; i < 5; ++i) s.particles.push_back({0.1 * i + shift, 0.3, 0.1 + 0.5 * i, 0, 0, 0, 0.05 + 0.01 * i, 0, 0, 0, 0, 0, 0, 0});
   return s;
 }
 
@@ -116,7 +113,8 @@ duration = 1e-4
 [output]
 every = 5e-5
 files = ["data"]
-)", "reader.toml");
+)",
+                                     "reader.toml");
   sim::RunOptions ro;
   ro.out_dir = d.string();
   const auto res = sim::run_scene(scene, ro);
@@ -178,7 +176,8 @@ TEST(LammpsDump, QuaternionColumnsGiveOrientations) {
   write(d / "q.dump",
         "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
         "ITEM: ATOMS quatk id x y z radius quatj quatw quati\n"
-        "0 1 0.1 0.1 0.1 0.05 0 1 0\n" + s + " 2 0.5 0.5 0.5 0.05 0 " + c + " 0\n");
+        "0 1 0.1 0.1 0.1 0.05 0 1 0\n" +
+            s + " 2 0.5 0.5 0.5 0.05 0 " + c + " 0\n");
   const auto q = io::read_snapshot((d / "q.dump").string());
   EXPECT_TRUE(q.orientation_angles);
   ASSERT_EQ(q.orientation.size(), 2u);

@@ -52,8 +52,7 @@ std::string dump_text(bool periodic) {
 // Step 0: the walls at the dump's box; step 500: x+ moved in, and the other five off the box too, with digits a
 // float parse must keep (17 significant).
 const std::string line0 = "0 0 0 1 0 1 0 1 -1 1 -1 1 -1 1\n";
-const std::string line500 =
-    "500 0.0050000000000000001 0.012345678901234568 0.98765432109876543 0.03125 0.96875 0.1 0.9 -2 2 -3 3 -4 4\n";
+const std::string line500 = "500 0.0050000000000000001 0.012345678901234568 0.98765432109876543 0.03125 0.96875 0.1 0.9 -2 2 -3 3 -4 4\n";
 
 void expect_box(const io::Snapshot& s, double xlo, double xhi, double ylo, double yhi, double zlo, double zhi) {
   // exact: the reader takes the file's doubles and subtracts once, as import's .data file (17 digits) + from_data do

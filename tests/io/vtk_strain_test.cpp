@@ -38,7 +38,7 @@ using grainproof::testing::slurp;
 
 struct Vtu {
   std::size_t points = 0;
-  std::vector<double> xyz;  // 3 per point
+  std::vector<double> xyz;                                            // 3 per point
   std::map<std::string, std::pair<int, std::vector<double>>> arrays;  // name -> (components, values)
 };
 
@@ -351,8 +351,8 @@ TEST(VtkStrainReference, RelaxedCountsFromTheEndOfTheRelaxation) {
   // The reference key changes what is written, not the run: the same outputs at the same times.
   ASSERT_EQ(rel.files, ini.files);
   ASSERT_EQ(rel.reference, ini.reference);
-  ASSERT_GE(rel.reference, 1u);                      // at least one output during the relaxation
-  ASSERT_GE(rel.files.size(), rel.reference + 3u);   // and some under load
+  ASSERT_GE(rel.reference, 1u);                     // at least one output during the relaxation
+  ASSERT_GE(rel.files.size(), rel.reference + 3u);  // and some under load
   const auto& boxes = s["series"]["box"];
   ASSERT_EQ(boxes.size(), rel.files.size());
   // During the relaxation: the arrays are there, every sphere not computable, zeros.

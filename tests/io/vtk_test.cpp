@@ -68,7 +68,8 @@ std::unique_ptr<Element> parse_xml(const std::string& text) {
       });
   XML_SetCharacterDataHandler(p, [](void* ud, const XML_Char* s, int len) { (*static_cast<Element**>(ud))->text.append(s, len); });
   const bool ok = XML_Parse(p, text.data(), static_cast<int>(text.size()), 1) == XML_STATUS_OK;
-  const std::string err = ok ? "" : XML_ErrorString(XML_GetErrorCode(p)) + std::string(" at line ") + std::to_string(XML_GetCurrentLineNumber(p));
+  const std::string err =
+      ok ? "" : XML_ErrorString(XML_GetErrorCode(p)) + std::string(" at line ") + std::to_string(XML_GetCurrentLineNumber(p));
   XML_ParserFree(p);
   EXPECT_TRUE(ok) << err;
   return root;

@@ -57,8 +57,8 @@ std::vector<th::V3> thesis_offsets(char layer) {
     const th::V3 v = pk.frame.exact_position(n.offset);
     auto it = std::find(expected.begin(), expected.end(), v);
     if (it == expected.end())
-      return ::testing::AssertionFailure() << "sphere " << i + 1 << ": offset to " << n.index + 1 << " = (" << v[0]
-                                           << ", " << v[1] << ", " << v[2] << ") is not in eq. 66/67";
+      return ::testing::AssertionFailure() << "sphere " << i + 1 << ": offset to " << n.index + 1 << " = (" << v[0] << ", " << v[1] << ", "
+                                           << v[2] << ") is not in eq. 66/67";
     expected.erase(it);
   }
   return ::testing::AssertionSuccess();
@@ -121,12 +121,10 @@ TEST(Packing, ThesisSphereNumbersOfThePeriodic1000Packing) {
   const auto pk = gp::hcp_periodic(10, 5, 5);
   // Sec. 5.2.2 / Table 11: sphere 445 (an A sphere) and its twelve neighbours.
   EXPECT_EQ(pk.layer[444], 'A');
-  EXPECT_EQ(numbers(touching(pk, 444)),
-            (std::set<std::size_t>{335, 344, 345, 434, 435, 444, 446, 454, 455, 535, 544, 545}));
+  EXPECT_EQ(numbers(touching(pk, 444)), (std::set<std::size_t>{335, 344, 345, 434, 435, 444, 446, 454, 455, 535, 544, 545}));
   // Table 12: sphere 545 lies in a B layer and touches these.
   EXPECT_EQ(pk.layer[544], 'B');
-  EXPECT_EQ(numbers(touching(pk, 544)),
-            (std::set<std::size_t>{546, 556, 555, 544, 535, 536, 646, 645, 655, 446, 445, 455}));
+  EXPECT_EQ(numbers(touching(pk, 544)), (std::set<std::size_t>{546, 556, 555, 544, 535, 536, 646, 645, 655, 446, 445, 455}));
   EXPECT_TRUE(has_thesis_network(pk, 444));
   EXPECT_TRUE(has_thesis_network(pk, 544));
   // Table 11's first row: 446 lies at +a1 from 445, 545 at the B offset of eq. 65.
@@ -140,8 +138,7 @@ TEST(Packing, ThesisSphereNumbersOfTheWall900Packing) {
   const auto pk = gp::hcp_walls(10, 5, 5);
   ASSERT_EQ(pk.size(), 900u);
   // Table 9: sphere 422 and its twelve neighbours.
-  EXPECT_EQ(numbers(touching(pk, 421)),
-            (std::set<std::size_t>{423, 432, 431, 421, 412, 413, 517, 516, 507, 337, 336, 327}));
+  EXPECT_EQ(numbers(touching(pk, 421)), (std::set<std::size_t>{423, 432, 431, 421, 412, 413, 517, 516, 507, 337, 336, 327}));
   EXPECT_TRUE(has_thesis_network(pk, 421));
 }
 
@@ -172,14 +169,12 @@ TEST(Packing, WallHcpInteriorSpheresHaveTheExactNetworkAndWallsMatchEqs138To140)
   // Exact wall coordinates: x: (n - 1) l, y: sqrt3 (p - 1) l + sqrt3/2 l, z: 2 sqrt(2/3)(q - 1) l + sqrt(2/3) l.
   const Q23 s23 = grainproof::exact::sqrt_exact(Q23::rational(2, 3));
   EXPECT_EQ(pk.frame.unit(0) * Q23(static_cast<long>(pk.walls[1].site_coordinate)), Q23(4));
-  EXPECT_EQ(pk.frame.unit(1) * Q23(static_cast<long>(pk.walls[3].site_coordinate)),
-            Q23::sqrt3() * Q23(2) + Q23::sqrt3() / Q23(2));
+  EXPECT_EQ(pk.frame.unit(1) * Q23(static_cast<long>(pk.walls[3].site_coordinate)), Q23::sqrt3() * Q23(2) + Q23::sqrt3() / Q23(2));
   EXPECT_EQ(pk.frame.unit(2) * Q23(static_cast<long>(pk.walls[5].site_coordinate)), Q23(2) * s23 * Q23(2) + s23);
   // Every wall touches at least one sphere (a site on its coordinate).
   for (const auto& w : pk.walls)
-    EXPECT_TRUE(std::any_of(pk.sites.begin(), pk.sites.end(), [&](const gp::Int3& s) {
-      return s[static_cast<std::size_t>(w.axis)] == w.site_coordinate;
-    }));
+    EXPECT_TRUE(std::any_of(pk.sites.begin(), pk.sites.end(),
+                            [&](const gp::Int3& s) { return s[static_cast<std::size_t>(w.axis)] == w.site_coordinate; }));
 }
 
 TEST(Packing, FccAndSimpleCubicNetworks) {
@@ -211,7 +206,8 @@ TEST(Packing, BadParametersNameTheFieldTheValueAndTheRule) {
   };
   EXPECT_EQ(message([] { gp::hcp_periodic(2, 2, 2); }).rfind("packing.n = 2: a periodic HCP needs at least 3 spheres a row", 0), 0u);
   EXPECT_NE(message([] { gp::hcp_periodic(3, 1, 2); }).find("packing.p = 1"), std::string::npos);
-  EXPECT_NE(message([] { gp::hcp_periodic(3, 2, 1); }).find("packing.q = 1: a periodic HCP needs at least 2 A/B layer pairs"), std::string::npos);
+  EXPECT_NE(message([] { gp::hcp_periodic(3, 2, 1); }).find("packing.q = 1: a periodic HCP needs at least 2 A/B layer pairs"),
+            std::string::npos);
   EXPECT_NE(message([] { gp::hcp_periodic(3, 2, 1); }).find("twice through the periodic boundary"), std::string::npos);
   EXPECT_NE(message([] { gp::hcp_walls(1, 1, 1); }).find("packing.n = 1"), std::string::npos);
   EXPECT_NE(message([] { gp::sc_periodic(3, 2, 3); }).find("packing.p = 2"), std::string::npos);

@@ -89,7 +89,8 @@ TEST(ResultsReport, QuadRunSitsBesideTheDoubleRunOfTheSameObservable) {
   EXPECT_NE(row.find("| pass |"), std::string::npos) << row;
   // one failing precision names itself
   case_named(results, "fig32_energy_density_quad_n48")["checks"][0]["pass"] = false;
-  const std::string failing = row_with(results_page(results, "energy-density", theory(), json::object()).markdown, d["simulated"].get<std::string>());
+  const std::string failing =
+      row_with(results_page(results, "energy-density", theory(), json::object()).markdown, d["simulated"].get<std::string>());
   EXPECT_NE(failing.find("| d pass, q FAIL |"), std::string::npos) << failing;
   EXPECT_NE(page.markdown.find("| grainproof (quad) |"), std::string::npos);
   // and the table without a quad run has no quad column
@@ -149,7 +150,7 @@ TEST(ResultsReport, RoundsDecimalStringsToSignificantDigits) {
   EXPECT_EQ(round_significant("43.351477020734165807058393219677918", 21), "43.3514770207341658071");
   EXPECT_EQ(round_significant("5.0823535039739283494184963079793562e-67", 21), "5.08235350397392834942e-67");
   EXPECT_EQ(round_significant("-1.5583606046698517e-06", 21), "-1.5583606046698517e-06");  // fewer digits: kept
-  EXPECT_EQ(round_significant("9.995e-07", 3), "1e-06");                                    // the carry moves the exponent
+  EXPECT_EQ(round_significant("9.995e-07", 3), "1e-06");                                   // the carry moves the exponent
   EXPECT_EQ(round_significant("0.999999", 3), "1");
   EXPECT_EQ(round_significant("0.00125", 2), "0.0013");
   EXPECT_EQ(round_significant("123456", 3), "1.23e+05");

@@ -29,8 +29,15 @@ TEST(NumberFormat, ReprIsPythons) {
 }
 
 scale::Study study() {
-  return scale::study_of(json{{"period", 0.03}, {"amplitude", 1e-5}, {"samples", 40}, {"radius", 0.00107}, {"overlap", 1e-6},
-                              {"stiffness", 1e5}, {"density", 2000.0}, {"stiff_wall", 1000.0}, {"sizes", {{10, 5, 5}}}});
+  return scale::study_of(json{{"period", 0.03},
+                              {"amplitude", 1e-5},
+                              {"samples", 40},
+                              {"radius", 0.00107},
+                              {"overlap", 1e-6},
+                              {"stiffness", 1e5},
+                              {"density", 2000.0},
+                              {"stiff_wall", 1000.0},
+                              {"sizes", {{10, 5, 5}}}});
 }
 
 // A run where every diagonal stress follows its own axis' slope with the strain of the loaded axis: a wrong index
@@ -56,11 +63,22 @@ TEST(ScaleStudy, AnalyseFitsTheLoadedAxis) {
       stresses.push_back(s);
     }
     const std::string axis = scale::all_axes[static_cast<std::size_t>(i)];
-    const ScaleRun run{axis,
-                       {{"N", 900}, {"steps", 1000}, {"relaxed_at", relax}, {"volume", 6e-6}, {"volume_fraction", 0.64},
-                        {"series", {{"time", ts}, {"box", boxes}, {"stress", stresses}, {"kinetic_energy", std::vector<double>(ts.size(), 0.0)}}}},
-                       {{"wall_s", 1.0}, {"cpu_s", 1.0}, {"max_rss_kb", 1000}, {"load_before", {0, 0, 0}}, {"load_after", {0, 0, 0}},
-                        {"n", 10}, {"p", 5}, {"q", 5}}};
+    const ScaleRun run{
+        axis,
+        {{"N", 900},
+         {"steps", 1000},
+         {"relaxed_at", relax},
+         {"volume", 6e-6},
+         {"volume_fraction", 0.64},
+         {"series", {{"time", ts}, {"box", boxes}, {"stress", stresses}, {"kinetic_energy", std::vector<double>(ts.size(), 0.0)}}}},
+        {{"wall_s", 1.0},
+         {"cpu_s", 1.0},
+         {"max_rss_kb", 1000},
+         {"load_before", {0, 0, 0}},
+         {"load_after", {0, 0, 0}},
+         {"n", 10},
+         {"p", 5},
+         {"q", 5}}};
     const auto r = scale::analyse(run, st, 1.0);
     EXPECT_NEAR(r.caa / slopes[i], 1.0, 1e-9) << "axis " << axis;
     EXPECT_EQ(r.L, L0[i]) << "axis " << axis;

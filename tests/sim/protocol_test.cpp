@@ -91,7 +91,8 @@ dt = "auto"
 random_velocity = 1e-3
 seed = 3
 [relax]
-kinetic_energy_below = )" << kinetic_energy_below << R"(
+kinetic_energy_below = )"
+     << kinetic_energy_below << R"(
 time_limit = 1e-4
 check_every = 2e-5
 [[load]]
@@ -151,9 +152,7 @@ fs::path tmpdir(const std::string& name) {
 // runner's scene only (the negative control).
 Paths run_both(const std::string& name, const std::string& text, int samples, const nlohmann::json& overrides = nlohmann::json::object()) {
   const fs::path dir = tmpdir(name);
-  {
-    std::ofstream(dir / "scene.toml") << text;
-  }
+  { std::ofstream(dir / "scene.toml") << text; }
   Paths p;
   sim::RunOptions ro;
   ro.out_dir = (dir / "out").string();

@@ -154,8 +154,8 @@ TEST(RunScene, OnlyWhatTheSceneAsksForIsWritten) {
   EXPECT_FALSE(r.summary["series"].contains("stress"));
   EXPECT_FALSE(r.summary["series"].contains("contact_count"));
   EXPECT_FALSE(r.summary.contains("positions"));
-  for (const char* key : {"N", "walls", "volume", "volume_fraction", "kinetic_energy", "potential_energy", "stress", "time",
-                          "steps", "dt", "wall_seconds", "precision"})
+  for (const char* key : {"N", "walls", "volume", "volume_fraction", "kinetic_energy", "potential_energy", "stress", "time", "steps", "dt",
+                          "wall_seconds", "precision"})
     EXPECT_TRUE(r.summary.contains(key)) << key;
   fs::remove_all(dir);
 }
@@ -172,7 +172,8 @@ TEST(RunScene, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("fast.toml: run.dt = 2e-05 s: exceeds the velocity Verlet stability limit dt < 2/omega_max = "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("fast.toml: run.dt = 2e-05 s: exceeds the velocity Verlet stability limit dt < 2/omega_max = "), std::string::npos)
+        << msg;
     std::ostringstream l;
     l.precision(6);
     l << limit;

@@ -20,8 +20,7 @@ using gp::tessellation::Node;
 namespace {
 
 // A cell as a class: its nodes translated so that the smallest has image 0 (already so), sorted.
-std::vector<std::array<int, 16>> canonical_cells(const gp::tessellation::Tessellation& t,
-                                                 const std::vector<std::uint32_t>& relabel = {}) {
+std::vector<std::array<int, 16>> canonical_cells(const gp::tessellation::Tessellation& t, const std::vector<std::uint32_t>& relabel = {}) {
   std::vector<std::array<int, 16>> out;
   for (Cell c : t.cells) {
     if (!relabel.empty())
@@ -43,16 +42,14 @@ double total_volume(const gp::core::PointSet<T>& ps, const gp::tessellation::Tes
   const auto f = gp::tessellation::make_frame(ps);
   double v = 0;
   for (const auto& c : t.cells) {
-    const auto g = gp::tessellation::cell_geometry<double>(
-        {f.position(c[0]), f.position(c[1]), f.position(c[2]), f.position(c[3])});
+    const auto g = gp::tessellation::cell_geometry<double>({f.position(c[0]), f.position(c[1]), f.position(c[2]), f.position(c[3])});
     EXPECT_GT(g.volume, 0.0);
     v += g.volume;
   }
   return v;
 }
 
-gp::tessellation::Tessellation run(const gp::core::PointSet<double>& ps, Kind kind,
-                                   const gp::tessellation::Options& o = {}) {
+gp::tessellation::Tessellation run(const gp::core::PointSet<double>& ps, Kind kind, const gp::tessellation::Options& o = {}) {
   const auto f = gp::tessellation::make_frame(ps);
   return gp::tessellation::tessellate(gp::tessellation::combinatorial_input(ps, f), kind, o);
 }
@@ -154,8 +151,8 @@ TEST(Tessellation, OpenPackingHull) {
       for (int k = 0; k < 5; ++k) {
         const bool corner_or_face = i == 0 || i == 4 || j == 0 || j == 4 || k == 0 || k == 4;
         // Interior points jittered; boundary points on the cube faces so that the hull is the cube [0,4]^3.
-        ps.position.push_back({i + (corner_or_face ? 0.0 : jitter(rng)), j + (corner_or_face ? 0.0 : jitter(rng)),
-                               k + (corner_or_face ? 0.0 : jitter(rng))});
+        ps.position.push_back(
+            {i + (corner_or_face ? 0.0 : jitter(rng)), j + (corner_or_face ? 0.0 : jitter(rng)), k + (corner_or_face ? 0.0 : jitter(rng))});
         ps.radius.push_back(0.5);
       }
   const auto t = run(ps, Kind::delaunay);

@@ -97,8 +97,7 @@ TEST_P(DirichletLayer, FacesAreCounterClockwiseAndConsistentlyOriented) {
   // Each directed edge appears exactly once and its reverse exactly once: a consistently oriented closed surface.
   std::map<std::pair<std::size_t, std::size_t>, int> directed;
   for (const auto& f : cell.faces)
-    for (std::size_t i = 0; i < f.corners.size(); ++i)
-      ++directed[{f.corners[i], f.corners[(i + 1) % f.corners.size()]}];
+    for (std::size_t i = 0; i < f.corners.size(); ++i) ++directed[{f.corners[i], f.corners[(i + 1) % f.corners.size()]}];
   for (const auto& [e, count] : directed) {
     EXPECT_EQ(count, 1);
     EXPECT_EQ(directed.count({e.second, e.first}), 1u);
@@ -292,8 +291,7 @@ TEST(DirichletCenter, Eq47Tetrahedron1238IsTheCircumcenterForAnyEqualRadius) {
   const std::array<Q23, 4> radii{Q23::rational(1, 2), Q23::rational(1, 3), Q23::rational(2, 5), Q23::rational(1, 7)};
   const V3 dp = dirichlet_center(x, radii);
   EXPECT_NE(dp, d);
-  for (std::size_t i = 1; i < 4; ++i)
-    EXPECT_EQ(math::norm2(dp - x[i]) - radii[i] * radii[i], math::norm2(dp - x[0]) - radii[0] * radii[0]);
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_EQ(math::norm2(dp - x[i]) - radii[i] * radii[i], math::norm2(dp - x[0]) - radii[0] * radii[0]);
 }
 
 TEST_P(DirichletLayer, CellCornersAreExactlyTheDirichletCenters) {
@@ -489,8 +487,7 @@ TEST(DirichletTable22, ThesisOrientationAndBContacts) {
   EXPECT_EQ(total, periodic_cell_volume());
   // Table 22's classification: 1-8 / 1-9 are congruent with 1-10 (rhombi), not squares.
   const auto cell = dirichlet_cell(Layer::A);
-  for (const char* k : {"1-8", "1-9", "1-10", "1-11", "1-12", "1-13"})
-    EXPECT_EQ(cell.faces[contact_index(k)].shape, "rhombus") << k;
+  for (const char* k : {"1-8", "1-9", "1-10", "1-11", "1-12", "1-13"}) EXPECT_EQ(cell.faces[contact_index(k)].shape, "rhombus") << k;
 }
 
 // ---------------------------------------------------------------------------------------------------

@@ -103,8 +103,8 @@ TEST(Elasticity, RelaxedTensorIsSymmetricHexagonalAndSofter) {
   for (int trial = 0; trial < 50; ++trial) {
     const auto e = random_strain(rng);
     const Q23 wa = quadratic_form(el.affine, e), wr = quadratic_form(el.relaxed, e);
-    EXPECT_LE(wr, wa);           // relaxation can only lower the energy
-    EXPECT_GT(wr.sign(), 0);     // and the crystal stays stable
+    EXPECT_LE(wr, wa);        // relaxation can only lower the energy
+    EXPECT_GT(wr.sign(), 0);  // and the crystal stays stable
   }
   // the entries that couple to eps11 - eps22 and gamma12 change; the rest do not
   EXPECT_NE(el.relaxed(0, 0), el.affine(0, 0));
@@ -157,8 +157,8 @@ TEST(Elasticity, PrestressedReducesToHarmonicAtZeroAndIsLinearInOverlap) {
 
 TEST(Elasticity, PrestressedHessianMatchesFiniteDifferencesOfTheExactSpringEnergy) {
   // Independent route: W(eps) = sum_c (k/2) (2a - |(I+eps) l n|)^2 per cell, evaluated with 400 decimal digits (MPFR), second
-  // central differences with h = 1e-40. Truncation error O(h^2) ~ 1e-80 and round-off ~ 1e-400/h^2 ~ 1e-320; the normals enter with 120 digits, ~1e-120/h^2 = 1e-40
-  // relative, so 1e-30 relative is a safe bound that still catches any O(x) term error (x = 1/2139).
+  // central differences with h = 1e-40. Truncation error O(h^2) ~ 1e-80 and round-off ~ 1e-400/h^2 ~ 1e-320; the normals enter with 120
+  // digits, ~1e-120/h^2 = 1e-40 relative, so 1e-30 relative is a safe bound that still catches any O(x) term error (x = 1/2139).
   using R = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<400>>;
   const Q23 x = Q23::rational(1, 2139);
   const auto el = hcp_elasticity(x);
@@ -207,12 +207,15 @@ TEST(Elasticity, CauchyTangentMatchesFiniteDifferencesOfTheEq11Stress) {
     R s[3] = {0, 0, 0};
     if (relax)
       for (int p = 0; p < 3; ++p)
-        for (int J = 0; J < 6; ++J) s[p] += R(el.internal_shift(static_cast<std::size_t>(p), static_cast<std::size_t>(J)).decimal(120)) * e[static_cast<std::size_t>(J)];
+        for (int J = 0; J < 6; ++J)
+          s[p] +=
+              R(el.internal_shift(static_cast<std::size_t>(p), static_cast<std::size_t>(J)).decimal(120)) * e[static_cast<std::size_t>(J)];
     std::array<std::array<R, 3>, 3> sig{};
     for (std::size_t c = 0; c < 12; ++c) {
       R v[3], r[3];
       for (int i = 0; i < 3; ++i) v[i] = R(normals[c][static_cast<std::size_t>(i)].decimal(120));
-      for (int i = 0; i < 3; ++i) r[i] = v[i] + eps[i][0] * v[0] + eps[i][1] * v[1] + eps[i][2] * v[2] + (is_interlayer_contact(c) ? s[i] : R(0));
+      for (int i = 0; i < 3; ++i)
+        r[i] = v[i] + eps[i][0] * v[0] + eps[i][1] * v[1] + eps[i][2] * v[2] + (is_interlayer_contact(c) ? s[i] : R(0));
       const R len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
       const R force = -(rest - len);  // U'(|l|), units k l
       for (int i = 0; i < 3; ++i)

@@ -54,17 +54,17 @@ TEST(ExactExpression, ThesisStyleRadicals) {
 }
 
 TEST(ExactExpression, DecimalsAreExactRationals) {
-  EXPECT_EQ(parse("0.35355"), value(q(7071, 20000)));  // 35355/100000, gcd 5
+  EXPECT_EQ(parse("0.35355"), value(q(7071, 20000)));    // 35355/100000, gcd 5
   EXPECT_EQ(parse("6.32e-7"), value(q(79, 125000000)));  // 632/10^9, gcd 8
   EXPECT_EQ(parse("1.153e-9"), value(Q23(mpq_class(mpz_class(1153), mpz_class("1000000000000", 10)))));
   EXPECT_EQ(parse("1E3"), value(q(1000)));
   EXPECT_EQ(parse("2.5E+2"), value(q(250)));
   EXPECT_EQ(parse(".5"), value(q(1, 2)));
   EXPECT_EQ(parse("5."), value(q(5)));
-  EXPECT_EQ(parse("007"), value(q(7)));            // decimal, not octal
-  EXPECT_EQ(parse("0.035355"), value(q(7071, 200000)));  // leading zeros after the point
-  EXPECT_EQ(parse("-0.06804"), value(q(-1701, 25000)));  // 6804/100000, gcd 4
-  EXPECT_EQ(parse("1.07e-3"), value(q(107, 100000)));  // the thesis radius in m
+  EXPECT_EQ(parse("007"), value(q(7)));                           // decimal, not octal
+  EXPECT_EQ(parse("0.035355"), value(q(7071, 200000)));           // leading zeros after the point
+  EXPECT_EQ(parse("-0.06804"), value(q(-1701, 25000)));           // 6804/100000, gcd 4
+  EXPECT_EQ(parse("1.07e-3"), value(q(107, 100000)));             // the thesis radius in m
   EXPECT_EQ(parse("2*1.07e-3 - 1e-6"), value(q(2139, 1000000)));  // branch length 2a - delta
   EXPECT_EQ(parse("0e5"), value(Q23()));
   // a long literal is still exact: 0.1 repeated is not 1/9
@@ -74,14 +74,14 @@ TEST(ExactExpression, DecimalsAreExactRationals) {
 TEST(ExactExpression, OperatorsPrecedenceAndPowers) {
   EXPECT_EQ(parse("1 + 2*3"), value(q(7)));
   EXPECT_EQ(parse("(1 + 2)*3"), value(q(9)));
-  EXPECT_EQ(parse("8/4/2"), value(q(1)));            // left associative
+  EXPECT_EQ(parse("8/4/2"), value(q(1)));  // left associative
   EXPECT_EQ(parse("8 - 4 - 2"), value(q(2)));
   EXPECT_EQ(parse("2^10"), value(q(1024)));
   EXPECT_EQ(parse("2**10"), value(q(1024)));
   EXPECT_EQ(parse("2**-2"), value(q(1, 4)));
-  EXPECT_EQ(parse("-2**2"), value(q(-4)));            // Python/SymPy: power binds tighter than unary minus
+  EXPECT_EQ(parse("-2**2"), value(q(-4)));  // Python/SymPy: power binds tighter than unary minus
   EXPECT_EQ(parse("(-2)**2"), value(q(4)));
-  EXPECT_EQ(parse("2**3**2"), value(q(512)));         // right associative: 2**9
+  EXPECT_EQ(parse("2**3**2"), value(q(512)));  // right associative: 2**9
   EXPECT_EQ(parse("--3"), value(q(3)));
   EXPECT_EQ(parse("+3 - -3"), value(q(6)));
   EXPECT_EQ(parse("sqrt(2)**3"), value(Q23(2) * s2));
@@ -90,7 +90,7 @@ TEST(ExactExpression, OperatorsPrecedenceAndPowers) {
   EXPECT_EQ(parse("8**(1/2)"), value(Q23(2) * s2));
   EXPECT_EQ(parse("(2/3)**(3/2)"), value(Q23(2) * s6 / Q23(9)));  // (sqrt6/3)^3 = 6 sqrt6/27
   EXPECT_EQ(parse("(2/3)**(-1/2)"), value(s6 / Q23(2)));          // 1/(sqrt6/3) = 3/sqrt6 = sqrt6/2
-  EXPECT_EQ(parse("0**0"), value(q(1)));  // SymPy's convention
+  EXPECT_EQ(parse("0**0"), value(q(1)));                          // SymPy's convention
   EXPECT_EQ(parse("0**3"), value(Q23()));
   EXPECT_EQ(parse("  1 /  ( 2 * sqrt ( 3 ) )  "), value(s3 / Q23(6)));
 }
@@ -101,11 +101,11 @@ TEST(ExactExpression, PiStaysSymbolic) {
   EXPECT_EQ(parse("4*pi/3*(1/2)**3"), pi_times(q(1, 6)));
   EXPECT_EQ(parse("pi*(1/2 + sqrt(3)/6)"), pi_times(q(1, 2) + s3 / Q23(6)));
   EXPECT_EQ(parse("pi/2 + pi/3"), pi_times(q(5, 6)));
-  EXPECT_EQ(parse("pi**2/pi"), pi_times(Q23(1)));       // intermediate pi^2 is fine
+  EXPECT_EQ(parse("pi**2/pi"), pi_times(Q23(1)));  // intermediate pi^2 is fine
   EXPECT_EQ(parse("pi/pi"), value(Q23(1)));
   EXPECT_EQ(parse("sqrt(pi**2)"), pi_times(Q23(1)));
   EXPECT_EQ(parse("(pi**2)**(1/2)"), pi_times(Q23(1)));
-  EXPECT_EQ(parse("pi - pi + 1"), value(Q23(1)));        // zero carries no power of pi
+  EXPECT_EQ(parse("pi - pi + 1"), value(Q23(1)));  // zero carries no power of pi
   EXPECT_EQ(parse("0*pi + 1"), value(Q23(1)));
   EXPECT_EQ(parse("1 + 0*pi"), value(Q23(1)));
   EXPECT_EQ(parse("pi - pi"), value(Q23()));
@@ -221,17 +221,16 @@ TEST(ExactExpressionErrors, NameExpressionPositionAndExpectation) {
 TEST(PrintedDecimal, IsDecimalLiteral) {
   for (const char* yes : {"-0.06804", "1.153e-9", "12", "+.5E+3", "5.", "0", "0.000", "1e5", "2139"})
     EXPECT_TRUE(is_decimal_literal(yes)) << yes;
-  for (const char* no : {"1/2", "1e", " 1", "1 ", ".", "", "-", "+", "1.2.3", "e5", "1e+", "0x10", "1,5", "pi",
-                         "--1", "1e5.0", "sqrt(2)"})
+  for (const char* no : {"1/2", "1e", " 1", "1 ", ".", "", "-", "+", "1.2.3", "e5", "1e+", "0x10", "1,5", "pi", "--1", "1e5.0", "sqrt(2)"})
     EXPECT_FALSE(is_decimal_literal(no)) << no;
 }
 
 TEST(PrintedDecimal, SignificantDigits) {
   EXPECT_EQ(printed_significant_digits("-0.06804"), 4);
   EXPECT_EQ(printed_significant_digits("1.153e-9"), 4);
-  EXPECT_EQ(printed_significant_digits("0.0680"), 3);   // the trailing zero after the point is shown
+  EXPECT_EQ(printed_significant_digits("0.0680"), 3);  // the trailing zero after the point is shown
   EXPECT_EQ(printed_significant_digits("1.20e3"), 3);
-  EXPECT_EQ(printed_significant_digits("1500"), 2);     // bare integer: trailing zeros are ambiguous
+  EXPECT_EQ(printed_significant_digits("1500"), 2);  // bare integer: trailing zeros are ambiguous
   EXPECT_EQ(printed_significant_digits("1500."), 4);
   EXPECT_EQ(printed_significant_digits("100000"), 1);
   EXPECT_EQ(printed_significant_digits("2139"), 4);
@@ -261,9 +260,7 @@ TEST(PrintedDecimal, NonLiteralsThrowNamingTheText) {
       (void)printed_significant_digits(bad);
       ADD_FAILURE() << "no exception for \"" << bad << "\"";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("\"" + std::string(bad) + "\" is not a decimal literal"),
-                std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("\"" + std::string(bad) + "\" is not a decimal literal"), std::string::npos) << e.what();
     }
     EXPECT_THROW((void)printed_last_digit_exponent(bad), std::invalid_argument) << bad;
   }

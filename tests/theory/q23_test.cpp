@@ -84,8 +84,8 @@ std::unique_ptr<Oracle> accurate_oracle(const Q23& x, int bits, mpfr_prec_t star
 mpq_class to_mpq(mpfr_srcptr r) {
   mpz_class m;
   const mpfr_exp_t e = mpfr_get_z_2exp(m.get_mpz_t(), r);  // r = m 2^e exactly
-  mpq_class q = e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e)))
-                       : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
+  mpq_class q =
+      e >= 0 ? mpq_class(mpz_class(m << static_cast<unsigned long>(e))) : mpq_class(m, mpz_class(1) << static_cast<unsigned long>(-e));
   q.canonicalize();
   return q;
 }
@@ -128,9 +128,7 @@ mpq_class random_rational(std::mt19937_64& g) {
   return q;
 }
 
-Q23 random_element(std::mt19937_64& g) {
-  return Q23(random_rational(g), random_rational(g), random_rational(g), random_rational(g));
-}
+Q23 random_element(std::mt19937_64& g) { return Q23(random_rational(g), random_rational(g), random_rational(g), random_rational(g)); }
 
 std::vector<Q23> random_elements(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 g(seed);
@@ -201,10 +199,8 @@ std::vector<NearCancel> near_cancelling() {
   for (int k : {10, 25, 40}) {
     const Q23 r = truncated_decimal(u, k);
     for (int t : {2 * k, 2 * k + 7}) {
-      out.push_back({"5sqrt2-3sqrt3 - trunc" + std::to_string(k) + " + 10^-" + std::to_string(t),
-                     u - r + ten_to_minus(t)});
-      out.push_back({"5sqrt2-3sqrt3 - trunc" + std::to_string(k) + " - 10^-" + std::to_string(t),
-                     u - r - ten_to_minus(t)});
+      out.push_back({"5sqrt2-3sqrt3 - trunc" + std::to_string(k) + " + 10^-" + std::to_string(t), u - r + ten_to_minus(t)});
+      out.push_back({"5sqrt2-3sqrt3 - trunc" + std::to_string(k) + " - 10^-" + std::to_string(t), u - r - ten_to_minus(t)});
     }
   }
   // powers of small units with all four basis terms: cancellation of ~5.4 n bits for sqrt2+sqrt3-3
@@ -422,7 +418,7 @@ TEST(Q23Order, ComparisonsAreConsistentWithSign) {
       EXPECT_EQ(a == b, s == 0);
       EXPECT_EQ(a != b, s != 0);
       EXPECT_EQ((a < b) + (a == b) + (a > b), 1);  // trichotomy
-      EXPECT_EQ(b < a, a > b);
+      EXPECT_EQ(b<a, a> b);
     }
   }
   // an increment far below double resolution is still seen
@@ -456,9 +452,8 @@ TEST(Q23Sqrt, SquaresOfRandomElementsHaveTheirRootFound) {
   ASSERT_EQ(unit_root * unit_root, unit);
   for (const Q23& r : random_elements(250, seed + 9)) {
     const Q23 ar = abs(r);
-    for (const auto& [factor, factor_root] :
-         std::vector<std::pair<Q23, Q23>>{{Q23(1), Q23(1)}, {Q23(2), s2}, {Q23(3), s3}, {Q23(6), s6},
-                                          {Q23::rational(2, 3), s6 / Q23(3)}, {unit, unit_root}}) {
+    for (const auto& [factor, factor_root] : std::vector<std::pair<Q23, Q23>>{
+             {Q23(1), Q23(1)}, {Q23(2), s2}, {Q23(3), s3}, {Q23(6), s6}, {Q23::rational(2, 3), s6 / Q23(3)}, {unit, unit_root}}) {
       const Q23 x = factor * r * r;
       const auto root = x.sqrt();
       ASSERT_TRUE(root.has_value()) << x;
@@ -476,10 +471,10 @@ TEST(Q23Sqrt, ChosenRoots) {
   EXPECT_EQ(Q23::rational(3, 8).sqrt(), s6 / Q23(4));
   EXPECT_EQ(Q23(18).sqrt(), Q23(3) * s2);
   EXPECT_EQ(Q23().sqrt(), Q23());
-  EXPECT_EQ((Q23(3) - Q23(2) * s2).sqrt(), s2 - Q23(1));    // (sqrt2 - 1)^2, root positive
-  EXPECT_EQ((Q23(5) + Q23(2) * s6).sqrt(), s2 + s3);        // (sqrt2 + sqrt3)^2
-  EXPECT_EQ((Q23(5) - Q23(2) * s6).sqrt(), s3 - s2);        // (sqrt3 - sqrt2)^2
-  EXPECT_EQ((Q23(2) - s3).sqrt(), (s6 - s2) / Q23(2));      // ((sqrt6 - sqrt2)/2)^2 = (8 - 4 sqrt3)/4
+  EXPECT_EQ((Q23(3) - Q23(2) * s2).sqrt(), s2 - Q23(1));  // (sqrt2 - 1)^2, root positive
+  EXPECT_EQ((Q23(5) + Q23(2) * s6).sqrt(), s2 + s3);      // (sqrt2 + sqrt3)^2
+  EXPECT_EQ((Q23(5) - Q23(2) * s6).sqrt(), s3 - s2);      // (sqrt3 - sqrt2)^2
+  EXPECT_EQ((Q23(2) - s3).sqrt(), (s6 - s2) / Q23(2));    // ((sqrt6 - sqrt2)/2)^2 = (8 - 4 sqrt3)/4
 }
 
 // Non-squares, each with a proof that no root exists in K = Q(sqrt2, sqrt3):
@@ -509,8 +504,7 @@ TEST(Q23Sqrt, NonSquaresReturnNullopt) {
   // every element with a negative conjugate, and 5 or 1 + sqrt2 times a square, has no root
   for (const Q23& r : random_elements(250, seed + 10)) {
     if (r.is_zero()) continue;
-    const bool negative_conjugate =
-        r.sign() < 0 || conj2(r).sign() < 0 || conj3(r).sign() < 0 || conj2(conj3(r)).sign() < 0;
+    const bool negative_conjugate = r.sign() < 0 || conj2(r).sign() < 0 || conj3(r).sign() < 0 || conj2(conj3(r)).sign() < 0;
     if (negative_conjugate) {
       EXPECT_EQ(r.sqrt().has_value(), false) << r;
     }
@@ -562,7 +556,7 @@ TEST(Q23Text, ParseRoundTripsRandomElements) {
 TEST(Q23Text, ParseAcceptsNonCanonicalSpacingAndLeadingZeros) {
   EXPECT_EQ(Q23::parse("  1/2   -   sqrt(3)/6 "), Q23::rational(1, 2) - Q23::sqrt3() / Q23(6));
   EXPECT_EQ(Q23::parse("1/2 + 1/2"), Q23(1));
-  EXPECT_EQ(Q23::parse("010"), Q23(10));      // decimal, not octal
+  EXPECT_EQ(Q23::parse("010"), Q23(10));  // decimal, not octal
   EXPECT_EQ(Q23::parse("09/018"), Q23::rational(1, 2));
   EXPECT_EQ(Q23::parse("+sqrt(6)"), Q23::sqrt6());
 }
@@ -885,8 +879,8 @@ int side_of_pi_times(const mpq_class& c, const mpq_class& m) {
 // them. The expected side of m is decided exactly (Q23 sign) or, for pi, by side_of_pi_times.
 struct core::Boundary {
   mpq_class m;
-  double toward, away;                // double midpoints: the neighbours below / above m in magnitude
-  std::string dec_toward, dec_away;   // decimal midpoints: the one-digit neighbours
+  double toward, away;               // double midpoints: the neighbours below / above m in magnitude
+  std::string dec_toward, dec_away;  // decimal midpoints: the one-digit neighbours
 };
 
 TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
@@ -914,8 +908,8 @@ TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
             const bool away = side * sign > 0;  // farther from zero than m
             (away ? above : below) += 1;
             const TestValue x = b == 0 ? TestValue{Q23(sc)} : TestValue{Q23(sc) * radical[b], false};
-            SCOPED_TRACE("radical " + std::to_string(radicand[b]) + ", m = " + bd.m.get_str() +
-                         ", q = " + std::to_string(q) + ", sign " + std::to_string(sign));
+            SCOPED_TRACE("radical " + std::to_string(radicand[b]) + ", m = " + bd.m.get_str() + ", q = " + std::to_string(q) + ", sign " +
+                         std::to_string(sign));
             if (bd.dec_away.empty()) {
               EXPECT_EQ(x.to_double(), sign * (away ? bd.away : bd.toward));
             } else {

@@ -309,8 +309,7 @@ TEST(SpaceCells, ComplementaryAreasAroundANodeSumToZero) {
       for (const auto& c : sys.cells)
         if (std::find(c.node.begin(), c.node.end(), center) != c.node.end())
           for (const auto& v : c.node)
-            if (!(v == center) && std::find(neighbours.begin(), neighbours.end(), v) == neighbours.end())
-              neighbours.push_back(v);
+            if (!(v == center) && std::find(neighbours.begin(), neighbours.end(), v) == neighbours.end()) neighbours.push_back(v);
       // 12 contacts plus the diagonals through the node: 3 upper and 3 lower octahedra touch each sphere, and
       // in each class one of the 3 octahedra has its diagonal through the node
       EXPECT_EQ(neighbours.size(), 14u) << name;
@@ -327,8 +326,7 @@ TEST(SpaceCells, ComplementaryAreaIsTranslationInvariant) {
     for (const auto& [k, e] : sys.unit_edges)
       for (const V3& t : {hcp_a1(), hcp_a2(), hcp_c(), hcp_a1() * Q23(-1) + hcp_a2()})
         EXPECT_EQ(complementary_area(sys, e.m + t, e.n + t), e.d) << name << " " << k;
-    EXPECT_EQ(complementary_area(sys, sys.unit_edges.at("1-2").n, sys.unit_edges.at("1-2").m),
-              -sys.unit_edges.at("1-2").d);
+    EXPECT_EQ(complementary_area(sys, sys.unit_edges.at("1-2").n, sys.unit_edges.at("1-2").m), -sys.unit_edges.at("1-2").d);
   }
   // the thesis' remark after eq. (170): d^{6-10} = d^{1-8} (6 - 1 = 10 - 8 = -a1 ... both edges translates)
   const auto& th = system_of("thesis");
@@ -350,8 +348,7 @@ TEST(SpaceCells, MirrorSymmetryMapsSubdivisionsOntoEachOther) {
   for (std::size_t j = 1; j < 16; ++j) ASSERT_EQ(mirror_z(sphere()[j]), sphere()[image[j]]);
   for (const auto& name : translation_consistent_subdivisions()) {
     const auto& sys = system_of(name);
-    const auto& mir =
-        system_of("upper:" + mirror_name.at(sys.lower_diagonal) + ",lower:" + mirror_name.at(sys.upper_diagonal));
+    const auto& mir = system_of("upper:" + mirror_name.at(sys.lower_diagonal) + ",lower:" + mirror_name.at(sys.upper_diagonal));
     for (const auto& [k, e] : sys.unit_edges) {
       const auto dash = k.find('-');
       const std::size_t m = image[std::stoul(k.substr(0, dash))], n = image[std::stoul(k.substr(dash + 1))];
@@ -431,8 +428,7 @@ TEST(SpaceCells, InversionThroughAContactMidpointNegatesComplementaryAreas) {
   const auto inv = [](const V3& x) { return sphere()[8] - x; };
   for (const auto& name : all_subdivisions()) {
     const auto& sys = system_of(name);
-    for (const auto& [k, e] : sys.unit_edges)
-      EXPECT_EQ(complementary_area(sys, inv(e.m), inv(e.n)), -e.d) << name << " " << k;
+    for (const auto& [k, e] : sys.unit_edges) EXPECT_EQ(complementary_area(sys, inv(e.m), inv(e.n)), -e.d) << name << " " << k;
     EXPECT_EQ(sys.unit_edges.at("9-10").d, -sys.unit_edges.at("1-4").d) << name;
     EXPECT_EQ(sys.unit_edges.at("8-10").d, -sys.unit_edges.at("1-3").d) << name;
     EXPECT_EQ(sys.unit_edges.at("10-14").d, sys.unit_edges.at("1-2").d) << name;

@@ -45,18 +45,16 @@ TEST(ThesisChecks, PrintedDecimalsAgreeWithinOneUnitOfTheirLastDigit) {
 }
 
 TEST(ThesisChecks, VectorsMembersSetsAndUnknownPaths) {
-  const json theory{{"v", json::array({num("1", 1, "1"), num("0", 0, "0")})},
-                    {"list", json::array({json::array({num("1", 1, "1"), num("0", 0, "0")}),
-                                          json::array({num("0", 0, "0"), num("1", 1, "1")})})},
-                    {"names", json::array({"1-2-3-8", "1-3-4-8"})}};
+  const json theory{
+      {"v", json::array({num("1", 1, "1"), num("0", 0, "0")})},
+      {"list", json::array({json::array({num("1", 1, "1"), num("0", 0, "0")}), json::array({num("0", 0, "0"), num("1", 1, "1")})})},
+      {"names", json::array({"1-2-3-8", "1-3-4-8"})}};
   EXPECT_EQ(check_one(theory, {{"where", "eq. 2"}, {"quantity", "v"}, {"printed", {"1", nullptr}}})["status"], "confirmed");
   const auto bad = check_one(theory, {{"where", "eq. 2"}, {"quantity", "v"}, {"printed", {"1", "1"}}});
   EXPECT_EQ(bad["status"], "erratum");
   EXPECT_NE(bad["reason"].get<std::string>().find("[1]"), std::string::npos);  // names the differing component
-  EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "list"}, {"printed", {"0", "1"}}, {"match", "member"}})["status"],
-            "confirmed");
-  EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "list"}, {"printed", {"1", "1"}}, {"match", "member"}})["status"],
-            "erratum");
+  EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "list"}, {"printed", {"0", "1"}}, {"match", "member"}})["status"], "confirmed");
+  EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "list"}, {"printed", {"1", "1"}}, {"match", "member"}})["status"], "erratum");
   EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "names"}, {"printed", {"1-3-4-8", "1-2-3-8"}}, {"kind", "label"}})["status"],
             "confirmed");
   EXPECT_EQ(check_one(theory, {{"where", "T"}, {"quantity", "nothing/here"}, {"printed", "1"}})["status"], "unresolved");
@@ -73,10 +71,9 @@ TEST(ThesisChecks, ToleranceAndReasonsComeFromTheNotes) {
 }
 
 TEST(TheoryDocument, HasEveryKeyTheIssueAsksFor) {
-  for (const char* key :
-       {"normals_A", "normals_B", "fabric_voigt", "emt_affine_voigt", "emt_relaxed_voigt", "emt_prestressed",
-        "internal_shift", "unit_cell_volume", "volume_fraction", "energy_density_coefficient", "voronoi_face_areas_A",
-        "contact_volumes_A", "dual_branch_A", "complementary_area", "space_cell_volume", "wall_counts", "thesis_checks"})
+  for (const char* key : {"normals_A", "normals_B", "fabric_voigt", "emt_affine_voigt", "emt_relaxed_voigt", "emt_prestressed",
+                          "internal_shift", "unit_cell_volume", "volume_fraction", "energy_density_coefficient", "voronoi_face_areas_A",
+                          "contact_volumes_A", "dual_branch_A", "complementary_area", "space_cell_volume", "wall_counts", "thesis_checks"})
     EXPECT_TRUE(document().contains(key)) << key;
   EXPECT_EQ(document()["normals_A"].size(), 12u);
   EXPECT_EQ(document()["internal_shift"].size(), 3u);
@@ -100,8 +97,7 @@ TEST(TheoryDocument, EveryPrintedValueIsResolvedAndEveryErratumExplained) {
     }
   }
   EXPECT_GT(errata, 0);
-  for (const auto& [key, note] : notes.items())
-    EXPECT_TRUE(used_notes.count(key)) << "stale note (no erratum left): " << key;
+  for (const auto& [key, note] : notes.items()) EXPECT_TRUE(used_notes.count(key)) << "stale note (no erratum left): " << key;
 }
 
 TEST(TheoryDocument, HandWorkedStrainsWithExactVectorsReturnTheImposedStrain) {

@@ -89,7 +89,8 @@ TEST(ObservablesWalls, OneInteriorSphereOffTheFieldIsTheNonAffinePart) {
   for (std::size_t i = 0; i < ref.size() && inner == ref.size(); ++i) {
     bool touches = false;
     for (std::size_t k = 0; k < 3; ++k)
-      touches = touches || ref.position[i][k] - ref.box_low[k] < ref.radius[i] || ref.box_low[k] + ref.box_length[k] - ref.position[i][k] < ref.radius[i];
+      touches = touches || ref.position[i][k] - ref.box_low[k] < ref.radius[i] ||
+                ref.box_low[k] + ref.box_length[k] - ref.position[i][k] < ref.radius[i];
     if (!touches) inner = i;
   }
   ASSERT_LT(inner, ref.size());

@@ -25,7 +25,10 @@ std::string write_case(const std::string& name, const std::string& text) {
 TEST(Formula, EvaluatesWithVariablesAndLookups) {
   std::map<std::string, double> vars{{"k", 1e5}, {"delta", 1e-6}, {"l", 2.139e-3}, {"row", 3}};
   std::string seen;
-  gv::Lookup lk = [&](const std::string& f, const std::string& p) { seen = f + ":" + p; return std::string("0.5"); };
+  gv::Lookup lk = [&](const std::string& f, const std::string& p) {
+    seen = f + ":" + p;
+    return std::string("0.5");
+  };
   // exact in binary: 0.5 * 2^3 = 4
   EXPECT_EQ(gv::Formula<double>("theory('x/{row}') * 2^3", vars, lk).evaluate(), 4.0);
   EXPECT_EQ(seen, "theory:x/3");
@@ -60,9 +63,10 @@ TEST(CaseLoader, RejectsBadCasesWithTheFieldAndRule) {
   const std::string chk = "[[check]]\nobservable = \"x\"\nreference = \"1\"\ntolerance = 1e-3\nreason = \"round-off of x\"\n";
   EXPECT_NO_THROW(gv::load_case(write_case("c1", good_head + chk)));
   EXPECT_NE(msg(write_case("c1", good_head + chk + "tolerence = 1\n")).find("check[0].tolerence = 1: unknown key"), std::string::npos);
-  EXPECT_NE(msg(write_case("c1", good_head + "[[check]]\nobservable = \"x\"\nreference = \"1\"\ntolerance = -1\nreason = \"round-off of x\"\n"))
-                .find("check[0].tolerance = -1: must be > 0"),
-            std::string::npos);
+  EXPECT_NE(
+      msg(write_case("c1", good_head + "[[check]]\nobservable = \"x\"\nreference = \"1\"\ntolerance = -1\nreason = \"round-off of x\"\n"))
+          .find("check[0].tolerance = -1: must be > 0"),
+      std::string::npos);
   std::string bad_label = good_head;
   bad_label.replace(bad_label.find("quick"), 5, "slow");
   EXPECT_NE(msg(write_case("c1", bad_label + chk)).find("labels = \"slow\": each label must be"), std::string::npos);
@@ -83,8 +87,8 @@ TEST(Runner, VolumeFractionCaseRunsNoDynamics) {
   c.measure_saving = true;
   const auto m = gv::run_case(c, {root, {}});
   ASSERT_TRUE(m.pass) << m.failure;
-  EXPECT_EQ(m.runs[0].steps, 0);             // the observables still come from no time step
-  EXPECT_GT(m.runs[0].saving_steps, 0);      // the scene's own run phase, timed only
+  EXPECT_EQ(m.runs[0].steps, 0);         // the observables still come from no time step
+  EXPECT_GT(m.runs[0].saving_steps, 0);  // the scene's own run phase, timed only
   EXPECT_GE(m.runs[0].saving_seconds, 0.0);
 }
 

@@ -29,8 +29,8 @@ struct Literal {
   bool has_point = false;
   long exponent = 0;
   bool exponent_too_large = false;
-  std::size_t end = 0;          // one past the literal
-  std::string error;            // non-empty: malformed, at error_at
+  std::size_t end = 0;  // one past the literal
+  std::string error;    // non-empty: malformed, at error_at
   std::size_t error_at = 0;
 };
 
@@ -141,8 +141,7 @@ class Parser {
     Value v = expr();
     skip();
     if (!at_end()) fail(pos_, "an operator (+ - * / ** ^) or the end of the expression");
-    if (v.k != 0 && v.k != 1)
-      fail(0, "a value c or c*pi (pi to the power 0 or 1)", value_str(v) + " for the whole expression");
+    if (v.k != 0 && v.k != 1) fail(0, "a value c or c*pi (pi to the power 0 or 1)", value_str(v) + " for the whole expression");
     return ExactValue{v.c, static_cast<int>(v.k)};
   }
 
@@ -161,8 +160,8 @@ class Parser {
   }
   [[noreturn]] void fail(std::size_t at, const std::string& what, std::string found = {}) const {
     if (found.empty()) found = found_at(at);
-    throw std::invalid_argument("parse_exact_expression(\"" + std::string(src_) + "\"): at position " +
-                                std::to_string(at) + ": expected " + what + ", found " + found);
+    throw std::invalid_argument("parse_exact_expression(\"" + std::string(src_) + "\"): at position " + std::to_string(at) + ": expected " +
+                                what + ", found " + found);
   }
   bool accept(std::string_view token) {
     skip();
@@ -221,14 +220,12 @@ class Parser {
     if (!accept("**") && !accept("^")) return base;
     const std::size_t exponent_at = (skip(), pos_);
     Value e = unary();  // right associative: 2**3**2 = 2**9, 2**-1 = 1/2
-    if (e.k != 0 || !e.c.is_rational())
-      fail(exponent_at, "an integer or half-integer exponent", "exponent " + value_str(e));
+    if (e.k != 0 || !e.c.is_rational()) fail(exponent_at, "an integer or half-integer exponent", "exponent " + value_str(e));
     const mpq_class& q = e.c.coeff(Q23::one);
     const mpz_class& num = q.get_num();
     const mpz_class& den = q.get_den();
     if (den != 1 && den != 2) fail(exponent_at, "an integer or half-integer exponent", "exponent " + q.get_str());
-    if (abs(num) > max_power)
-      fail(exponent_at, "an exponent of magnitude at most " + std::to_string(max_power), "exponent " + q.get_str());
+    if (abs(num) > max_power) fail(exponent_at, "an exponent of magnitude at most " + std::to_string(max_power), "exponent " + q.get_str());
     const long n = num.get_si();
     Q23 b = base.c;
     long k = base.k;
@@ -240,8 +237,7 @@ class Parser {
       k /= 2;
     }
     if (n < 0 && b.is_zero()) fail(at, "a nonzero base under a negative exponent (division by zero)", "base 0");
-    if (std::abs(k * n) > max_pi_power)
-      fail(at, "a power of pi of magnitude at most " + std::to_string(max_pi_power), pi_power_str(k * n));
+    if (std::abs(k * n) > max_pi_power) fail(at, "a power of pi of magnitude at most " + std::to_string(max_pi_power), pi_power_str(k * n));
     std::size_t base_bits = 0;
     for (int i = 0; i < 4; ++i) {
       const mpq_class& c = b.coeff(i);
@@ -270,8 +266,7 @@ class Parser {
       auto lit = scan_literal(src_, pos_);
       if (!lit) fail(at, "a number, 'pi', 'sqrt(' or '('");
       if (!lit->error.empty()) fail(lit->error_at, lit->error);
-      if (lit->exponent_too_large)
-        fail(at, "a decimal exponent of magnitude at most " + std::to_string(max_decimal_exponent));
+      if (lit->exponent_too_large) fail(at, "a decimal exponent of magnitude at most " + std::to_string(max_decimal_exponent));
       pos_ = lit->end;
       return Value::of(Q23(literal_value(*lit)), 0);
     }
@@ -301,8 +296,7 @@ class Parser {
 
   Value add(Value a, Value b, std::size_t at, bool subtract) {
     if (!a.c.is_zero() && !b.c.is_zero() && a.k != b.k)
-      fail(at, "terms of the same power of pi (the sum of " + pi_power_str(a.k) + " and " + pi_power_str(b.k) +
-                   " terms is not c*pi^k)",
+      fail(at, "terms of the same power of pi (the sum of " + pi_power_str(a.k) + " and " + pi_power_str(b.k) + " terms is not c*pi^k)",
            std::string(subtract ? "'-'" : "'+'"));
     const long k = a.c.is_zero() ? b.k : a.k;
     return Value::of(subtract ? a.c - b.c : a.c + b.c, k);
@@ -313,9 +307,7 @@ class Parser {
 
 std::string ExactValue::str() const { return has_pi() ? as_pi_times().str() : coefficient.str(); }
 
-std::string ExactValue::decimal(int digits) const {
-  return has_pi() ? as_pi_times().decimal(digits) : coefficient.decimal(digits);
-}
+std::string ExactValue::decimal(int digits) const { return has_pi() ? as_pi_times().decimal(digits) : coefficient.decimal(digits); }
 
 double ExactValue::to_double() const { return has_pi() ? as_pi_times().to_double() : coefficient.to_double(); }
 
@@ -343,8 +335,7 @@ int printed_last_digit_exponent(std::string_view literal) {
   const Literal lit = whole_literal(literal, "printed_last_digit_exponent");
   if (lit.has_point) return static_cast<int>(lit.exponent - static_cast<long>(lit.frac_digits.size()));
   const std::size_t last = lit.int_digits.find_last_not_of('0');
-  const long trailing_zeros =
-      last == std::string::npos ? 0 : static_cast<long>(lit.int_digits.size() - 1 - last);  // "0" -> 0
+  const long trailing_zeros = last == std::string::npos ? 0 : static_cast<long>(lit.int_digits.size() - 1 - last);  // "0" -> 0
   return static_cast<int>(lit.exponent + trailing_zeros);
 }
 

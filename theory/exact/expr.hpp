@@ -29,9 +29,9 @@ struct ExactValue {
 
   bool has_pi() const { return pi_power == 1; }
   PiTimes as_pi_times() const { return PiTimes{coefficient}; }  // meaningful when has_pi()
-  std::string str() const;                                     // "sqrt(2)/24", "pi*sqrt(2)/6"
-  std::string decimal(int digits = 30) const;                  // correctly rounded, see Q23::decimal
-  double to_double() const;                                    // correctly rounded
+  std::string str() const;                                      // "sqrt(2)/24", "pi*sqrt(2)/6"
+  std::string decimal(int digits = 30) const;                   // correctly rounded, see Q23::decimal
+  double to_double() const;                                     // correctly rounded
   friend bool operator==(const ExactValue&, const ExactValue&) = default;
 };
 

@@ -149,16 +149,15 @@ Decimal rational_decimal(const mpq_class& q, int digits) {
   d.neg = sgn(q) < 0;
   const mpq_class a = abs(q);
   // exponent E with 10^(E-1) <= a < 10^E, from the sizes of numerator and denominator, then corrected
-  long e = static_cast<long>(mpz_sizeinbase(a.get_num().get_mpz_t(), 10)) -
-           static_cast<long>(mpz_sizeinbase(a.get_den().get_mpz_t(), 10));
+  long e = static_cast<long>(mpz_sizeinbase(a.get_num().get_mpz_t(), 10)) - static_cast<long>(mpz_sizeinbase(a.get_den().get_mpz_t(), 10));
   auto pow10 = [](long n) {
     mpz_class p;
     mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(n));
     return mpq_class(p);
   };
   auto scaled = [&](long n) { return n >= 0 ? mpq_class(a * pow10(n)) : mpq_class(a / pow10(-n)); };
-  while (scaled(-e) >= 1) ++e;       // a / 10^e < 1
-  while (scaled(1 - e) < 1) --e;     // a / 10^(e-1) >= 1
+  while (scaled(-e) >= 1) ++e;             // a / 10^e < 1
+  while (scaled(1 - e) < 1) --e;           // a / 10^(e-1) >= 1
   const mpq_class m = scaled(digits - e);  // in [10^(digits-1), 10^digits)
   mpz_class n = m.get_num() / m.get_den();
   const mpq_class frac = m - mpq_class(n);
@@ -190,9 +189,7 @@ std::string format_decimal(const Decimal& d) {
 }
 
 void check_digits(const char* where, int digits) {
-  if (digits < 1)
-    throw std::invalid_argument(std::string(where) + ": digits = " + std::to_string(digits) +
-                                ", must be at least 1");
+  if (digits < 1) throw std::invalid_argument(std::string(where) + ": digits = " + std::to_string(digits) + ", must be at least 1");
 }
 
 // Correctly rounded decimal of x (times pi when `times_pi`).
@@ -231,9 +228,7 @@ Q23 Q23::rational(long num, long den) {
   return Q23(q);
 }
 
-bool Q23::is_zero() const {
-  return sgn(c_[0]) == 0 && sgn(c_[1]) == 0 && sgn(c_[2]) == 0 && sgn(c_[3]) == 0;
-}
+bool Q23::is_zero() const { return sgn(c_[0]) == 0 && sgn(c_[1]) == 0 && sgn(c_[2]) == 0 && sgn(c_[3]) == 0; }
 
 bool Q23::is_rational() const { return sgn(c_[1]) == 0 && sgn(c_[2]) == 0 && sgn(c_[3]) == 0; }
 
@@ -359,10 +354,9 @@ Q23 Q23::parse(std::string_view text) {
   std::size_t i = 0;
   // Names the whole text, the 0-based position and the offending rest of the text.
   auto fail = [&](const std::string& why) -> void {
-    const std::string rest = i < src.size() ? "\"" + src.substr(i, 20) + (src.size() - i > 20 ? "...\"" : "\"")
-                                            : std::string("end of text");
-    throw std::invalid_argument("Q23::parse(\"" + src + "\"): " + why + " at position " + std::to_string(i) +
-                                ", found " + rest);
+    const std::string rest =
+        i < src.size() ? "\"" + src.substr(i, 20) + (src.size() - i > 20 ? "...\"" : "\"") : std::string("end of text");
+    throw std::invalid_argument("Q23::parse(\"" + src + "\"): " + why + " at position " + std::to_string(i) + ", found " + rest);
   };
   auto skip = [&] {
     while (i < src.size() && std::isspace(static_cast<unsigned char>(src[i]))) ++i;
@@ -412,9 +406,12 @@ Q23 Q23::parse(std::string_view text) {
       const mpz_class rad = integer();
       if (i >= src.size() || src[i] != ')') fail("expected ')'");
       ++i;
-      if (rad == 2) basis = 1;
-      else if (rad == 3) basis = 2;
-      else if (rad == 6) basis = 3;
+      if (rad == 2)
+        basis = 1;
+      else if (rad == 3)
+        basis = 2;
+      else if (rad == 6)
+        basis = 3;
       else {
         i = radical_at;
         fail("only sqrt(2), sqrt(3), sqrt(6) are in the field");

@@ -24,10 +24,10 @@ class Q23 {
   enum Basis { one = 0, r2 = 1, r3 = 2, r6 = 3 };
 
   Q23() = default;
-  Q23(int v) : c_{mpq_class(v), 0, 0, 0} {}                   // NOLINT(google-explicit-constructor)
-  Q23(long v) : c_{mpq_class(v), 0, 0, 0} {}                  // NOLINT(google-explicit-constructor)
+  Q23(int v) : c_{mpq_class(v), 0, 0, 0} {}                           // NOLINT(google-explicit-constructor)
+  Q23(long v) : c_{mpq_class(v), 0, 0, 0} {}                          // NOLINT(google-explicit-constructor)
   Q23(const mpq_class& v) : c_{v, 0, 0, 0} { c_[0].canonicalize(); }  // NOLINT(google-explicit-constructor)
-  Q23(mpq_class a, mpq_class b, mpq_class c, mpq_class d);  // a + b sqrt2 + c sqrt3 + d sqrt6
+  Q23(mpq_class a, mpq_class b, mpq_class c, mpq_class d);            // a + b sqrt2 + c sqrt3 + d sqrt6
 
   static Q23 rational(long num, long den = 1);
   static Q23 sqrt2() { return {0, 1, 0, 0}; }

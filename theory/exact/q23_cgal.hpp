@@ -18,8 +18,7 @@ namespace CGAL {
 
 // A field with exact arithmetic; no Sqrt functor: a square root need not lie in Q(sqrt2, sqrt3).
 template <>
-class Algebraic_structure_traits<grainproof::exact::Q23>
-    : public Algebraic_structure_traits_base<grainproof::exact::Q23, Field_tag> {
+class Algebraic_structure_traits<grainproof::exact::Q23> : public Algebraic_structure_traits_base<grainproof::exact::Q23, Field_tag> {
  public:
   using Type = grainproof::exact::Q23;
   using Algebraic_category = Field_tag;
@@ -72,9 +71,7 @@ class Real_embeddable_traits<grainproof::exact::Q23>
     ::CGAL::Sign operator()(const Type& x) const { return static_cast<::CGAL::Sign>(x.sign()); }
   };
   struct Compare : public CGAL::cpp98::binary_function<Type, Type, Comparison_result> {
-    Comparison_result operator()(const Type& x, const Type& y) const {
-      return static_cast<Comparison_result>((x - y).sign());
-    }
+    Comparison_result operator()(const Type& x, const Type& y) const { return static_cast<Comparison_result>((x - y).sign()); }
   };
   struct To_double : public CGAL::cpp98::unary_function<Type, double> {
     double operator()(const Type& x) const { return x.to_double(); }

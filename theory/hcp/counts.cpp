@@ -8,8 +8,8 @@ namespace grainproof::theory {
 namespace {
 void check_size(PackingSize s, int min_n, int min_p, int min_q, const char* rule) {
   if (s.n < min_n || s.p < min_p || s.q < min_q)
-    throw std::invalid_argument("packing n=" + std::to_string(s.n) + ", p=" + std::to_string(s.p) +
-                                ", q=" + std::to_string(s.q) + " is below the minimum: " + rule);
+    throw std::invalid_argument("packing n=" + std::to_string(s.n) + ", p=" + std::to_string(s.p) + ", q=" + std::to_string(s.q) +
+                                " is below the minimum: " + rule);
 }
 
 PiTimes fraction(long long N, const mpq_class& a, const Q23& volume) {
@@ -29,11 +29,11 @@ PackingVolume wall_packing(PackingSize s, const mpq_class& a, const mpq_class& d
   v.size = s;
   v.spheres = wall_sphere_count(s);
   const Q23 l(mpq_class(2 * a - delta)), gap(mpq_class(2 * a - 2 * delta));
-  const Q23 row = Q23::sqrt3() / Q23(2) * l;      // row spacing (1/2) sqrt3 l
-  const Q23 layer = hcp_b_offset()[2] * l;        // layer spacing sqrt(2/3) l
-  v.box = {l * Q23(s.n - 1) + gap,                               // eq. (138)
-           row * Q23(2 * (s.p - 1)) + row + gap,                 // eq. (139)
-           layer * Q23(2 * (s.q - 1)) + layer + gap};            // eq. (140)
+  const Q23 row = Q23::sqrt3() / Q23(2) * l;           // row spacing (1/2) sqrt3 l
+  const Q23 layer = hcp_b_offset()[2] * l;             // layer spacing sqrt(2/3) l
+  v.box = {l * Q23(s.n - 1) + gap,                     // eq. (138)
+           row * Q23(2 * (s.p - 1)) + row + gap,       // eq. (139)
+           layer * Q23(2 * (s.q - 1)) + layer + gap};  // eq. (140)
   v.volume = v.box[0] * v.box[1] * v.box[2];
   v.volume_fraction = fraction(v.spheres, a, v.volume);
   return v;
@@ -47,9 +47,9 @@ PackingVolume periodic_packing(PackingSize s, const mpq_class& a, const mpq_clas
   v.size = s;
   v.spheres = periodic_sphere_count(s);
   const Q23 l(mpq_class(2 * a - delta));
-  v.box = {l * Q23(s.n),                                  // eq. (127)
-           Q23::sqrt3() * l * Q23(s.p),                   // eq. (128): (1/2) sqrt3 l per row, 2p rows
-           Q23(2) * hcp_b_offset()[2] * l * Q23(s.q)};    // eq. (129)
+  v.box = {l * Q23(s.n),                                // eq. (127)
+           Q23::sqrt3() * l * Q23(s.p),                 // eq. (128): (1/2) sqrt3 l per row, 2p rows
+           Q23(2) * hcp_b_offset()[2] * l * Q23(s.q)};  // eq. (129)
   v.volume = v.box[0] * v.box[1] * v.box[2];
   v.volume_fraction = fraction(v.spheres, a, v.volume);
   return v;

@@ -89,8 +89,7 @@ Q23 shared_face_area(const std::array<V3, 20>& s, int m, int n) {
   const auto& cell = cached_cell(layer_of(s[static_cast<std::size_t>(m)], Layer::A));
   for (const auto& f : cell.faces)
     if (f.neighbour == offset) return f.area;
-  throw std::logic_error("shared_face_area: spheres " + std::to_string(m) + " and " + std::to_string(n) +
-                         " are not nearest neighbours");
+  throw std::logic_error("shared_face_area: spheres " + std::to_string(m) + " and " + std::to_string(n) + " are not nearest neighbours");
 }
 
 std::pair<int, int> parse_edge(const std::string& key) {
@@ -119,8 +118,7 @@ std::vector<V3> voronoi_corners(const std::vector<V3>& neighbours) {
         const Q23 d = det3(p, q, r);
         if (d.is_zero()) continue;  // the three planes share no single point
         // Cramer's rule for the rows p, q, r and right-hand sides offset_i, offset_j, offset_k
-        const V3 x =
-            (math::cross(q, r) * offset[i] + math::cross(r, p) * offset[j] + math::cross(p, q) * offset[k]) / d;
+        const V3 x = (math::cross(q, r) * offset[i] + math::cross(r, p) * offset[j] + math::cross(p, q) * offset[k]) / d;
         bool inside = true;
         for (std::size_t m = 0; m < n && inside; ++m) inside = math::dot(x, neighbours[m]) <= offset[m];
         if (inside && std::find(corners.begin(), corners.end(), x) == corners.end()) corners.push_back(x);
@@ -132,8 +130,8 @@ DirichletCell voronoi_cell(const std::vector<V3>& neighbours) {
   DirichletCell cell;
   cell.vertices = voronoi_corners(neighbours);
   if (cell.vertices.size() < 4)
-    throw std::invalid_argument("voronoi_cell: neighbours: the half-spaces of " + std::to_string(neighbours.size()) +
-                                " offsets have " + std::to_string(cell.vertices.size()) +
+    throw std::invalid_argument("voronoi_cell: neighbours: the half-spaces of " + std::to_string(neighbours.size()) + " offsets have " +
+                                std::to_string(cell.vertices.size()) +
                                 " corners; a bounded cell needs at least 4 (offsets must surround the origin)");
   V3 closure;
   for (const auto& p : neighbours) {
@@ -172,12 +170,11 @@ V3 polygon_area_vector(const std::vector<V3>& polygon) {
 
 Q23 polygon_area(const std::vector<V3>& polygon, const V3& unit_normal) {
   if (polygon.size() < 3)
-    throw std::invalid_argument("polygon_area: polygon has " + std::to_string(polygon.size()) +
-                                " vertices; a polygon needs at least 3");
+    throw std::invalid_argument("polygon_area: polygon has " + std::to_string(polygon.size()) + " vertices; a polygon needs at least 3");
   const V3 a = polygon_area_vector(polygon);
   if (!parallel(a, unit_normal))
-    throw std::invalid_argument("polygon_area: area vector " + str(a) + " is not along unit_normal " +
-                                str(unit_normal) + "; the polygon must be planar and perpendicular to it");
+    throw std::invalid_argument("polygon_area: area vector " + str(a) + " is not along unit_normal " + str(unit_normal) +
+                                "; the polygon must be planar and perpendicular to it");
   const Q23 s = math::dot(a, unit_normal);  // eq. (193): S = |a| for a counter-clockwise polygon
   if (s.sign() <= 0)
     throw std::invalid_argument("polygon_area: signed area " + s.str() + " about unit_normal " + str(unit_normal) +
@@ -223,8 +220,7 @@ Q23 cell_volume_divergence(const DirichletCell& cell) {
   const V3 q = cell.vertices.at(0);
   Q23 v6(0);
   for (const auto& f : cell.faces)
-    for (std::size_t i = 1; i + 1 < f.polygon.size(); ++i)
-      v6 += det3(f.polygon[0] - q, f.polygon[i] - q, f.polygon[i + 1] - q);
+    for (std::size_t i = 1; i + 1 < f.polygon.size(); ++i) v6 += det3(f.polygon[0] - q, f.polygon[i] - q, f.polygon[i + 1] - q);
   return v6 / Q23(6);
 }
 
@@ -263,8 +259,7 @@ TrapezoidSplit trapezoid_split(const std::vector<V3>& polygon) {
 
 RhombusDimensions rhombus_dimensions(const std::vector<V3>& polygon) {
   const std::string shape = classify_polygon(polygon);
-  if (shape != "rhombus" && shape != "square")
-    throw std::invalid_argument("rhombus_dimensions: polygon is a " + shape + ", not a rhombus");
+  if (shape != "rhombus" && shape != "square") throw std::invalid_argument("rhombus_dimensions: polygon is a " + shape + ", not a rhombus");
   RhombusDimensions r;
   r.side = sqrt_exact(math::norm2(polygon[1] - polygon[0]));
   Q23 d1 = sqrt_exact(math::norm2(polygon[2] - polygon[0])), d2 = sqrt_exact(math::norm2(polygon[3] - polygon[1]));
@@ -293,8 +288,7 @@ std::array<Q23, 12> contact_volumes(Layer layer) {
 }
 
 const std::array<std::string, 12>& table22_edges() {
-  static const std::array<std::string, 12> e{"1-2",   "1-3",  "1-4",  "1-8",  "1-9",  "1-10",
-                                             "10-14", "8-10", "9-10", "1-11", "1-12", "1-13"};
+  static const std::array<std::string, 12> e{"1-2", "1-3", "1-4", "1-8", "1-9", "1-10", "10-14", "8-10", "9-10", "1-11", "1-12", "1-13"};
   return e;
 }
 
@@ -339,8 +333,8 @@ DirichletCenterTerms dirichlet_center_terms(const std::array<V3, 4>& x, const st
                                   "; a sphere radius must be >= 0");
   const Q23 vol6 = det3(x[1] - x[0], x[2] - x[0], x[3] - x[0]);
   if (vol6.is_zero())
-    throw std::invalid_argument("dirichlet_center: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ", " +
-                                str(x[3]) + " are coplanar (volume 0); eq. (47) needs a tetrahedron");
+    throw std::invalid_argument("dirichlet_center: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ", " + str(x[3]) +
+                                " are coplanar (volume 0); eq. (47) needs a tetrahedron");
   DirichletCenterTerms t;
   t.volume = abs(vol6) / Q23(6);
   V3 sum;
@@ -358,9 +352,7 @@ DirichletCenterTerms dirichlet_center_terms(const std::array<V3, 4>& x, const st
   return t;
 }
 
-V3 dirichlet_center(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii) {
-  return dirichlet_center_terms(nodes, radii).center;
-}
+V3 dirichlet_center(const std::array<V3, 4>& nodes, const std::array<Q23, 4>& radii) { return dirichlet_center_terms(nodes, radii).center; }
 
 V3 tetrahedron_circumcenter(const std::array<V3, 4>& x) {
   Mat3Q a;
@@ -370,8 +362,8 @@ V3 tetrahedron_circumcenter(const std::array<V3, 4>& x) {
     rhs(k - 1, 0) = math::norm2(x[k]) - math::norm2(x[0]);
   }
   if (math::determinant(a).is_zero())
-    throw std::invalid_argument("tetrahedron_circumcenter: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) +
-                                ", " + str(x[3]) + " are coplanar; no unique circumcenter");
+    throw std::invalid_argument("tetrahedron_circumcenter: nodes " + str(x[0]) + ", " + str(x[1]) + ", " + str(x[2]) + ", " + str(x[3]) +
+                                " are coplanar; no unique circumcenter");
   const auto d = math::solve_exact(a, rhs);
   return {d(0, 0), d(1, 0), d(2, 0)};
 }
@@ -385,11 +377,11 @@ V3 diagonal_intersection(const V3& p, const V3& q, const V3& r, const V3& s) {
   const V3 d1 = q - p, d2 = s - r, w = r - p;
   const V3 n = math::cross(d1, d2);
   if (is_zero(n))
-    throw std::invalid_argument("diagonal_intersection: lines " + str(p) + "-" + str(q) + " and " + str(r) + "-" +
-                                str(s) + " are parallel");
+    throw std::invalid_argument("diagonal_intersection: lines " + str(p) + "-" + str(q) + " and " + str(r) + "-" + str(s) +
+                                " are parallel");
   if (!math::dot(w, n).is_zero())
-    throw std::invalid_argument("diagonal_intersection: lines " + str(p) + "-" + str(q) + " and " + str(r) + "-" +
-                                str(s) + " are skew; they do not meet");
+    throw std::invalid_argument("diagonal_intersection: lines " + str(p) + "-" + str(q) + " and " + str(r) + "-" + str(s) +
+                                " are skew; they do not meet");
   const Q23 t = math::dot(math::cross(w, d2), n) / math::norm2(n);
   return p + d1 * t;
 }
@@ -402,8 +394,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
   for (int i = 2; i <= 19; ++i)
     for (int j = i + 1; j <= 19; ++j)
       for (int k = j + 1; k <= 19; ++k) {
-        const std::array<V3, 4> nodes{s[1], s[static_cast<std::size_t>(i)], s[static_cast<std::size_t>(j)],
-                                      s[static_cast<std::size_t>(k)]};
+        const std::array<V3, 4> nodes{s[1], s[static_cast<std::size_t>(i)], s[static_cast<std::size_t>(j)], s[static_cast<std::size_t>(k)]};
         if (det3(nodes[1] - nodes[0], nodes[2] - nodes[0], nodes[3] - nodes[0]).is_zero()) continue;
         const V3 d = dirichlet_center(nodes, radii);
         const Q23 r2 = math::norm2(d - s[1]);
@@ -412,8 +403,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
         if (!empty) continue;
         // A site strictly inside lies within 2 sqrt(r2) of sphere 1: the ball |p|^2 <= 8 must hold it.
         if (Q23(4) * r2 > Q23(8))
-          throw std::logic_error("delaunay_cells_around: candidate circumradius^2 " + r2.str() +
-                                 " exceeds the lattice ball");
+          throw std::logic_error("delaunay_cells_around: candidate circumradius^2 " + r2.str() + " exceeds the lattice ball");
         std::size_t on_sphere = 0;
         for (const auto& p : ball) {
           const Q23 e = math::norm2(p - d);
@@ -427,8 +417,7 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
           if (math::norm2(s[static_cast<std::size_t>(m)] - d) == r2) cell.spheres.push_back(m);
         if (on_sphere + 1 != cell.spheres.size())  // + 1: sphere 1 itself is not in the ball list
           throw std::logic_error("delaunay_cells_around: a co-spherical site lies outside spheres 1..19");
-        for (std::size_t m = 0; m < cell.spheres.size(); ++m)
-          cell.key += (m ? "-" : "") + std::to_string(cell.spheres[m]);
+        for (std::size_t m = 0; m < cell.spheres.size(); ++m) cell.key += (m ? "-" : "") + std::to_string(cell.spheres[m]);
         if (out.count(cell.key)) continue;
         cell.radius2 = r2;
         if (cell.spheres.size() == 4) {
@@ -438,17 +427,14 @@ std::map<std::string, DelaunayCell> delaunay_cells_around(Layer layer, const Q23
           cell.kind = "octahedron";
           for (std::size_t a = 0; a < 6; ++a)
             for (std::size_t b = a + 1; b < 6; ++b)
-              if (math::norm2(s[static_cast<std::size_t>(cell.spheres[a])] -
-                              s[static_cast<std::size_t>(cell.spheres[b])]) == Q23(4) * r2)
+              if (math::norm2(s[static_cast<std::size_t>(cell.spheres[a])] - s[static_cast<std::size_t>(cell.spheres[b])]) == Q23(4) * r2)
                 cell.diagonals.emplace_back(cell.spheres[a], cell.spheres[b]);
-          if (cell.diagonals.size() != 3)
-            throw std::logic_error("delaunay_cells_around: octahedron " + cell.key + " lacks 3 diagonals");
+          if (cell.diagonals.size() != 3) throw std::logic_error("delaunay_cells_around: octahedron " + cell.key + " lacks 3 diagonals");
           auto at = [&](int m) { return s[static_cast<std::size_t>(m)]; };
-          cell.center = diagonal_intersection(at(cell.diagonals[0].first), at(cell.diagonals[0].second),
-                                              at(cell.diagonals[1].first), at(cell.diagonals[1].second));  // eq. (192)
+          cell.center = diagonal_intersection(at(cell.diagonals[0].first), at(cell.diagonals[0].second), at(cell.diagonals[1].first),
+                                              at(cell.diagonals[1].second));  // eq. (192)
         } else {
-          throw std::logic_error("delaunay_cells_around: cell " + cell.key +
-                                 " is neither a tetrahedron nor an octahedron");
+          throw std::logic_error("delaunay_cells_around: cell " + cell.key + " is neither a tetrahedron nor an octahedron");
         }
         out[cell.key] = std::move(cell);
       }
@@ -519,8 +505,7 @@ Mat3Q satake_strain(const DisplacementField& u) {
   Mat3Q eps;
   Q23 volume(0);
   for (const auto& c : satake_periodic_contacts()) {
-    const V3 uc =
-        u(s[static_cast<std::size_t>(c.to)], c.to_layer) - u(s[static_cast<std::size_t>(c.from)], c.from_layer);
+    const V3 uc = u(s[static_cast<std::size_t>(c.to)], c.to_layer) - u(s[static_cast<std::size_t>(c.from)], c.from_layer);
     eps += math::outer(uc, c.dual_branch);
     volume += c.volume;
   }

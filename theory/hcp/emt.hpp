@@ -19,12 +19,12 @@ Voigt fabric_of_contact(const V3& n);
 Voigt fabric_sum(Layer layer);
 
 struct HcpElasticity {
-  Q23 delta_over_l;       // x = delta/l; 0: springs about their reference length (no pre-stress)
-  Voigt affine;           // C of the affine deformation, (1/V) sum_c k l^2 [...], units k/l
-  Voigt relaxed;          // C after minimising over the B sublattice shift
-  Shift internal_shift;   // s = internal_shift * eps_voigt, shift of B relative to A in units of l
+  Q23 delta_over_l;                 // x = delta/l; 0: springs about their reference length (no pre-stress)
+  Voigt affine;                     // C of the affine deformation, (1/V) sum_c k l^2 [...], units k/l
+  Voigt relaxed;                    // C after minimising over the B sublattice shift
+  Shift internal_shift;             // s = internal_shift * eps_voigt, shift of B relative to A in units of l
   math::Mat3<Q23> shift_stiffness;  // M = sum over A->B bonds of the bond Hessian / k
-  Shift coupling;         // column J: B_J = sum over A->B bonds of (H/k) (E_J n)
+  Shift coupling;                   // column J: B_J = sum over A->B bonds of (H/k) (E_J n)
   // What a DEM stress-strain slope measures: the tangent d sigma_I / d eps_J of the Cauchy stress of eq. 11
   // (tension positive, current volume) under x -> (I + eps) x, without and with the internal shift. At x = 0
   // both equal `affine` / `relaxed`; with pre-stress they differ by O(x) terms, among them -sigma0 tr(eps).

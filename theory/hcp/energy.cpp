@@ -33,7 +33,7 @@ EnergyDensity hcp_energy_density() {
   e.per_contact["type2"] = contact_energy(n18, Q23(1), Q23(1));
   // Type 3: full length, half the volume: k' = k/2 (eqs. 107-109).
   e.per_contact["type3"] = contact_energy(n89, half, Q23(1));
-  for (const auto& [type, u] : e.per_contact) e.per_type[type] = Q23(6) * u;  // eqs. (102), (105), (110)
+  for (const auto& [type, u] : e.per_contact) e.per_type[type] = Q23(6) * u;       // eqs. (102), (105), (110)
   e.cell_total = e.per_type["type1"] + e.per_type["type2"] + e.per_type["type3"];  // eqs. (111)-(112)
   e.from_contact_count = Q23(12) * half;                                           // eq. (115)
   e.coefficient = e.cell_total / hcp_unit_cell().volume;                           // eq. (114)

@@ -107,11 +107,11 @@ struct UnitEdge {
 };
 
 struct SpaceCellSystem {
-  std::string subdivision;                     // as requested
-  std::string upper_diagonal, lower_diagonal;  // resolved: "1-14" | "2-10" | "7-8", "1-15" | "2-13" | "7-11"
-  std::vector<SpaceCell> cells;                // every tetrahedron of the kept region of delaunay_holes()
-  std::vector<SpaceCell> unit_cells;           // one per translation class (12), numbered nodes preferred;
-                                               // their translates tile space: the periodic system
+  std::string subdivision;                                    // as requested
+  std::string upper_diagonal, lower_diagonal;                 // resolved: "1-14" | "2-10" | "7-8", "1-15" | "2-13" | "7-11"
+  std::vector<SpaceCell> cells;                               // every tetrahedron of the kept region of delaunay_holes()
+  std::vector<SpaceCell> unit_cells;                          // one per translation class (12), numbered nodes preferred;
+                                                              // their translates tile space: the periodic system
   std::vector<std::array<LatticeCoords, 4>> unit_cell_sites;  // lattice_coordinates of the unit cells' nodes
   std::map<std::string, UnitEdge> unit_edges;                 // one per translation class (14), keyed by name
   Q23 unit_volume;                                            // sum of the unit cells' volumes

@@ -35,9 +35,7 @@ struct V3Less {
   }
 };
 
-bool tet_less(const Tet& a, const Tet& b) {
-  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), V3Less{});
-}
+bool tet_less(const Tet& a, const Tet& b) { return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), V3Less{}); }
 
 Tet sorted(Tet t) {
   std::sort(t.begin(), t.end(), V3Less{});
@@ -104,23 +102,18 @@ struct Diagonal {
 constexpr std::array<Diagonal, 3> upper_diagonals{{{"1-14", 1, 14}, {"2-10", 2, 10}, {"7-8", 7, 8}}};
 constexpr std::array<Diagonal, 3> lower_diagonals{{{"1-15", 1, 15}, {"2-13", 2, 13}, {"7-11", 7, 11}}};
 
-V3 direction(const Diagonal& d) {
-  return numbered()[static_cast<std::size_t>(d.b_end)] - numbered()[static_cast<std::size_t>(d.a_end)];
-}
+V3 direction(const Diagonal& d) { return numbered()[static_cast<std::size_t>(d.b_end)] - numbered()[static_cast<std::size_t>(d.a_end)]; }
 
 const std::string& subdivision_rule() {
-  static const std::string r =
-      "'cgal', 'thesis' or 'upper:<u>,lower:<l>' with u one of 1-14, 2-10, 7-8 and l one of 1-15, 2-13, 7-11";
+  static const std::string r = "'cgal', 'thesis' or 'upper:<u>,lower:<l>' with u one of 1-14, 2-10, 7-8 and l one of 1-15, 2-13, 7-11";
   return r;
 }
 
-int diagonal_index(const std::array<Diagonal, 3>& list, std::string_view name, std::string_view which,
-                   std::string_view subdivision) {
+int diagonal_index(const std::array<Diagonal, 3>& list, std::string_view name, std::string_view which, std::string_view subdivision) {
   for (std::size_t q = 0; q < list.size(); ++q)
     if (name == list[q].name) return static_cast<int>(q);
-  throw std::invalid_argument("space_cells: subdivision '" + std::string(subdivision) + "': " + std::string(which) +
-                              " diagonal '" + std::string(name) + "' must be one of " + list[0].name + ", " +
-                              list[1].name + ", " + list[2].name);
+  throw std::invalid_argument("space_cells: subdivision '" + std::string(subdivision) + "': " + std::string(which) + " diagonal '" +
+                              std::string(name) + "' must be one of " + list[0].name + ", " + list[1].name + ", " + list[2].name);
 }
 
 // ---- the exact Delaunay triangulation --------------------------------------------------------------------
@@ -181,14 +174,13 @@ DelaunayHoles compute_holes() {
     const Q23 r2 = math::norm2(group.front()[0] - c);
     if (group.size() == 1) {
       if (r2 != Q23::rational(3, 8))
-        throw std::logic_error("delaunay_holes: tetrahedral hole at " + vec_str(c) + " has circumradius^2 " + r2.str() +
-                               ", expected 3/8");
+        throw std::logic_error("delaunay_holes: tetrahedral hole at " + vec_str(c) + " has circumradius^2 " + r2.str() + ", expected 3/8");
       out.tetrahedral_holes.push_back(group.front());
       continue;
     }
     if (group.size() != 4 || r2 != Q23::rational(1, 2))
-      throw std::logic_error("delaunay_holes: " + std::to_string(group.size()) + " cells share the circumcenter " +
-                             vec_str(c) + " (radius^2 " + r2.str() + "); an octahedral hole has 4, radius^2 1/2");
+      throw std::logic_error("delaunay_holes: " + std::to_string(group.size()) + " cells share the circumcenter " + vec_str(c) +
+                             " (radius^2 " + r2.str() + "); an octahedral hole has 4, radius^2 1/2");
     std::set<V3, V3Less> vs;
     for (const auto& t : group) vs.insert(t.begin(), t.end());
     if (vs.size() != 6) throw std::logic_error("delaunay_holes: octahedron at " + vec_str(c) + " has no 6 vertices");
@@ -204,8 +196,7 @@ DelaunayHoles compute_holes() {
         if (layer_of(p) == layer_of(q)) throw std::logic_error("delaunay_holes: diagonal between one sublattice");
         if (layer_of(p) == Layer::B) std::swap(p, q);
         o.diagonal[static_cast<std::size_t>(nd)] = {p, q};
-        const bool shared =
-            std::all_of(group.begin(), group.end(), [&](const Tet& t) { return contains(t, p) && contains(t, q); });
+        const bool shared = std::all_of(group.begin(), group.end(), [&](const Tet& t) { return contains(t, p) && contains(t, q); });
         if (shared) o.cgal_diagonal = nd;
         ++nd;
       }
@@ -255,9 +246,8 @@ DelaunayHoles compute_holes() {
     }
   }
   if (!up_dir || !low_dir) throw std::logic_error("delaunay_holes: the octahedra around sphere 1 are missing");
-  out.cgal_translation_consistent = std::all_of(out.octahedra.begin(), out.octahedra.end(), [&](const auto& o) {
-    return cgal_direction(o) == (o.upper ? *up_dir : *low_dir);
-  });
+  out.cgal_translation_consistent = std::all_of(out.octahedra.begin(), out.octahedra.end(),
+                                                [&](const auto& o) { return cgal_direction(o) == (o.upper ? *up_dir : *low_dir); });
   return out;
 }
 
@@ -330,12 +320,10 @@ EdgeRing closed_ring(const SpaceCellSystem& sys, const V3& m, const V3& n, std::
   EdgeRing r = ring_of(sys, m, n);
   const std::string edge = lattice_label(m) + "-" + lattice_label(n);
   if (r.cells.empty())
-    throw std::invalid_argument(std::string(what) + ": " + edge + " is no edge of subdivision '" + sys.subdivision +
-                                "'");
+    throw std::invalid_argument(std::string(what) + ": " + edge + " is no edge of subdivision '" + sys.subdivision + "'");
   if (r.open_face)
     throw std::logic_error(std::string(what) + ": the cells around edge " + edge + " do not close up (face with " +
-                           lattice_label(r.open_face->first) + " in " + std::to_string(r.open_face->second) +
-                           " cells)");
+                           lattice_label(r.open_face->first) + " in " + std::to_string(r.open_face->second) + " cells)");
   return r;
 }
 
@@ -357,8 +345,7 @@ LatticeCoords lattice_coordinates(const V3& position) { return lattice_coords(po
 std::string lattice_label(const V3& position) {
   const Coords c = lattice_coords(position);
   if (const int q = sphere_number(position)) return std::to_string(q);
-  return std::string(c[3] == 0 ? "A(" : "B(") + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," +
-         std::to_string(c[2]) + ")";
+  return std::string(c[3] == 0 ? "A(" : "B(") + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + ")";
 }
 
 std::string SpaceCell::key() const {
@@ -432,15 +419,13 @@ SpaceCellSystem space_cells(std::string_view subdivision) {
   std::string_view spec = subdivision == "thesis" ? std::string_view("upper:1-14,lower:1-15") : subdivision;
   int ui = -1, li = -1;
   if (use_cgal) {
-    if (!holes.cgal_translation_consistent)
-      throw std::logic_error("space_cells: CGAL's subdivision is not translation consistent");
+    if (!holes.cgal_translation_consistent) throw std::logic_error("space_cells: CGAL's subdivision is not translation consistent");
     ui = diagonal_index(upper_diagonals, holes.cgal_upper_diagonal, "upper", subdivision);
     li = diagonal_index(lower_diagonals, holes.cgal_lower_diagonal, "lower", subdivision);
   } else {
     const auto comma = spec.find(',');
     if (spec.substr(0, 6) != "upper:" || comma == std::string_view::npos || spec.substr(comma + 1, 6) != "lower:")
-      throw std::invalid_argument("space_cells: subdivision '" + std::string(subdivision) + "' is not " +
-                                  subdivision_rule());
+      throw std::invalid_argument("space_cells: subdivision '" + std::string(subdivision) + "' is not " + subdivision_rule());
     ui = diagonal_index(upper_diagonals, spec.substr(6, comma - 6), "upper", subdivision);
     li = diagonal_index(lower_diagonals, spec.substr(comma + 7), "lower", subdivision);
   }
@@ -484,8 +469,7 @@ SpaceCellSystem space_cells(std::string_view subdivision) {
   std::set<std::array<Coords, 3>> fclass;
   std::map<std::array<Coords, 4>, std::size_t> cclass;  // class -> representative cell
   auto numbered_nodes = [](const SpaceCell& c) {
-    return std::count_if(c.label.begin(), c.label.end(),
-                         [](const std::string& s) { return s[0] != 'A' && s[0] != 'B'; });
+    return std::count_if(c.label.begin(), c.label.end(), [](const std::string& s) { return s[0] != 'A' && s[0] != 'B'; });
   };
   for (std::size_t ci = 0; ci < sys.cells.size(); ++ci) {
     const auto& c = sys.cells[ci];
@@ -510,8 +494,7 @@ SpaceCellSystem space_cells(std::string_view subdivision) {
   for (const auto& [key, ci] : cclass) {
     const SpaceCell& c = sys.cells[ci];
     sys.unit_cells.push_back(c);
-    sys.unit_cell_sites.push_back(
-        {coords.at(c.node[0]), coords.at(c.node[1]), coords.at(c.node[2]), coords.at(c.node[3])});
+    sys.unit_cell_sites.push_back({coords.at(c.node[0]), coords.at(c.node[1]), coords.at(c.node[2]), coords.at(c.node[3])});
     sys.unit_volume += c.volume;
   }
 
@@ -536,9 +519,7 @@ SpaceCellSystem space_cells(std::string_view subdivision) {
   return sys;
 }
 
-V3 complementary_area(const SpaceCellSystem& system, const V3& m, const V3& n) {
-  return closed_ring(system, m, n, "complementary_area").d;
-}
+V3 complementary_area(const SpaceCellSystem& system, const V3& m, const V3& n) { return closed_ring(system, m, n, "complementary_area").d; }
 
 std::map<std::string, SpaceCell> cells_around_edge(const SpaceCellSystem& system, int m, int n) {
   auto check = [](const char* field, int v) {
@@ -564,8 +545,7 @@ M3 edge_identity(const SpaceCellSystem& system) {
 // eq. (21) displacement gradient from the complementary area vectors
 M3 bagi_displacement_gradient(const SpaceCellSystem& system, const std::function<V3(const LatticeSite&)>& u) {
   M3 sum;
-  for (const auto& [name, e] : system.unit_edges)
-    sum += math::outer(u(LatticeSite{e.m, e.m_layer}) - u(LatticeSite{e.n, e.n_layer}), e.d);
+  for (const auto& [name, e] : system.unit_edges) sum += math::outer(u(LatticeSite{e.m, e.m_layer}) - u(LatticeSite{e.n, e.n_layer}), e.d);
   return sum * system.unit_volume.inverse();
 }
 

@@ -32,20 +32,19 @@ json elasticity_section(json& doc, const ThesisParameters& p) {
   const auto pre = hcp_elasticity(x);
   // C_affine(x) is linear in x: its slope is exact from two evaluations.
   const auto pre1 = hcp_elasticity(Q23(1));
-  doc["emt_prestressed"] = {
-      {"delta_over_l", to_json_number(x)},
-      {"affine_voigt", to_json_number(pre.affine)},
-      {"relaxed_voigt", to_json_number(pre.relaxed)},
-      {"internal_shift", to_json_number(pre.internal_shift)},
-      {"affine_voigt_d_dx", to_json_number(pre1.affine - harmonic.affine)},
-      {"prestress", to_json_number(pre.prestress)},
-      {"stress_strain_affine_voigt", to_json_number(pre.affine_cauchy)},
-      {"stress_strain_relaxed_voigt", to_json_number(pre.relaxed_cauchy)},
-      {"definition",
-       "springs of rest length 2a carrying k delta at the reference (x = delta/l); C = second derivative of "
-       "the energy per volume w.r.t. the symmetric strain of x -> (I+eps)x; bond Hessian k[nn - x(I - nn)]. "
-       "stress_strain_*: the tangent d sigma/d eps of the Cauchy stress of eq. 11 (tension positive, current "
-       "volume) -- what the slope of a DEM stress-strain curve measures"}};
+  doc["emt_prestressed"] = {{"delta_over_l", to_json_number(x)},
+                            {"affine_voigt", to_json_number(pre.affine)},
+                            {"relaxed_voigt", to_json_number(pre.relaxed)},
+                            {"internal_shift", to_json_number(pre.internal_shift)},
+                            {"affine_voigt_d_dx", to_json_number(pre1.affine - harmonic.affine)},
+                            {"prestress", to_json_number(pre.prestress)},
+                            {"stress_strain_affine_voigt", to_json_number(pre.affine_cauchy)},
+                            {"stress_strain_relaxed_voigt", to_json_number(pre.relaxed_cauchy)},
+                            {"definition",
+                             "springs of rest length 2a carrying k delta at the reference (x = delta/l); C = second derivative of "
+                             "the energy per volume w.r.t. the symmetric strain of x -> (I+eps)x; bond Hessian k[nn - x(I - nn)]. "
+                             "stress_strain_*: the tangent d sigma/d eps of the Cauchy stress of eq. 11 (tension positive, current "
+                             "volume) -- what the slope of a DEM stress-strain curve measures"}};
   return doc;
 }
 
@@ -57,14 +56,16 @@ json emt_conventions(const ThesisParameters& p) {
   Voigt tav = F * (Q23::sqrt2() / Q23(4) / Q23(l));
   return {
       {"canonical", "C = (1/V) sum over contacts, each once, of k l^2 n n n n (units k/l)"},
-      {"eq74", {{"factor_to_canonical", to_json_number(Q23(1))},
-                {"note", "(1/V) sum_p k sum_c (l^2/2) nnnn: every contact seen from both spheres with l^2/2"}}},
-      {"eq147_tav", {{"factor_to_canonical", to_json_number(Q23::rational(1, 2))},
-                     {"note", "TAV output C* = (N/V)(l^2/4) sum_c nnnn, without k: k C* = C/2"},
-                     {"perfect_periodic_per_metre", to_json_number(tav)}}},
+      {"eq74",
+       {{"factor_to_canonical", to_json_number(Q23(1))},
+        {"note", "(1/V) sum_p k sum_c (l^2/2) nnnn: every contact seen from both spheres with l^2/2"}}},
+      {"eq147_tav",
+       {{"factor_to_canonical", to_json_number(Q23::rational(1, 2))},
+        {"note", "TAV output C* = (N/V)(l^2/4) sum_c nnnn, without k: k C* = C/2"},
+        {"perfect_periodic_per_metre", to_json_number(tav)}}},
       {"eq149_eq157", {{"note", "nnnn = C* 4V/(N l^2): inverts eq. 147, recovers the per-sphere fabric"}}},
-      {"eq153", {{"factor_to_canonical", to_json_number(Q23(1))},
-                 {"note", "nnnn = C 2V/(N l^2): inverts the canonical C (slopes of sec. 5.2.4)"}}}};
+      {"eq153",
+       {{"factor_to_canonical", to_json_number(Q23(1))}, {"note", "nnnn = C 2V/(N l^2): inverts the canonical C (slopes of sec. 5.2.4)"}}}};
 }
 
 // The packing sizes of a thesis table (inputs of the data file): rows <table>/<i>/{n,p,q}.
@@ -85,8 +86,12 @@ json counts_section(const ThesisParameters& p) {
   json walls = json::array(), periodic = json::array();
   std::vector<PackingVolume> wall_list;
   auto row = [](const PackingVolume& v) {
-    return json{{"n", v.size.n}, {"p", v.size.p}, {"q", v.size.q}, {"N", v.spheres},
-                {"box", to_json_number(v.box)}, {"volume", to_json_number(v.volume)},
+    return json{{"n", v.size.n},
+                {"p", v.size.p},
+                {"q", v.size.q},
+                {"N", v.spheres},
+                {"box", to_json_number(v.box)},
+                {"volume", to_json_number(v.volume)},
                 {"volume_fraction", to_json_number(v.volume_fraction)}};
   };
   for (const auto s : table_sizes("wall_counts")) {
@@ -116,8 +121,8 @@ json table19_prediction(const ThesisParameters& p) {
   for (std::size_t i = 0; i < 3; ++i) shift[i] = el.internal_shift(i, 0) * Q23(eps11) * Q23(l);
   const auto s = thesis_spheres(Layer::A);
   auto is_b = [](int sphere) { return sphere >= 8 && sphere <= 15; };  // 8..15 are B spheres around an A sphere 1
-  json edges = json::array();  // in the order of Table 19
-  const std::vector<std::pair<int, int>> list{{1, 2}, {1, 3},  {1, 4},  {1, 8},  {1, 9},  {1, 10}, {1, 14},
+  json edges = json::array();                                          // in the order of Table 19
+  const std::vector<std::pair<int, int>> list{{1, 2},   {1, 3},  {1, 4},  {1, 8},  {1, 9},  {1, 10}, {1, 14},
                                               {10, 14}, {8, 10}, {9, 10}, {1, 11}, {1, 12}, {1, 13}, {1, 15}};
   for (const auto& [m, n] : list) {
     V3 du = (s[static_cast<std::size_t>(m)] - s[static_cast<std::size_t>(n)]) * Q23(l);
@@ -155,27 +160,26 @@ json thesis_parameter_values(const ThesisParameters& p, const EnergyDensity& ene
     const Q23 ii = math::norm2(spheres[static_cast<std::size_t>(i)]) * Q23(mpq_class(l * l));
     satake_c[std::to_string(i)] = to_json_number((Q23(mpq_class(p.radius * p.radius)) - ii) / Q23(2));
   }
-  return {
-      {"radius", to_json_number(Q23(p.radius))},
-      {"overlap", to_json_number(Q23(p.overlap))},
-      {"branch", to_json_number(Q23(l))},
-      {"branch_length", to_json_number(Q23(l))},
-      {"stiffness", to_json_number(Q23(p.stiffness))},
-      {"k", to_json_number(Q23(p.stiffness))},
-      {"satake_c", satake_c},
-      {"energy_density", to_json_number(energy.coefficient * Q23(mpq_class(p.stiffness * p.overlap * p.overlap)) / l3)},
-      {"space_cell_volume", to_json_number(Q23::sqrt2() / Q23(12) * l3)},
-      {"representative_volume", to_json_number(Q23::sqrt2() * l3)},
-      {"t_c", inexact(tc, "eq. 117 at the radius above")},
-      {"t_c_radius_1mm", inexact(tc_1mm, "eq. 117 at the radius sec. 4.1.1 states")},
-      {"dt", inexact(tc / 50, "t_c/50 (sec. 4.1.1: 40 to 50 steps a collision)")}};
+  return {{"radius", to_json_number(Q23(p.radius))},
+          {"overlap", to_json_number(Q23(p.overlap))},
+          {"branch", to_json_number(Q23(l))},
+          {"branch_length", to_json_number(Q23(l))},
+          {"stiffness", to_json_number(Q23(p.stiffness))},
+          {"k", to_json_number(Q23(p.stiffness))},
+          {"satake_c", satake_c},
+          {"energy_density", to_json_number(energy.coefficient * Q23(mpq_class(p.stiffness * p.overlap * p.overlap)) / l3)},
+          {"space_cell_volume", to_json_number(Q23::sqrt2() / Q23(12) * l3)},
+          {"representative_volume", to_json_number(Q23::sqrt2() * l3)},
+          {"t_c", inexact(tc, "eq. 117 at the radius above")},
+          {"t_c_radius_1mm", inexact(tc_1mm, "eq. 117 at the radius sec. 4.1.1 states")},
+          {"dt", inexact(tc / 50, "t_c/50 (sec. 4.1.1: 40 to 50 steps a collision)")}};
 }
 
 }  // namespace
 
 ThesisParameters thesis_parameters() {
-  return {thesis_input("sim/table15/sphere_radius"),   thesis_input("sim/table15/overlap"),
-          thesis_input("sim/table15/normal_stiffness"), thesis_input("sim/table15/sphere_density"),
+  return {thesis_input("sim/table15/sphere_radius"),           thesis_input("sim/table15/overlap"),
+          thesis_input("sim/table15/normal_stiffness"),        thesis_input("sim/table15/sphere_density"),
           thesis_input("sim/table15/linear_dashpot_constant"), thesis_input("sim/table15/amplitude_moving_wall")};
 }
 
@@ -222,7 +226,9 @@ json theory_document(const ThesisParameters& params) {
   for (const auto& [k, v] : energy.dyadic) dy[k] = to_json_number(v);
   for (const auto& [k, v] : energy.per_contact) pc[k] = to_json_number(v);
   for (const auto& [k, v] : energy.per_type) pt[k] = to_json_number(v);
-  doc["energy"] = {{"dyadic", dy}, {"per_contact", pc}, {"per_type", pt},
+  doc["energy"] = {{"dyadic", dy},
+                   {"per_contact", pc},
+                   {"per_type", pt},
                    {"cell_total", to_json_number(energy.cell_total)},
                    {"from_contact_count", to_json_number(energy.from_contact_count)},
                    {"units", "per_contact, per_type, cell_total: k delta^2 / V_cell"}};
@@ -234,13 +240,12 @@ json theory_document(const ThesisParameters& params) {
   }
   // Relative differences (percent) the thesis quotes in sec. 5.2.1.
   const Q23 eta = cell.volume_fraction.coefficient;
-  doc["periodic_volume_fraction_error"] =
-      to_json_number(Q23(100) * (ov.sphere_volume_over_box.coefficient / eta - Q23(1)));
+  doc["periodic_volume_fraction_error"] = to_json_number(Q23(100) * (ov.sphere_volume_over_box.coefficient / eta - Q23(1)));
   doc["thesis_parameters"] = thesis_parameter_values(params, energy);
 
   doc.update(counts_section(params));
-  doc["wall_volume_fraction_limit_error"] = to_json_number(
-      Q23(100) * (wall_volume_fraction_limit(params.radius, params.overlap).coefficient / eta - Q23(1)));
+  doc["wall_volume_fraction_limit_error"] =
+      to_json_number(Q23(100) * (wall_volume_fraction_limit(params.radius, params.overlap).coefficient / eta - Q23(1)));
   {
     // Counts the text states, derived: spheres per cell from the lattice basis, contacts from the shell.
     const auto patch = hcp_patch(0, 0, 0);

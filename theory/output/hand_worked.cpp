@@ -58,10 +58,9 @@ void add_hand_worked_section(json& doc, const ThesisParameters& p) {
   const mpq_class l = 2 * p.radius - p.overlap;
   const Q23 l2(mpq_class(l * l)), l3(mpq_class(l * l * l));
   const Q23 imposed(mpq_class(-p.amplitude / (10 * l)));  // P_1000_x: the box of n = 10 spheres, shortened in x
-  const std::vector<std::string> bagi_edges{"1-2",  "1-3",  "1-4",  "1-8",  "1-9",  "1-10", "1-14",
+  const std::vector<std::string> bagi_edges{"1-2",   "1-3",  "1-4",  "1-8",  "1-9",  "1-10", "1-14",
                                             "10-14", "8-10", "9-10", "1-11", "1-12", "1-13", "1-15"};
-  const std::vector<std::string> satake_edges{"1-2",   "1-3",  "1-4",  "1-8",  "1-9",  "1-10",
-                                              "10-14", "8-10", "9-10", "1-11", "1-12", "1-13"};
+  const std::vector<std::string> satake_edges{"1-2", "1-3", "1-4", "1-8", "1-9", "1-10", "10-14", "8-10", "9-10", "1-11", "1-12", "1-13"};
   auto du = [](const std::string& e) { return printed_exact_vector("sim/table19/" + e + "/du"); };
 
   // eq. (21)/(173): e_ij = (1/V) sum Delta u_i d_j, Delta u = u_m - u_n (Table 19), d of Table 18 times l^2.
@@ -84,14 +83,15 @@ void add_hand_worked_section(json& doc, const ThesisParameters& p) {
   const M3 satake_printed = outer_sum(s_printed, vs_printed);
   const M3 satake_exact = outer_sum(s_exact, Q23::sqrt2() * l3);
 
-  doc["hand_worked"] = {
-      {"imposed_strain_xx", to_json_number(imposed)},
-      {"bagi_eq173", {{"with_printed_vectors", to_json_number(bagi_printed)},
-                      {"with_exact_vectors", to_json_number(bagi_exact)},
-                      {"inputs", "Delta u of Table 19 (printed); d of Table 18 and V = 1.384e-8 as printed, or exact"}}},
-      {"satake_eq199", {{"with_printed_vectors", to_json_number(satake_printed)},
-                        {"with_exact_vectors", to_json_number(satake_exact)},
-                        {"inputs", "Delta u of Table 19 (printed); h of Table 22 and V = 1.412e-8 as printed, or exact"}}}};
+  doc["hand_worked"] = {{"imposed_strain_xx", to_json_number(imposed)},
+                        {"bagi_eq173",
+                         {{"with_printed_vectors", to_json_number(bagi_printed)},
+                          {"with_exact_vectors", to_json_number(bagi_exact)},
+                          {"inputs", "Delta u of Table 19 (printed); d of Table 18 and V = 1.384e-8 as printed, or exact"}}},
+                        {"satake_eq199",
+                         {{"with_printed_vectors", to_json_number(satake_printed)},
+                          {"with_exact_vectors", to_json_number(satake_exact)},
+                          {"inputs", "Delta u of Table 19 (printed); h of Table 22 and V = 1.412e-8 as printed, or exact"}}}};
 }
 
 }  // namespace grainproof::theory

@@ -28,27 +28,31 @@ void add_dirichlet_section(json& doc, const ThesisParameters& params) {
     json faces = json::array(), areas = json::array();
     for (std::size_t f = 0; f < cell.faces.size(); ++f) {
       const auto& face = cell.faces[f];
-      faces.push_back({{"contact", labels[f]}, {"polygon", polygon_json(face.polygon)},
-                       {"area", to_json_number(face.area)}, {"shape", face.shape}});
+      faces.push_back(
+          {{"contact", labels[f]}, {"polygon", polygon_json(face.polygon)}, {"area", to_json_number(face.area)}, {"shape", face.shape}});
       areas.push_back(to_json_number(face.area));
     }
     doc["voronoi_vertices_" + suffix] = polygon_json(cell.vertices);
     doc["voronoi_faces_" + suffix] = faces;
-    doc["voronoi_face_areas_" + suffix] = areas;  // eq. (193)
-    doc["dual_branch_" + suffix] = to_json_list(dual_branch(layer));        // eq. (49)
+    doc["voronoi_face_areas_" + suffix] = areas;                              // eq. (193)
+    doc["dual_branch_" + suffix] = to_json_list(dual_branch(layer));          // eq. (49)
     doc["contact_volumes_" + suffix] = to_json_list(contact_volumes(layer));  // eq. (51)
     if (layer == Layer::A) doc["voronoi_cell_volume"] = to_json_number(cell.volume);
   }
   const DirichletCell a = dirichlet_cell(Layer::A);
-  const auto split = trapezoid_split(a.faces[0].polygon);   // face 1-2, Fig. 39
+  const auto split = trapezoid_split(a.faces[0].polygon);       // face 1-2, Fig. 39
   const auto rhombus = rhombus_dimensions(a.faces[6].polygon);  // face 1-8
-  doc["voronoi_worked"] = {
-      {"face_1-2", {{"short_side", to_json_number(split.short_side)}, {"long_side", to_json_number(split.long_side)},
-                    {"height", to_json_number(split.height)}, {"rectangle_area", to_json_number(split.rectangle_area)},
-                    {"triangles_area", to_json_number(split.triangles_area)}}},
-      {"face_1-8", {{"side_length", to_json_number(rhombus.side)},
-                    {"short_diagonal", to_json_number(rhombus.short_diagonal)},
-                    {"long_diagonal", to_json_number(rhombus.long_diagonal)}, {"area", to_json_number(rhombus.area)}}}};
+  doc["voronoi_worked"] = {{"face_1-2",
+                            {{"short_side", to_json_number(split.short_side)},
+                             {"long_side", to_json_number(split.long_side)},
+                             {"height", to_json_number(split.height)},
+                             {"rectangle_area", to_json_number(split.rectangle_area)},
+                             {"triangles_area", to_json_number(split.triangles_area)}}},
+                           {"face_1-8",
+                            {{"side_length", to_json_number(rhombus.side)},
+                             {"short_diagonal", to_json_number(rhombus.short_diagonal)},
+                             {"long_diagonal", to_json_number(rhombus.long_diagonal)},
+                             {"area", to_json_number(rhombus.area)}}}};
 
   // The thesis' Table 22 orientation (n from sphere n to sphere m of edge m-n) and face shapes.
   json t22, t22_normal, t22_face;
@@ -70,7 +74,8 @@ void add_dirichlet_section(json& doc, const ThesisParameters& params) {
       if (face.normal == unit) shape = face.shape;
     t22_face[edge] = shape;
   }
-  doc["thesis_conventions"] = {{"dual_branch_table22", t22}, {"table22_normal", t22_normal},
+  doc["thesis_conventions"] = {{"dual_branch_table22", t22},
+                               {"table22_normal", t22_normal},
                                {"dual_branch_table22_face", t22_face},
                                {"contact_volumes_table22", [] {
                                   json v;
@@ -91,8 +96,7 @@ void add_dirichlet_section(json& doc, const ThesisParameters& params) {
   for (const auto& f : a.faces) (f.shape == "trapezoid" ? trapezoids : f.shape == "rhombus" ? rhombi : squares)++;
   doc["counts"]["satake_edge_types"] = contacts.size();
   doc["counts"]["voronoi_faces"] = {{"trapezoid", trapezoids}, {"rhombus", rhombi}, {"diamond", rhombi}, {"square", squares}};
-  doc["satake_strain_of_internal_shift_unit_y"] =
-      to_json_number(satake_strain_of_internal_shift(V3{Q23(0), Q23(1), Q23(0)}));
+  doc["satake_strain_of_internal_shift_unit_y"] = to_json_number(satake_strain_of_internal_shift(V3{Q23(0), Q23(1), Q23(0)}));
 }
 
 void add_space_cell_section(json& doc, const ThesisParameters& params) {
@@ -105,9 +109,9 @@ void add_space_cell_section(json& doc, const ThesisParameters& params) {
     const auto sp = thesis_spheres(Layer::A);
     d["6-10"] = to_json_number(complementary_area(thesis, sp[6], sp[10]));
   }
-  doc["complementary_area"] = d;  // eq. (20), Table 18
+  doc["complementary_area"] = d;                                                // eq. (20), Table 18
   doc["space_cell_volume"] = to_json_number(thesis.unit_cells.front().volume);  // eq. (171)
-  doc["representative_volume"] = to_json_number(thesis.unit_volume);             // eq. (172)
+  doc["representative_volume"] = to_json_number(thesis.unit_volume);            // eq. (172)
   doc["thesis_parameters"]["space_cell_volume"] = to_json_number(thesis.unit_cells.front().volume * cube(l));
   doc["thesis_parameters"]["representative_volume"] = to_json_number(thesis.unit_volume * cube(l));
 
@@ -124,10 +128,11 @@ void add_space_cell_section(json& doc, const ThesisParameters& params) {
     const SpaceCellSystem s = space_cells(name);
     json edges;
     for (const auto& [en, e] : s.unit_edges) edges[en] = to_json_number(e.d);
-    subs[name] = {{"upper_diagonal", s.upper_diagonal}, {"lower_diagonal", s.lower_diagonal},
-                  {"bagi_sum_l_outer_d", to_json_number(edge_identity(s))}, {"edges", edges},
-                  {"bagi_gradient_internal_shift_unit_y",
-                   to_json_number(bagi_gradient_internal_shift(s, V3{Q23(0), Q23(1), Q23(0)}))}};
+    subs[name] = {{"upper_diagonal", s.upper_diagonal},
+                  {"lower_diagonal", s.lower_diagonal},
+                  {"bagi_sum_l_outer_d", to_json_number(edge_identity(s))},
+                  {"edges", edges},
+                  {"bagi_gradient_internal_shift_unit_y", to_json_number(bagi_gradient_internal_shift(s, V3{Q23(0), Q23(1), Q23(0)}))}};
   }
   doc["complementary_area_subdivisions"] = subs;
   doc["space_cell_subdivision_cgal"] = {{"upper_diagonal", delaunay_holes().cgal_upper_diagonal},
@@ -151,12 +156,12 @@ void add_space_cell_section(json& doc, const ThesisParameters& params) {
     const V3 c = math::cross(q - p, r - p);
     return sqrt_exact(math::norm2(c)) / Q23(2);
   };
-  doc["bagi_worked"] = {{"edge", "1-8"},
-                        {"cells_of_edge", keys},
-                        {"cells", cells},
-                        {"branch", {{"14-1", to_json_number(s[14] - s[1])}, {"14-10", to_json_number(s[14] - s[10])}}},
-                        {"face_area", {{"8-10-14", to_json_number(area(s[8], s[10], s[14]))},
-                                       {"1-10-14", to_json_number(area(s[1], s[10], s[14]))}}}};
+  doc["bagi_worked"] = {
+      {"edge", "1-8"},
+      {"cells_of_edge", keys},
+      {"cells", cells},
+      {"branch", {{"14-1", to_json_number(s[14] - s[1])}, {"14-10", to_json_number(s[14] - s[10])}}},
+      {"face_area", {{"8-10-14", to_json_number(area(s[8], s[10], s[14]))}, {"1-10-14", to_json_number(area(s[1], s[10], s[14]))}}}};
   doc["counts"]["bagi_cells_of_edge_1-8"] = keys.size();
   doc["counts"]["bagi_edge_types"] = thesis.unit_edges.size();
   doc["counts"]["bagi_cells_per_reu"] = thesis.unit_cells.size();

@@ -10,8 +10,8 @@
 
 namespace grainproof::theory {
 
-using nlohmann::json;
 using exact::ExactValue;
+using nlohmann::json;
 
 const json& thesis_printed_values() {
   static const json data = json::parse(embedded_thesis_printed_json());
@@ -120,8 +120,8 @@ Verdict compare_scalar(const json& printed, const json& computed, const json* to
 }
 
 // Walks printed and computed in parallel (scalars, vectors, matrices; null = not printed).
-void compare_tree(const json& printed, const json& computed, const json* tolerance, const std::string& index,
-                  Verdict& verdict, std::vector<std::string>& differing, json& exact_out) {
+void compare_tree(const json& printed, const json& computed, const json* tolerance, const std::string& index, Verdict& verdict,
+                  std::vector<std::string>& differing, json& exact_out) {
   if (printed.is_null()) {
     exact_out = computed.is_object() && computed.contains("exact") ? computed["exact"] : json();
     return;
@@ -133,8 +133,8 @@ void compare_tree(const json& printed, const json& computed, const json* toleran
     exact_out = json::array();
     for (std::size_t i = 0; i < printed.size(); ++i) {
       json sub;
-      compare_tree(printed[i], computed[i], tolerance, index.empty() ? std::to_string(i) : index + "," + std::to_string(i),
-                   verdict, differing, sub);
+      compare_tree(printed[i], computed[i], tolerance, index.empty() ? std::to_string(i) : index + "," + std::to_string(i), verdict,
+                   differing, sub);
       exact_out.push_back(sub);
     }
     return;
@@ -146,8 +146,8 @@ void compare_tree(const json& printed, const json& computed, const json* toleran
     differing.push_back(index.empty() ? "value" : "[" + index + "]");
   }
   exact_out = computed.is_string() || computed.is_number() ? computed
-              : computed["exact"].is_null()                  ? computed["decimal"]
-                                                             : computed["exact"];
+              : computed["exact"].is_null()                ? computed["decimal"]
+                                                           : computed["exact"];
 }
 
 }  // namespace

@@ -21,8 +21,7 @@ const nlohmann::json& thesis_errata_notes();
 // document of theory_document()). Each result: {"where", "what", "quantity", "printed", "exact", "status",
 // "reason", "comparison"}; status is "confirmed", "erratum", or "unresolved" (the quantity path names nothing
 // in the document -- a bug in the data file or in the theory, which the tests reject).
-nlohmann::json check_thesis_values(const nlohmann::json& theory, const nlohmann::json& printed,
-                                   const nlohmann::json& errata_notes);
+nlohmann::json check_thesis_values(const nlohmann::json& theory, const nlohmann::json& printed, const nlohmann::json& errata_notes);
 
 // A parameter the thesis specifies (an entry with "role": "input", e.g. "sim/table15/sphere_radius"),
 // exactly. Throws std::out_of_range naming the quantity if the data file has no such input.
