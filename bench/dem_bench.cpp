@@ -8,6 +8,7 @@
 #include "lib/packing/hcp.hpp"
 
 namespace dem = grainproof::dem;
+namespace math = grainproof::math;
 
 namespace {
 

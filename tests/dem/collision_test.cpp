@@ -10,6 +10,7 @@
 #include "lib/packing/packing.hpp"
 
 namespace dem = grainproof::dem;
+namespace math = grainproof::math;
 namespace gp = grainproof::packing;
 
 namespace {

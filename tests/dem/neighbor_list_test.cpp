@@ -15,6 +15,7 @@
 #include "tests/fixtures/dem.hpp"
 
 namespace dem = grainproof::dem;
+namespace math = grainproof::math;
 namespace gp = grainproof::packing;
 using grainproof::testing::table15_spec;
 

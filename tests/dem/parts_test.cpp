@@ -15,6 +15,7 @@
 #include "lib/physics/stress.hpp"
 
 namespace dem = grainproof::dem;
+namespace math = grainproof::math;
 namespace gp = grainproof::packing;
 
 namespace {

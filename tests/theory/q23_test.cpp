@@ -877,7 +877,7 @@ int side_of_pi_times(const mpq_class& c, const mpq_class& m) {
 // of q bits resolves: c = m / r rounded down and up to q bits (exact at q bits), so |c r - m| < 2^-q m,
 // for every q from 100 to 450: whatever precisions an evaluator works at, some of these sit right at
 // them. The expected side of m is decided exactly (Q23 sign) or, for pi, by side_of_pi_times.
-struct core::Boundary {
+struct Boundary {
   mpq_class m;
   double toward, away;               // double midpoints: the neighbours below / above m in magnitude
   std::string dec_toward, dec_away;  // decimal midpoints: the one-digit neighbours
@@ -885,7 +885,7 @@ struct core::Boundary {
 
 TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
   const mpq_class h(mpz_class(1), mpz_class(1) << 53);  // 2^-53, half an ulp of [1, 2)
-  const std::vector<core::Boundary> boundaries = {
+  const std::vector<Boundary> boundaries = {
       {1 + h, 1.0, 1.0 + std::ldexp(1.0, -52), "", ""},
       {1 + 3 * h, 1.0 + std::ldexp(1.0, -52), 1.0 + std::ldexp(1.0, -51), "", ""},
       {mpq_class(3, 2) + h, 1.5, 1.5 + std::ldexp(1.0, -52), "", ""},
@@ -898,7 +898,7 @@ TEST(Q23Double, DyadicMultiplesOfRadicalsNearRoundingBoundaries) {
   int above = 0, below = 0;
   for (int b = 0; b < 4; ++b) {
     const mpq_class r = rounded(700, radicand[b], MPFR_RNDN);  // only to aim c near m / r
-    for (const core::Boundary& bd : boundaries) {
+    for (const Boundary& bd : boundaries) {
       for (mpfr_prec_t q = 100; q <= 450; q += 1) {
         for (mpfr_rnd_t dir : {MPFR_RNDD, MPFR_RNDU}) {
           const mpq_class c = to_mpq_rounded(bd.m / r, q, dir);
