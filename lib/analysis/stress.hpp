@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lib/analysis/contacts.hpp"
+#include "lib/physics/stress.hpp"
 
 namespace grainproof::analysis {
 
@@ -18,9 +19,8 @@ namespace grainproof::analysis {
 template <class T>
 math::Mat3<T> stress(const ContactNetwork<T>& net, const T& volume) {
   math::Mat3<T> s;
-  for (const auto& c : net.contacts) s -= math::outer(c.branch, c.normal) * c.force;
-  s *= T(1) / volume;
-  return s;
+  for (const auto& c : net.contacts) physics::add_branch_contact_stress(s, c.branch, c.normal, c.force);
+  return physics::stress_from_sum(s, volume);
 }
 
 // eq. (11) over the spheres with in[p] != 0, volume V of the selection.
@@ -32,10 +32,9 @@ math::Mat3<T> stress(const core::PointSet<T>& ps, const ContactNetwork<T>& net, 
     if (in[c.i]) w += ps.radius[c.i] - c.overlap / T(2);
     if (in[c.j]) w += ps.radius[c.j] - c.overlap / T(2);
     if (w == T(0)) continue;
-    s -= math::outer(c.normal, c.normal) * (w * c.force);
+    physics::add_normal_contact_stress(s, w, c.normal, c.force);
   }
-  s *= T(1) / volume;
-  return s;
+  return physics::stress_from_sum(s, volume);
 }
 
 }  // namespace grainproof::analysis

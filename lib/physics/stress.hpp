@@ -30,6 +30,18 @@ void add_normal_contact_stress(math::Mat3<T>& sum, const T& branch_length, const
     }
 }
 
+// eq. (11): a repulsive contact given by its branch vector l (sphere 1 to 2), unit normal n = l/|l| and force f >= 0:
+// -(l_p n_q) f, each product rounded on its own (the analysis of a snapshot, whose contacts carry l itself)
+template <class T>
+void add_branch_contact_stress(math::Mat3<T>& sum, const math::Vec3<T>& branch, const math::Vec3<T>& normal, const T& repulsive_force) {
+  for (std::size_t p = 0; p < 3; ++p)
+    for (std::size_t q = 0; q < 3; ++q) {
+      T term = branch[p] * normal[q];
+      term *= repulsive_force;
+      sum(p, q) -= term;
+    }
+}
+
 // eq. (11): the sum over the contacts divided by the volume
 template <class T>
 math::Mat3<T> stress_from_sum(math::Mat3<T> sum, const T& volume) {

@@ -512,7 +512,7 @@ void expect_error(const std::string& extra, const std::vector<std::string>& part
 TEST(VtkStrain, BadValuesAreRejectedNamingKeyValueAndRule) {
   expect_error("vtk_strain = [\"bagi\", \"satake\"]\n",
                {"bad.toml", "output.vtk_strain = \"satake\"", "must be one of \"bagi\", \"bestfit\""});
-  expect_error("vtk_strain = [\"bestfit\"]\n", {"output.vtk_strain = \"bestfit\"", "did you mean \"bestfit\""});
+  expect_error("vtk_strain = [\"best_fit\"]\n", {"output.vtk_strain = \"best_fit\"", "did you mean \"bestfit\""});  // one spelling: bestfit
   expect_error("vtk_strain = \"bagi\"\n", {"output.vtk_strain = \"bagi\"", "must be an array of strings"});
   expect_error("vtk_strain = [\"bagi\", \"bagi\"]\n", {"output.vtk_strain = \"bagi\"", "listed twice"});
   expect_error("vtk_strain = [\"bagi\"]\n", {"output.vtk_strain", "needs \"vtk\" in output.files"}, "files = [\"data\"]");
