@@ -109,13 +109,162 @@ T sphere_box_by_slices(const math::Vec3<T>& c, const T& r, const analysis::Align
   return up.volume + down.volume;
 }
 
+// sec. 4.4.2, Fig. 25, Table 7: moving_average_D, _D_S, _D_independent, _D_slices_error; records one stage.
+template <class T>
+void moving_average_observables(const Case& c, const core::PointSet<T>& ps, const analysis::AlignedBox<T>& whole, const T& a, const T& ball,
+                                std::map<std::string, T>& vars, RunRecord& rec) {
+  using std::abs;
+  auto t = std::chrono::steady_clock::now();
+  const auto sh = vars.find("shifts");
+  const int K = sh == vars.end() ? 11 : static_cast<int>(std::llround(static_cast<double>(sh->second)));
+  if (K < 1) throw std::invalid_argument(c.path + ": run variable shifts = " + std::to_string(K) + ": must be >= 1");
+  for (const char* dir : {"x", "y", "z", "diagonal"}) {
+    analysis::MovingAverageOptions opt;
+    opt.direction = analysis::parse_shift_direction(dir);
+    opt.samples = K;
+    opt.divisions = 2;  // 3 x 3 x 3 (sec. 5.2.1)
+    const auto ma = analysis::moving_average(ps, whole, opt);
+    const std::string base = std::string("moving_average_") + dir;
+    vars[base] = ma.average;
+    T independent(0), worst(0);
+    for (int s = 0; s < K; ++s) {
+      const auto& sample = ma.samples[static_cast<std::size_t>(s)];
+      vars[base + "_" + std::to_string(s + 1)] = sample.fraction;
+      T solid(0);
+      for (std::size_t p = 0; p < ps.size(); ++p) solid += sphere_box_by_slices(ps.position[p], a, sample.box, T(1e-13) * ball);
+      const T f = solid / sample.box.volume();
+      independent += f;
+      if (abs(T(f - sample.fraction)) > worst) worst = abs(T(f - sample.fraction));
+    }
+    vars[base + "_independent"] = independent / T(K);
+    vars[base + "_slices_error"] = worst;  // largest |closed form - slices| over the K cells
+  }
+  rec.stages.push_back({"moving average (4 directions x " + std::to_string(K) + " cells, closed form and slices)", seconds_since(t), 0});
+}
+
+// The center sub-cell of d divisions (d = 0: the whole box): cell_*_dD and emt_*_dD against the affine theory.
+template <class T>
+void emt_cell_observables(const Case& c, const core::PointSet<T>& ps, const analysis::ContactNetwork<T>& net,
+                          const analysis::AlignedBox<T>& whole, int d, const T& a, const T& k, const T& ball, const T& phi_lattice,
+                          const analysis::Voigt<T>& affine, std::map<std::string, T>& vars) {
+  const std::string sfx = "_d" + std::to_string(d);
+  const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::center_cell(whole, d, analysis::EvenCenter::upper);
+  const T V = cell.volume();
+  std::vector<T> w(ps.size(), T(1));
+  T spheres(0), wall_spheres(0);
+  for (std::size_t p = 0; p < ps.size(); ++p) {
+    if (d > 0) w[p] = analysis::sphere_box_volume(ps.position[p], a, cell).volume / ball;
+    spheres += w[p];
+    if (net.of_sphere[p].size() < 12) wall_spheres += w[p];
+  }
+  // eq. (74), each sphere's contacts with the sphere's weight and l^2 / 2
+  analysis::Voigt<T> C;
+  for (const auto& ct : net.contacts) {
+    const T share = w[ct.i] + w[ct.j];
+    if (!(share > T(0))) continue;
+    C += math::nnnn_voigt(ct.normal) * (share * k * ct.length * ct.length / T(2));
+  }
+  C *= T(1) / V;
+  const T fraction = spheres * ball / V;
+  vars["cell_volume" + sfx] = V;
+  vars["cell_spheres" + sfx] = spheres;
+  vars["cell_fraction" + sfx] = fraction;
+  vars["cell_wall_spheres" + sfx] = wall_spheres;
+  if (!(spheres > T(0))) throw std::invalid_argument(c.path + ": divisions " + std::to_string(d) + ": the center cell holds no sphere");
+  const analysis::Voigt<T> Cc = analysis::density_corrected(C, fraction, phi_lattice);  // sec. 5.2.4
+  for (std::size_t I = 0; I < 6; ++I)
+    for (std::size_t J = 0; J < 6; ++J) {
+      const std::string ij = std::to_string(I + 1) + std::to_string(J + 1);
+      vars["emt_" + ij + sfx] = C(I, J);
+      vars["emt_corrected_" + ij + sfx] = Cc(I, J);
+    }
+  vars["emt_deviation" + sfx] = analysis::max_deviation(C, affine).relative;
+  vars["emt_corrected_deviation" + sfx] = analysis::max_deviation(Cc, affine).relative;
+}
+
+// eqs. (74), (147)-(151), Table 14; eqs. (156)-(158): phi_lattice and the cells of 0..8 divisions; records one stage.
+template <class T>
+void emt_observables(const Case& c, const core::PointSet<T>& ps, const analysis::ContactNetwork<T>& net,
+                     const analysis::AlignedBox<T>& whole, const T& a, const T& l, const T& k, const T& ball,
+                     std::map<std::string, T>& vars, RunRecord& rec) {
+  using std::sqrt;
+  auto t = std::chrono::steady_clock::now();
+  const T Vp = sqrt(T(2)) * l * l * l / T(2);  // eq. (88): unit cell sqrt2 l^3 holds 2 spheres
+  const T phi_lattice = ball / Vp;
+  vars["phi_lattice"] = phi_lattice;
+  // the affine theory: eq. (74) over the perfect lattice, (1/V_p) (k l^2 / 2) sum of the 12 exact nnnn
+  analysis::Voigt<T> affine;
+  for (const auto& n : exact_normals<T>(theory::Layer::A)) affine += math::nnnn_voigt(n);
+  affine *= k * l * l / (T(2) * Vp);
+  for (int d = 0; d <= 8; ++d) emt_cell_observables(c, ps, net, whole, d, a, k, ball, phi_lattice, affine, vars);
+  rec.stages.push_back({"static EMT (eq. 74) of the whole box and the center cells of 1..8 divisions", seconds_since(t), 0});
+}
+
+// Matches sphere p's twelve contacts (mine) to the exact normals of one layer in row order: row_of[r] is the
+// index into mine of the unused contact nearest in direction to normal r; returns the largest distance.
+template <class T>
+T match_rows(const analysis::ContactNetwork<T>& net, const std::vector<std::size_t>& mine, std::size_t p,
+             const std::array<math::Vec3<T>, 12>& exact, std::array<std::size_t, 12>& row_of) {
+  using std::sqrt;
+  T err(0);
+  std::array<char, 12> used{};
+  for (std::size_t r = 0; r < 12; ++r) {
+    std::size_t best = 0;
+    T bd(-1);
+    for (std::size_t q = 0; q < 12; ++q) {
+      if (used[q]) continue;
+      const auto& ct = net.contacts[mine[q]];
+      const math::Vec3<T> d = (ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal)) - exact[r];
+      const T e = sqrt(math::dot(d, d));
+      if (bd < T(0) || e < bd) bd = e, best = q;
+    }
+    used[best] = 1;
+    row_of[r] = best;
+    if (bd > err) err = bd;
+  }
+  return err;
+}
+
+// Tables 9-12: sphere_row_R_other, _R_nK, _R_overlap, sphere_row_error, sphere_row_layer_B.
+template <class T>
+void sphere_row_observables(const Case& c, const core::PointSet<T>& ps, const analysis::ContactNetwork<T>& net,
+                            std::map<std::string, T>& vars) {
+  const auto s = vars.find("sphere");
+  if (s == vars.end()) throw std::invalid_argument(c.path + ": sphere_row_ observables need the run variable sphere = ID");
+  const double id = static_cast<double>(s->second);
+  if (!(id >= 1 && id <= static_cast<double>(ps.size())) || id != std::floor(id))
+    throw std::invalid_argument(c.path + ": run variable sphere = " + std::to_string(id) + ": must be a sphere number 1.." +
+                                std::to_string(ps.size()));
+  // Row R is the contact whose normal is nearest to the theory's normal R of the sphere's layer (each used
+  // once; the layer whose largest distance is smaller): the theory lists normals_A / normals_B in the
+  // thesis' row order, and matching by direction keeps a relaxed normal whose n_1 of a few 1e-6 in its row.
+  const std::size_t p = static_cast<std::size_t>(id) - 1;
+  const auto& mine = net.of_sphere[p];
+  if (mine.size() != 12)
+    throw std::invalid_argument(c.path + ": sphere " + std::to_string(p + 1) + " has " + std::to_string(mine.size()) +
+                                " sphere contacts, not the 12 rows of Tables 9-12");
+  const std::array<math::Vec3<T>, 12> exact[2] = {exact_normals<T>(theory::Layer::A), exact_normals<T>(theory::Layer::B)};
+  std::array<std::size_t, 12> row_of[2];
+  T err[2] = {T(0), T(0)};
+  for (int L = 0; L < 2; ++L) err[L] = match_rows(net, mine, p, exact[L], row_of[L]);
+  const int layer = err[1] < err[0] ? 1 : 0;
+  for (std::size_t r = 0; r < 12; ++r) {
+    const auto& ct = net.contacts[mine[row_of[layer][r]]];
+    const std::string base = "sphere_row_" + std::to_string(r + 1) + "_";
+    vars[base + "other"] = T(static_cast<double>(analysis::sphere_id(ps, ct.i == p ? ct.j : ct.i)));
+    const math::Vec3<T> n = ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal);
+    for (std::size_t q = 0; q < 3; ++q) vars[base + "n" + std::to_string(q + 1)] = n[q];
+    vars[base + "overlap"] = ct.overlap;
+  }
+  vars["sphere_row_layer_B"] = T(static_cast<double>(layer));
+  vars["sphere_row_error"] = err[layer];
+}
+
 }  // namespace static_detail
 
 // The static-snapshot observables of the final state (see the header comment); records one stage per family.
 template <class T>
 void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<std::string, T>& vars, RunRecord& rec) {
-  using std::abs;
-  using std::sqrt;
   namespace sd = static_detail;
   const bool want_ma = sd::names(c, {"moving_average_"});
   const bool want_emt = sd::names(c, {"emt_", "cell_", "phi_lattice"});
@@ -127,135 +276,15 @@ void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<st
   const T ball = T(4) / T(3) * math::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);
 
-  if (want_ma) {  // sec. 4.4.2, Fig. 25, Table 7
-    auto t = std::chrono::steady_clock::now();
-    const auto sh = vars.find("shifts");
-    const int K = sh == vars.end() ? 11 : static_cast<int>(std::llround(static_cast<double>(sh->second)));
-    if (K < 1) throw std::invalid_argument(c.path + ": run variable shifts = " + std::to_string(K) + ": must be >= 1");
-    for (const char* dir : {"x", "y", "z", "diagonal"}) {
-      analysis::MovingAverageOptions opt;
-      opt.direction = analysis::parse_shift_direction(dir);
-      opt.samples = K;
-      opt.divisions = 2;  // 3 x 3 x 3 (sec. 5.2.1)
-      const auto ma = analysis::moving_average(ps, whole, opt);
-      const std::string base = std::string("moving_average_") + dir;
-      vars[base] = ma.average;
-      T independent(0), worst(0);
-      for (int s = 0; s < K; ++s) {
-        const auto& sample = ma.samples[static_cast<std::size_t>(s)];
-        vars[base + "_" + std::to_string(s + 1)] = sample.fraction;
-        T solid(0);
-        for (std::size_t p = 0; p < ps.size(); ++p) solid += sd::sphere_box_by_slices(ps.position[p], a, sample.box, T(1e-13) * ball);
-        const T f = solid / sample.box.volume();
-        independent += f;
-        if (abs(T(f - sample.fraction)) > worst) worst = abs(T(f - sample.fraction));
-      }
-      vars[base + "_independent"] = independent / T(K);
-      vars[base + "_slices_error"] = worst;  // largest |closed form - slices| over the K cells
-    }
-    rec.stages.push_back(
-        {"moving average (4 directions x " + std::to_string(K) + " cells, closed form and slices)", sd::seconds_since(t), 0});
-  }
+  if (want_ma) sd::moving_average_observables(c, ps, whole, a, ball, vars, rec);
 
   if (!want_emt && !want_rows) return;
   auto tc = std::chrono::steady_clock::now();
   const analysis::ContactNetwork<T> net = analysis::find_contacts(ps, k);
   rec.stages.push_back({"contact network (" + std::to_string(net.contacts.size()) + " sphere contacts)", sd::seconds_since(tc), 0});
 
-  if (want_emt) {  // eqs. (74), (147)-(151), Table 14; eqs. (156)-(158)
-    auto t = std::chrono::steady_clock::now();
-    const T Vp = sqrt(T(2)) * l * l * l / T(2);  // eq. (88): unit cell sqrt2 l^3 holds 2 spheres
-    const T phi_lattice = ball / Vp;
-    vars["phi_lattice"] = phi_lattice;
-    // the affine theory: eq. (74) over the perfect lattice, (1/V_p) (k l^2 / 2) sum of the 12 exact nnnn
-    analysis::Voigt<T> affine;
-    for (const auto& n : sd::exact_normals<T>(theory::Layer::A)) affine += math::nnnn_voigt(n);
-    affine *= k * l * l / (T(2) * Vp);
-    for (int d = 0; d <= 8; ++d) {
-      const std::string sfx = "_d" + std::to_string(d);
-      const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::center_cell(whole, d, analysis::EvenCenter::upper);
-      const T V = cell.volume();
-      std::vector<T> w(ps.size(), T(1));
-      T spheres(0), wall_spheres(0);
-      for (std::size_t p = 0; p < ps.size(); ++p) {
-        if (d > 0) w[p] = analysis::sphere_box_volume(ps.position[p], a, cell).volume / ball;
-        spheres += w[p];
-        if (net.of_sphere[p].size() < 12) wall_spheres += w[p];
-      }
-      // eq. (74), each sphere's contacts with the sphere's weight and l^2 / 2
-      analysis::Voigt<T> C;
-      for (const auto& ct : net.contacts) {
-        const T share = w[ct.i] + w[ct.j];
-        if (!(share > T(0))) continue;
-        C += math::nnnn_voigt(ct.normal) * (share * k * ct.length * ct.length / T(2));
-      }
-      C *= T(1) / V;
-      const T fraction = spheres * ball / V;
-      vars["cell_volume" + sfx] = V;
-      vars["cell_spheres" + sfx] = spheres;
-      vars["cell_fraction" + sfx] = fraction;
-      vars["cell_wall_spheres" + sfx] = wall_spheres;
-      if (!(spheres > T(0))) throw std::invalid_argument(c.path + ": divisions " + std::to_string(d) + ": the center cell holds no sphere");
-      const analysis::Voigt<T> Cc = analysis::density_corrected(C, fraction, phi_lattice);  // sec. 5.2.4
-      for (std::size_t I = 0; I < 6; ++I)
-        for (std::size_t J = 0; J < 6; ++J) {
-          const std::string ij = std::to_string(I + 1) + std::to_string(J + 1);
-          vars["emt_" + ij + sfx] = C(I, J);
-          vars["emt_corrected_" + ij + sfx] = Cc(I, J);
-        }
-      vars["emt_deviation" + sfx] = analysis::max_deviation(C, affine).relative;
-      vars["emt_corrected_deviation" + sfx] = analysis::max_deviation(Cc, affine).relative;
-    }
-    rec.stages.push_back({"static EMT (eq. 74) of the whole box and the center cells of 1..8 divisions", sd::seconds_since(t), 0});
-  }
-
-  if (want_rows) {  // Tables 9-12
-    const auto s = vars.find("sphere");
-    if (s == vars.end()) throw std::invalid_argument(c.path + ": sphere_row_ observables need the run variable sphere = ID");
-    const double id = static_cast<double>(s->second);
-    if (!(id >= 1 && id <= static_cast<double>(ps.size())) || id != std::floor(id))
-      throw std::invalid_argument(c.path + ": run variable sphere = " + std::to_string(id) + ": must be a sphere number 1.." +
-                                  std::to_string(ps.size()));
-    // Row R is the contact whose normal is nearest to the theory's normal R of the sphere's layer (each used
-    // once; the layer whose largest distance is smaller): the theory lists normals_A / normals_B in the
-    // thesis' row order, and matching by direction keeps a relaxed normal whose n_1 of a few 1e-6 in its row.
-    const std::size_t p = static_cast<std::size_t>(id) - 1;
-    const auto& mine = net.of_sphere[p];
-    if (mine.size() != 12)
-      throw std::invalid_argument(c.path + ": sphere " + std::to_string(p + 1) + " has " + std::to_string(mine.size()) +
-                                  " sphere contacts, not the 12 rows of Tables 9-12");
-    const std::array<math::Vec3<T>, 12> exact[2] = {sd::exact_normals<T>(theory::Layer::A), sd::exact_normals<T>(theory::Layer::B)};
-    std::array<std::size_t, 12> row_of[2];
-    T err[2] = {T(0), T(0)};
-    for (int L = 0; L < 2; ++L) {
-      std::array<char, 12> used{};
-      for (std::size_t r = 0; r < 12; ++r) {
-        std::size_t best = 0;
-        T bd(-1);
-        for (std::size_t q = 0; q < 12; ++q) {
-          if (used[q]) continue;
-          const auto& ct = net.contacts[mine[q]];
-          const math::Vec3<T> d = (ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal)) - exact[L][r];
-          const T e = sqrt(math::dot(d, d));
-          if (bd < T(0) || e < bd) bd = e, best = q;
-        }
-        used[best] = 1;
-        row_of[L][r] = best;
-        if (bd > err[L]) err[L] = bd;
-      }
-    }
-    const int layer = err[1] < err[0] ? 1 : 0;
-    for (std::size_t r = 0; r < 12; ++r) {
-      const auto& ct = net.contacts[mine[row_of[layer][r]]];
-      const std::string base = "sphere_row_" + std::to_string(r + 1) + "_";
-      vars[base + "other"] = T(static_cast<double>(analysis::sphere_id(ps, ct.i == p ? ct.j : ct.i)));
-      const math::Vec3<T> n = ct.i == p ? ct.normal : math::Vec3<T>(-ct.normal);
-      for (std::size_t q = 0; q < 3; ++q) vars[base + "n" + std::to_string(q + 1)] = n[q];
-      vars[base + "overlap"] = ct.overlap;
-    }
-    vars["sphere_row_layer_B"] = T(static_cast<double>(layer));
-    vars["sphere_row_error"] = err[layer];
-  }
+  if (want_emt) sd::emt_observables(c, ps, net, whole, a, l, k, ball, vars, rec);
+  if (want_rows) sd::sphere_row_observables(c, ps, net, vars);
 }
 
 }  // namespace grainproof::validation
