@@ -196,6 +196,152 @@ double uniform_pm1(std::uint64_t& state) {
   return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
 }
 
+toml::table parse_toml(std::string_view text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
+    throw std::invalid_argument(os.str());
+  }
+}
+
+// [packing]: lattice, boundary, n p q (bounded before the packing is allocated), radius, overlap; builds the packing
+void parse_packing(const Ctx& cx, const toml::table& pk, Scene& sc) {
+  const std::string& name = cx.file;
+  sc.lattice = get_string(cx, pk, "packing", "lattice", {"hcp", "fcc", "sc"}, "hcp");
+  sc.boundary = get_string(cx, pk, "packing", "boundary", {"periodic", "walls"}, "periodic");
+  const long n = get_int(cx, pk, "packing", "n", true, 0), p = get_int(cx, pk, "packing", "p", true, 0),
+             q = get_int(cx, pk, "packing", "q", true, 0);
+  for (auto [key, val] : {std::pair{"n", n}, std::pair{"p", p}, std::pair{"q", q}})
+    if (val < 1 || val > 100000) cx.fail(std::string("packing.") + key, *pk.get(key), "must be an integer in 1..100000");
+  // 4 n p q spheres (periodic; walls fewer): bounded before the packing is allocated (found by tests/fuzz)
+  if (4.0 * double(n) * double(p) * double(q) > kMaxSpheres)
+    cx.fail("packing.n", *pk.get("n"),
+            fmt::format("4 n p q = {:.3g} spheres (n = {}, p = {}, q = {}): must be <= {:.0e} on one machine", 4.0 * n * p * q, n, p, q,
+                        kMaxSpheres));
+  sc.system.radius = positive(cx, pk, "packing", "radius", true, 0, false);
+  sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
+  if (!(sc.system.overlap < sc.system.radius)) cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
+  try {
+    if (sc.lattice == "hcp" && sc.boundary == "periodic")
+      sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
+    else if (sc.lattice == "hcp")
+      sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
+    else if (sc.boundary == "walls")
+      cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
+    else if (sc.lattice == "fcc")
+      sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
+    else
+      sc.system.packing = packing::sc_periodic(int(n), int(p), int(q));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
+  }
+}
+
+void parse_material(const Ctx& cx, const toml::table& m, Scene& sc) {
+  sc.system.material.density = positive(cx, m, "material", "density", true, 0, false);
+  sc.system.material.stiffness = positive(cx, m, "material", "stiffness", true, 0, false);
+  sc.system.material.dashpot = positive(cx, m, "material", "dashpot", false, 0.0, true);
+  sc.system.material.background_damping = positive(cx, m, "material", "background_damping", false, 0.0, true);
+}
+
+void parse_run(const Ctx& cx, const toml::table& run, Scene& sc) {
+  sc.duration = positive(cx, run, "run", "duration", true, 0, true);
+  if (const toml::node* dt = run.get("dt")) {
+    if (auto s = dt->as_string()) {
+      if (s->get() != "auto") cx.fail("run.dt", *dt, "must be \"auto\" (t_c/50, eq. 117) or a number of seconds");
+    } else {
+      sc.system.dt = positive(cx, run, "run", "dt", false, 0, false);
+      sc.dt_auto = false;
+    }
+  }
+  const std::string prec = get_string(cx, run, "run", "precision", {"double", "quad", "mpfr50"}, "double");
+  sc.precision = prec == "double" ? math::Precision::double_ : prec == "quad" ? math::Precision::quad : math::Precision::mpfr50;
+  sc.system.skin = run.get("skin") ? positive(cx, run, "run", "skin", false, 0, false) : -1.0;
+  sc.system.gravity = get_vec3(cx, run, "run", "gravity");
+  if (const toml::node* r = run.get("remap")) {
+    if (!r->as_boolean()) cx.fail("run.remap", *r, "must be true or false");
+    sc.system.remap = r->as_boolean()->get();
+  }
+}
+
+// [initial]: a seeded random velocity without net momentum, plus a uniform one
+void parse_initial(const Ctx& cx, const toml::table& in, Scene& sc) {
+  const double vr = positive(cx, in, "initial", "random_velocity", false, 0.0, true);
+  const long seed = get_int(cx, in, "initial", "seed", false, 1);
+  const auto v = get_vec3(cx, in, "initial", "velocity");
+  const std::size_t N = sc.system.packing.size();
+  if (vr > 0 || v != std::array<double, 3>{0, 0, 0}) {
+    std::uint64_t state = static_cast<std::uint64_t>(seed);
+    std::vector<std::array<double, 3>> vel(N);
+    std::array<double, 3> mean{};
+    for (auto& x : vel)
+      for (std::size_t k = 0; k < 3; ++k) {
+        x[k] = vr > 0 ? vr * uniform_pm1(state) : 0.0;
+        mean[k] += x[k] / static_cast<double>(N);
+      }
+    for (auto& x : vel)
+      for (std::size_t k = 0; k < 3; ++k) x[k] += v[k] - mean[k];  // random part without net momentum
+    sc.system.initial_velocity = std::move(vel);
+  }
+}
+
+void parse_relax(const Ctx& cx, const toml::table& rx, Scene& sc) {
+  sc.relax.enabled = true;
+  sc.relax.kinetic_energy_below = positive(cx, rx, "relax", "kinetic_energy_below", true, 0, false);
+  sc.relax.time_limit = positive(cx, rx, "relax", "time_limit", true, 0, false);
+  sc.relax.check_every = positive(cx, rx, "relax", "check_every", false, 0.0, false);
+}
+
+// [[load]]: one table per moved boundary
+void parse_loads(const Ctx& cx, const toml::node& ln, Scene& sc) {
+  auto arr = ln.as_array();
+  if (!arr) cx.fail("load", ln, "must be an array of tables [[load]]");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    auto t = arr->get(i)->as_table();
+    if (!t) cx.fail("load", *arr->get(i), "must be an array of tables [[load]]");
+    check_keys(cx, *t, "load");
+    const std::vector<std::string> names = sc.boundary == "periodic" ? std::vector<std::string>{"x+", "y+", "z+"}
+                                                                     : std::vector<std::string>{"x-", "x+", "y-", "y+", "z-", "z+"};
+    if (!t->get("boundary")) cx.fail("load.boundary", "", "missing (required)");
+    const std::string b = get_string(cx, *t, "load", "boundary", names, "");
+    if (!seen.insert(b).second) cx.fail("load.boundary", *t->get("boundary"), "two loads move the same boundary");
+    dem::Load ld;
+    ld.axis = b[0] - 'x';
+    ld.side = b[1] == '+' ? +1 : -1;
+    ld.amplitude = get_number(cx, *t, "load", "amplitude", true, 0);
+    ld.period = positive(cx, *t, "load", "period", true, 0, false);
+    ld.start = positive(cx, *t, "load", "start", false, 0.0, true);
+    sc.system.loads.push_back(ld);
+  }
+}
+
+// [output]: after [relax] and [packing] (its rules refer to both)
+void parse_output(const Ctx& cx, const toml::table& o, Scene& sc) {
+  sc.output.every = positive(cx, o, "output", "every", false, 0.0, true);
+  sc.output.observables = get_list(cx, o, "output", "observables", kObservables);
+  sc.output.files = get_list(cx, o, "output", "files", kFiles);
+  sc.output.digits = static_cast<int>(get_int(cx, o, "output", "digits", false, 17));
+  if (sc.output.digits < 6 || sc.output.digits > 40) cx.fail("output.digits", *o.get("digits"), "must be in 6..40");
+  sc.output.name = get_string(cx, o, "output", "name", {}, "grainproof");
+  if (sc.output.name.empty() || sc.output.name.find_first_of("/\\ ") != std::string::npos)
+    cx.fail("output.name", *o.get("name"), "must be a plain file stem (no slash or space)");
+  sc.output.vtk_strain = get_list(cx, o, "output", "vtk_strain", vtk_strain_names());
+  if (!sc.output.vtk_strain.empty() && !sc.output.writes("vtk"))
+    cx.fail("output.vtk_strain", *o.get("vtk_strain"), "needs \"vtk\" in output.files (the strains go into the .vtu files)");
+  sc.output.vtk_strain_reference = get_string(cx, o, "output", "vtk_strain_reference", {"initial", "relaxed"}, "initial");
+  if (o.get("vtk_strain_reference") && sc.output.vtk_strain.empty())
+    cx.fail("output.vtk_strain_reference", *o.get("vtk_strain_reference"),
+            "needs output.vtk_strain (it is the reference of those strains)");
+  if (sc.output.vtk_strain_reference == "relaxed" && !sc.relax.enabled)
+    cx.fail("output.vtk_strain_reference", *o.get("vtk_strain_reference"),
+            "needs a [relax] table (the reference is the state at the end of the relaxation)");
+  if (sc.output.wants("wall_forces") && sc.boundary != "walls")
+    cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
+}
+
 }  // namespace
 
 bool OutputSpec::wants(std::string_view o) const { return std::find(observables.begin(), observables.end(), o) != observables.end(); }
@@ -226,14 +372,7 @@ const std::vector<std::string>& scene_keys() {
 
 Scene parse_scene(std::string_view text, const std::string& name) {
   Ctx cx{name};
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: " << e.description();
-    throw std::invalid_argument(os.str());
-  }
+  const toml::table root = parse_toml(text, name);
   check_keys(cx, root, "");
   Scene sc;
   sc.path = name;
@@ -241,142 +380,13 @@ Scene parse_scene(std::string_view text, const std::string& name) {
     if (!d->as_string()) cx.fail("description", *d, "must be a string");
     sc.description = d->as_string()->get();
   }
-
-  // [packing]
-  const toml::table& pk = *sub(cx, root, "packing", true);
-  sc.lattice = get_string(cx, pk, "packing", "lattice", {"hcp", "fcc", "sc"}, "hcp");
-  sc.boundary = get_string(cx, pk, "packing", "boundary", {"periodic", "walls"}, "periodic");
-  const long n = get_int(cx, pk, "packing", "n", true, 0), p = get_int(cx, pk, "packing", "p", true, 0),
-             q = get_int(cx, pk, "packing", "q", true, 0);
-  for (auto [key, val] : {std::pair{"n", n}, std::pair{"p", p}, std::pair{"q", q}})
-    if (val < 1 || val > 100000) cx.fail(std::string("packing.") + key, *pk.get(key), "must be an integer in 1..100000");
-  // 4 n p q spheres (periodic; walls fewer): bounded before the packing is allocated (found by tests/fuzz)
-  if (4.0 * double(n) * double(p) * double(q) > kMaxSpheres)
-    cx.fail("packing.n", *pk.get("n"),
-            fmt::format("4 n p q = {:.3g} spheres (n = {}, p = {}, q = {}): must be <= {:.0e} on one machine", 4.0 * n * p * q, n, p, q,
-                        kMaxSpheres));
-  sc.system.radius = positive(cx, pk, "packing", "radius", true, 0, false);
-  sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
-  if (!(sc.system.overlap < sc.system.radius)) cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
-  try {
-    if (sc.lattice == "hcp" && sc.boundary == "periodic")
-      sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
-    else if (sc.lattice == "hcp")
-      sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
-    else if (sc.boundary == "walls")
-      cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
-    else if (sc.lattice == "fcc")
-      sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
-    else
-      sc.system.packing = packing::sc_periodic(int(n), int(p), int(q));
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(name + ": " + e.what());
-  }
-
-  // [material]
-  if (const toml::table* m = sub(cx, root, "material", true)) {
-    sc.system.material.density = positive(cx, *m, "material", "density", true, 0, false);
-    sc.system.material.stiffness = positive(cx, *m, "material", "stiffness", true, 0, false);
-    sc.system.material.dashpot = positive(cx, *m, "material", "dashpot", false, 0.0, true);
-    sc.system.material.background_damping = positive(cx, *m, "material", "background_damping", false, 0.0, true);
-  }
-
-  // [run]
-  const toml::table& run = *sub(cx, root, "run", true);
-  sc.duration = positive(cx, run, "run", "duration", true, 0, true);
-  if (const toml::node* dt = run.get("dt")) {
-    if (auto s = dt->as_string()) {
-      if (s->get() != "auto") cx.fail("run.dt", *dt, "must be \"auto\" (t_c/50, eq. 117) or a number of seconds");
-    } else {
-      sc.system.dt = positive(cx, run, "run", "dt", false, 0, false);
-      sc.dt_auto = false;
-    }
-  }
-  const std::string prec = get_string(cx, run, "run", "precision", {"double", "quad", "mpfr50"}, "double");
-  sc.precision = prec == "double" ? math::Precision::double_ : prec == "quad" ? math::Precision::quad : math::Precision::mpfr50;
-  sc.system.skin = run.get("skin") ? positive(cx, run, "run", "skin", false, 0, false) : -1.0;
-  sc.system.gravity = get_vec3(cx, run, "run", "gravity");
-  if (const toml::node* r = run.get("remap")) {
-    if (!r->as_boolean()) cx.fail("run.remap", *r, "must be true or false");
-    sc.system.remap = r->as_boolean()->get();
-  }
-
-  // [initial]
-  if (const toml::table* in = sub(cx, root, "initial", false)) {
-    const double vr = positive(cx, *in, "initial", "random_velocity", false, 0.0, true);
-    const long seed = get_int(cx, *in, "initial", "seed", false, 1);
-    const auto v = get_vec3(cx, *in, "initial", "velocity");
-    const std::size_t N = sc.system.packing.size();
-    if (vr > 0 || v != std::array<double, 3>{0, 0, 0}) {
-      std::uint64_t state = static_cast<std::uint64_t>(seed);
-      std::vector<std::array<double, 3>> vel(N);
-      std::array<double, 3> mean{};
-      for (auto& x : vel)
-        for (std::size_t k = 0; k < 3; ++k) {
-          x[k] = vr > 0 ? vr * uniform_pm1(state) : 0.0;
-          mean[k] += x[k] / static_cast<double>(N);
-        }
-      for (auto& x : vel)
-        for (std::size_t k = 0; k < 3; ++k) x[k] += v[k] - mean[k];  // random part without net momentum
-      sc.system.initial_velocity = std::move(vel);
-    }
-  }
-
-  // [relax]
-  if (const toml::table* rx = sub(cx, root, "relax", false)) {
-    sc.relax.enabled = true;
-    sc.relax.kinetic_energy_below = positive(cx, *rx, "relax", "kinetic_energy_below", true, 0, false);
-    sc.relax.time_limit = positive(cx, *rx, "relax", "time_limit", true, 0, false);
-    sc.relax.check_every = positive(cx, *rx, "relax", "check_every", false, 0.0, false);
-  }
-
-  // [[load]]
-  if (const toml::node* ln = root.get("load")) {
-    auto arr = ln->as_array();
-    if (!arr) cx.fail("load", *ln, "must be an array of tables [[load]]");
-    std::set<std::string> seen;
-    for (std::size_t i = 0; i < arr->size(); ++i) {
-      auto t = arr->get(i)->as_table();
-      if (!t) cx.fail("load", *arr->get(i), "must be an array of tables [[load]]");
-      check_keys(cx, *t, "load");
-      const std::vector<std::string> names = sc.boundary == "periodic" ? std::vector<std::string>{"x+", "y+", "z+"}
-                                                                       : std::vector<std::string>{"x-", "x+", "y-", "y+", "z-", "z+"};
-      if (!t->get("boundary")) cx.fail("load.boundary", "", "missing (required)");
-      const std::string b = get_string(cx, *t, "load", "boundary", names, "");
-      if (!seen.insert(b).second) cx.fail("load.boundary", *t->get("boundary"), "two loads move the same boundary");
-      dem::Load ld;
-      ld.axis = b[0] - 'x';
-      ld.side = b[1] == '+' ? +1 : -1;
-      ld.amplitude = get_number(cx, *t, "load", "amplitude", true, 0);
-      ld.period = positive(cx, *t, "load", "period", true, 0, false);
-      ld.start = positive(cx, *t, "load", "start", false, 0.0, true);
-      sc.system.loads.push_back(ld);
-    }
-  }
-
-  // [output]
-  if (const toml::table* o = sub(cx, root, "output", false)) {
-    sc.output.every = positive(cx, *o, "output", "every", false, 0.0, true);
-    sc.output.observables = get_list(cx, *o, "output", "observables", kObservables);
-    sc.output.files = get_list(cx, *o, "output", "files", kFiles);
-    sc.output.digits = static_cast<int>(get_int(cx, *o, "output", "digits", false, 17));
-    if (sc.output.digits < 6 || sc.output.digits > 40) cx.fail("output.digits", *o->get("digits"), "must be in 6..40");
-    sc.output.name = get_string(cx, *o, "output", "name", {}, "grainproof");
-    if (sc.output.name.empty() || sc.output.name.find_first_of("/\\ ") != std::string::npos)
-      cx.fail("output.name", *o->get("name"), "must be a plain file stem (no slash or space)");
-    sc.output.vtk_strain = get_list(cx, *o, "output", "vtk_strain", vtk_strain_names());
-    if (!sc.output.vtk_strain.empty() && !sc.output.writes("vtk"))
-      cx.fail("output.vtk_strain", *o->get("vtk_strain"), "needs \"vtk\" in output.files (the strains go into the .vtu files)");
-    sc.output.vtk_strain_reference = get_string(cx, *o, "output", "vtk_strain_reference", {"initial", "relaxed"}, "initial");
-    if (o->get("vtk_strain_reference") && sc.output.vtk_strain.empty())
-      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"),
-              "needs output.vtk_strain (it is the reference of those strains)");
-    if (sc.output.vtk_strain_reference == "relaxed" && !sc.relax.enabled)
-      cx.fail("output.vtk_strain_reference", *o->get("vtk_strain_reference"),
-              "needs a [relax] table (the reference is the state at the end of the relaxation)");
-    if (sc.output.wants("wall_forces") && sc.boundary != "walls")
-      cx.fail("output.observables", "\"wall_forces\"", "needs packing.boundary = \"walls\"");
-  }
+  parse_packing(cx, *sub(cx, root, "packing", true), sc);
+  if (const toml::table* m = sub(cx, root, "material", true)) parse_material(cx, *m, sc);
+  parse_run(cx, *sub(cx, root, "run", true), sc);
+  if (const toml::table* in = sub(cx, root, "initial", false)) parse_initial(cx, *in, sc);
+  if (const toml::table* rx = sub(cx, root, "relax", false)) parse_relax(cx, *rx, sc);
+  if (const toml::node* ln = root.get("load")) parse_loads(cx, *ln, sc);
+  if (const toml::table* o = sub(cx, root, "output", false)) parse_output(cx, *o, sc);
   return sc;
 }
 
