@@ -57,21 +57,17 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-}  // namespace
+bool is_section(const std::string& l) {
+  const auto w = split(l);
+  return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0][0])) != 0;
+}
 
-LammpsData read_lammps_data(std::istream& is, const std::string& name) {
-  Reader r{is, name, 0, {}, {}, {}};
-  LammpsData d;
-  if (!r.next()) throw std::runtime_error(name + ": empty file (expected a LAMMPS data file: a title line, then the header)");
-  d.title = r.raw;
-  long n_atoms = -1;
+// The header after the title line: until the first section keyword (r.line holds it, or the file ended: returns
+// false). Sets the box; returns the number of atoms in n_atoms.
+bool read_header(Reader& r, LammpsData& d, long& n_atoms) {
+  n_atoms = -1;
   std::array<bool, 3> have_box{};
-  // header: until the first section keyword
   bool more = r.next_nonblank();
-  auto is_section = [](const std::string& l) {
-    const auto w = split(l);
-    return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0][0])) != 0;
-  };
   while (more && !is_section(r.line)) {
     const auto v = split(r.line);
     long x = 0;
@@ -95,89 +91,89 @@ LammpsData read_lammps_data(std::istream& is, const std::string& name) {
     }
     more = r.next_nonblank();
   }
-  if (n_atoms < 0) throw std::runtime_error(fmt::format("{}:{}: the header has no \"N atoms\" line", name, r.line_no));
+  if (n_atoms < 0) throw std::runtime_error(fmt::format("{}:{}: the header has no \"N atoms\" line", r.name, r.line_no));
   for (std::size_t k = 0; k < 3; ++k)
     if (!have_box[k])
-      throw std::runtime_error(fmt::format("{}:{}: the header has no \"{}lo {}hi\" line", name, r.line_no, "xyz"[k], "xyz"[k]));
-  const auto n = static_cast<std::size_t>(n_atoms);
-  std::map<long, std::size_t> index;  // id -> row in d
-  bool have_atoms = false;
-  while (more) {
-    const std::string section = r.line;
-    const std::string style = trim(r.comment);
-    if (!r.next()) r.truncated("a blank line after the section name \"" + section + "\"");
-    if (!r.line.empty()) r.fail("a blank line after the section name \"" + section + "\"");
-    if (section == "Atoms") {
-      if (!style.empty() && style != "sphere" && style != "atomic")
-        r.fail("atom style sphere or atomic in \"Atoms # <style>\" (found \"" + style + "\")");
-      d.atom_style = style.empty() ? "sphere" : style;
-      const bool sphere = d.atom_style == "sphere";
-      const std::size_t base = sphere ? 7 : 5;
-      d.id.resize(n);
-      d.type.resize(n);
-      d.position.resize(n);
-      if (sphere) {
-        d.radius.resize(n);
-        d.density.resize(n);
-      }
-      for (std::size_t a = 0; a < n; ++a) {
-        if (!r.next_nonblank()) r.truncated(fmt::format("atom line {} of {} in Atoms", a + 1, n));
-        const auto v = split(r.line);
-        const std::string what = sphere ? "\"id type diameter density x y z [ix iy iz]\"" : "\"id type x y z [ix iy iz]\"";
-        if (v.size() != base && v.size() != base + 3) r.fail(what);
-        long id = 0, type = 0;
-        if (!integer(v[0], id) || !integer(v[1], type)) r.fail(what + " with integer id and type");
-        if (!index.emplace(id, a).second) r.fail(fmt::format("a unique atom id (id {} appears twice)", id));
-        d.id[a] = id;
-        d.type[a] = static_cast<int>(type);
-        std::size_t c = 2;
-        if (sphere) {
-          double dia = 0, rho = 0;
-          if (!num(v[2], dia) || !(dia > 0)) r.fail("a positive diameter in column 3");
-          if (!num(v[3], rho) || !(rho > 0)) r.fail("a positive density in column 4");
-          d.radius[a] = dia / 2;
-          d.density[a] = rho;
-          c = 4;
-        }
-        for (std::size_t k = 0; k < 3; ++k) {
-          double x = 0;
-          if (!num(v[c + k], x)) r.fail(fmt::format("a number for {} in column {}", "xyz"[k], c + k + 1));
-          if (v.size() == base + 3) {
-            long im = 0;
-            if (!integer(v[base + k], im)) r.fail(fmt::format("an integer image flag in column {}", base + k + 1));
-            x += static_cast<double>(im) * (d.box[2 * k + 1] - d.box[2 * k]);
-          }
-          d.position[a][k] = x;
-        }
-      }
-      have_atoms = true;
-    } else if (section == "Velocities") {
-      if (!have_atoms) r.fail("the Atoms section before Velocities");
-      d.velocity.assign(n, {0, 0, 0});
-      for (std::size_t a = 0; a < n; ++a) {
-        if (!r.next_nonblank()) r.truncated(fmt::format("velocity line {} of {}", a + 1, n));
-        const auto v = split(r.line);
-        long id = 0;
-        if ((v.size() != 4 && v.size() != 7) || !integer(v[0], id)) r.fail("\"id vx vy vz [wx wy wz]\"");
-        const auto it = index.find(id);
-        if (it == index.end()) r.fail(fmt::format("the id of an atom in Atoms (id {} is not there)", id));
-        for (std::size_t k = 0; k < 3; ++k)
-          if (!num(v[1 + k], d.velocity[it->second][k])) r.fail(fmt::format("a number in column {}", k + 2));
-      }
-    } else {
-      // a section we do not use: its lines until the next blank line followed by a section name
-      more = false;
-      while (r.next_nonblank())
-        if (is_section(r.line)) {
-          more = true;
-          break;
-        }
-      continue;
-    }
-    more = r.next_nonblank();
+      throw std::runtime_error(fmt::format("{}:{}: the header has no \"{}lo {}hi\" line", r.name, r.line_no, "xyz"[k], "xyz"[k]));
+  return more;
+}
+
+// One line of the Atoms section: "id type diameter density x y z [ix iy iz]" (sphere) or "id type x y z [ix iy iz]"
+// (atomic), stored as row a; image flags unwrap the position by the box.
+void read_atom_line(Reader& r, LammpsData& d, std::size_t a, bool sphere, std::map<long, std::size_t>& index) {
+  const std::size_t base = sphere ? 7 : 5;
+  const auto v = split(r.line);
+  const std::string what = sphere ? "\"id type diameter density x y z [ix iy iz]\"" : "\"id type x y z [ix iy iz]\"";
+  if (v.size() != base && v.size() != base + 3) r.fail(what);
+  long id = 0, type = 0;
+  if (!integer(v[0], id) || !integer(v[1], type)) r.fail(what + " with integer id and type");
+  if (!index.emplace(id, a).second) r.fail(fmt::format("a unique atom id (id {} appears twice)", id));
+  d.id[a] = id;
+  d.type[a] = static_cast<int>(type);
+  std::size_t c = 2;
+  if (sphere) {
+    double dia = 0, rho = 0;
+    if (!num(v[2], dia) || !(dia > 0)) r.fail("a positive diameter in column 3");
+    if (!num(v[3], rho) || !(rho > 0)) r.fail("a positive density in column 4");
+    d.radius[a] = dia / 2;
+    d.density[a] = rho;
+    c = 4;
   }
-  if (!have_atoms) throw std::runtime_error(name + ": no Atoms section (expected \"Atoms # sphere\")");
-  // ascending ids
+  for (std::size_t k = 0; k < 3; ++k) {
+    double x = 0;
+    if (!num(v[c + k], x)) r.fail(fmt::format("a number for {} in column {}", "xyz"[k], c + k + 1));
+    if (v.size() == base + 3) {
+      long im = 0;
+      if (!integer(v[base + k], im)) r.fail(fmt::format("an integer image flag in column {}", base + k + 1));
+      x += static_cast<double>(im) * (d.box[2 * k + 1] - d.box[2 * k]);
+    }
+    d.position[a][k] = x;
+  }
+}
+
+// The Atoms section ("Atoms # <style>", style sphere or atomic, default sphere): n atom lines.
+void read_atoms(Reader& r, LammpsData& d, std::size_t n, const std::string& style, std::map<long, std::size_t>& index) {
+  if (!style.empty() && style != "sphere" && style != "atomic")
+    r.fail("atom style sphere or atomic in \"Atoms # <style>\" (found \"" + style + "\")");
+  d.atom_style = style.empty() ? "sphere" : style;
+  const bool sphere = d.atom_style == "sphere";
+  d.id.resize(n);
+  d.type.resize(n);
+  d.position.resize(n);
+  if (sphere) {
+    d.radius.resize(n);
+    d.density.resize(n);
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!r.next_nonblank()) r.truncated(fmt::format("atom line {} of {} in Atoms", a + 1, n));
+    read_atom_line(r, d, a, sphere, index);
+  }
+}
+
+// The Velocities section: n lines "id vx vy vz [wx wy wz]" of atoms already read.
+void read_velocities(Reader& r, LammpsData& d, std::size_t n, const std::map<long, std::size_t>& index) {
+  d.velocity.assign(n, {0, 0, 0});
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!r.next_nonblank()) r.truncated(fmt::format("velocity line {} of {}", a + 1, n));
+    const auto v = split(r.line);
+    long id = 0;
+    if ((v.size() != 4 && v.size() != 7) || !integer(v[0], id)) r.fail("\"id vx vy vz [wx wy wz]\"");
+    const auto it = index.find(id);
+    if (it == index.end()) r.fail(fmt::format("the id of an atom in Atoms (id {} is not there)", id));
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!num(v[1 + k], d.velocity[it->second][k])) r.fail(fmt::format("a number in column {}", k + 2));
+  }
+}
+
+// A section we do not use: its lines until the next blank line followed by a section name (false: the file ended).
+bool skip_section(Reader& r) {
+  while (r.next_nonblank())
+    if (is_section(r.line)) return true;
+  return false;
+}
+
+// Every per-atom vector in ascending id order.
+void sort_by_id(LammpsData& d, std::size_t n) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.id[a] < d.id[b]; });
@@ -192,6 +188,39 @@ LammpsData read_lammps_data(std::istream& is, const std::string& name) {
   permute(d.radius);
   permute(d.density);
   permute(d.velocity);
+}
+
+}  // namespace
+
+LammpsData read_lammps_data(std::istream& is, const std::string& name) {
+  Reader r{is, name, 0, {}, {}, {}};
+  LammpsData d;
+  if (!r.next()) throw std::runtime_error(name + ": empty file (expected a LAMMPS data file: a title line, then the header)");
+  d.title = r.raw;
+  long n_atoms = -1;
+  bool more = read_header(r, d, n_atoms);
+  const auto n = static_cast<std::size_t>(n_atoms);
+  std::map<long, std::size_t> index;  // id -> row in d
+  bool have_atoms = false;
+  while (more) {
+    const std::string section = r.line;
+    const std::string style = trim(r.comment);
+    if (!r.next()) r.truncated("a blank line after the section name \"" + section + "\"");
+    if (!r.line.empty()) r.fail("a blank line after the section name \"" + section + "\"");
+    if (section == "Atoms") {
+      read_atoms(r, d, n, style, index);
+      have_atoms = true;
+    } else if (section == "Velocities") {
+      if (!have_atoms) r.fail("the Atoms section before Velocities");
+      read_velocities(r, d, n, index);
+    } else {
+      more = skip_section(r);
+      continue;
+    }
+    more = r.next_nonblank();
+  }
+  if (!have_atoms) throw std::runtime_error(name + ": no Atoms section (expected \"Atoms # sphere\")");
+  sort_by_id(d, n);
   return d;
 }
 
