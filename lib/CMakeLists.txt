@@ -47,7 +47,7 @@ grainproof_module(explain DIRS explain DEPS analysis tessellation theory
 grainproof_module(io DIRS io DEPS analysis dem packing core math
   LINK_PUBLIC nlohmann_json::nlohmann_json LINK_PRIVATE tomlplusplus::tomlplusplus fmt::fmt
   PUBLIC_HEADERS io/scene.hpp io/mercury.hpp io/lammps_dump.hpp io/lammps_data.hpp io/lammps_walls.hpp io/snapshot_reader.hpp
-                 io/vtk.hpp io/vtk_strain.hpp io/vtk_strain_names.hpp io/atomic_file.hpp)
+                 io/lammps_import.hpp io/vtk.hpp io/vtk_strain.hpp io/vtk_strain_names.hpp io/atomic_file.hpp)
 # the user's workflows: the one simulation protocol with its observers, run a scene, analyse files, export to LAMMPS
 grainproof_module(sim DIRS sim DEPS io explain dem analysis physics LINK_PRIVATE fmt::fmt
   PUBLIC_HEADERS sim/protocol.hpp sim/schedule.hpp sim/probe.hpp sim/run_scene.hpp sim/run_outputs.hpp sim/engine_points.hpp
