@@ -24,6 +24,7 @@ struct PointSet {
   std::vector<T> radius;  // one per sphere
   std::vector<long> id;   // the file's ids (thesis numbering starts at 1); may be empty -> 1..N
   Boundary boundary = Boundary::open;
+  int dimension = 3;  // 2: disks in the x-y plane; z is ignored and results are 2x2 ("volume" is an area)
   math::Vec3<T> box_low{T(0), T(0), T(0)};     // periodic: the box is [low, low + length) per axis
   math::Vec3<T> box_length{T(0), T(0), T(0)};  // periodic: box edge lengths; walls: wall positions high - low
   std::size_t size() const { return position.size(); }

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lib/packing/packing.hpp"
@@ -28,8 +30,33 @@ struct Load {
   double start = 0.0;      // s, time at which the motion starts
 };
 
+// A packing given sphere by sphere ([packing] file = ..., or made by the random generator): absolute positions
+// and one radius and one mass per sphere. The lattice packings keep their exact site + displacement form.
+struct Particles {
+  std::vector<std::array<double, 3>> position;  // m, unwrapped (any periodic image is allowed); 2D: z = 0
+  std::vector<double> radius;                   // m, one per sphere
+  std::vector<double> mass;                     // kg, one per sphere; empty: from material.density (below)
+  std::vector<std::int64_t> id;                 // the file's ids, kept in every output; empty: 1..N
+  std::array<double, 3> box_low{}, box_high{};  // the periodic box, or the walls at the box faces; 2D: z unused
+};
+// Mass convention: 3D m = rho 4/3 pi r^3; 2D m = rho pi r^2 with rho per unit area (a disk of unit thickness).
+
+// lattice = "random": the generator's parameters (the protocol: lib/sim/random_packing.hpp, scenes/README.md).
+struct RandomPacking {
+  std::size_t count = 0;
+  double radius_min = 0.0, radius_max = 0.0;  // uniform radii in [min, max] when `radii` is empty
+  std::vector<double> radii;                  // a discrete distribution: radii[k] with number fraction fractions[k]
+  std::vector<double> fractions;
+  double volume_fraction = 0.0;  // the target (area fraction in 2D)
+  std::uint64_t seed = 1;
+};
+
 struct SystemSpec {
+  int dimension = 3;  // 2: disks in the x-y plane (z of positions, velocities and forces stays 0)
+  // A lattice (hcp, fcc, sc, hex2d, square2d). With `particles` or `random` only packing.boundary is used.
   packing::Packing packing;
+  std::optional<Particles> particles;   // [packing] file = ..., or the generator's result
+  std::optional<RandomPacking> random;  // lattice = "random": resolved into `particles` before the engine is built
   double radius = 1e-3;  // a, m
   double overlap = 0.0;  // delta of the packing, m: the branch length is l = 2a - delta
   Material material;
