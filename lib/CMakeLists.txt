@@ -17,7 +17,8 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/theory ${CMAKE_BINARY_DIR}/theory)
 grainproof_module(core DIRS core DEPS math PUBLIC_HEADERS core/point_set.hpp)
 # lattice packings in the thesis' numbering
 grainproof_module(packing DIRS packing DEPS math theory
-  PUBLIC_HEADERS packing/packing.hpp packing/hcp.hpp packing/cubic.hpp packing/close_packed.hpp packing/lattice_frame.hpp)
+  PUBLIC_HEADERS packing/packing.hpp packing/hcp.hpp packing/cubic.hpp packing/close_packed.hpp packing/lattice_frame.hpp
+                 packing/lattice2d.hpp)
 # the DEM engine
 grainproof_module(dem DIRS dem DEPS packing physics math
   PUBLIC_HEADERS dem/engine.hpp dem/system.hpp dem/contact_law.hpp dem/contact.hpp dem/state.hpp dem/embedding.hpp

@@ -38,9 +38,23 @@ struct Embedding {
       wl[static_cast<std::size_t>(k)] = sqrt(T(r.num) / T(r.den)) * l;
       origin[static_cast<std::size_t>(k)] = T(pk.origin_a) * a + T(pk.origin_delta) * delta;
     }
+    if (spec.dimension == 2) origin[2] = T(0);  // the disks lie in the plane z = 0
     site.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t k = 0; k < 3; ++k) site[3 * i + k] = static_cast<std::int32_t>(pk.sites[i][k]);
+  }
+
+  // A packing given sphere by sphere: every site 0, origin 0, so that the displacement d_i is the absolute
+  // position (coordinate() = 0 + 0 * 0 + d exactly); a = r_max, the cell lists' radius.
+  void init_particles(std::size_t count, const T& r_max) {
+    n = count;
+    a = r_max;
+    delta = T(0);
+    two_a = T(2) * a;
+    l = two_a;
+    c0_nn = T(0);
+    for (std::size_t k = 0; k < 3; ++k) wl[k] = T(0), origin[k] = T(0);
+    site.assign(3 * n, 0);
   }
 
   // Component k of sphere i's unwrapped position, given its displacement component d (m = 3 i + k).

@@ -62,6 +62,48 @@ struct VelocityVerlet {
     }
   };
 
+  // A packing given sphere by sphere (d = the absolute position): kick_drift with one mass per sphere,
+  // half_inv_mass[i] = dt/2 / m_i, over the Dim axes only (2D: z stays exactly 0, nothing is computed for it);
+  // the remap scales about the low box corner `low`.
+  template <int Dim>
+  static double kick_drift_particles(std::size_t n, const T& dt, const T* half_inv_mass, bool remap, const std::array<T, 3>& scale,
+                                     const std::array<T, 3>& low, T* d, T* v, T* f, T* vp, const double* d_build) {
+    double md2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double r2 = 0.0;
+      const T h = half_inv_mass[i];
+      for (std::size_t k = 0; k < std::size_t(Dim); ++k) {
+        const std::size_t m = 3 * i + k;
+        const T hk = h * f[m];
+        v[m] += hk;
+        d[m] += dt * v[m];
+        if (remap && scale[k] != T(0)) d[m] += (d[m] - low[k]) * scale[k];
+        if (vp) vp[m] = v[m] + hk;
+        f[m] = T(0);
+        const double x = math::to_double(d[m]) - d_build[m];
+        r2 += x * x;
+      }
+      md2 = std::max(md2, r2);
+    }
+    return std::sqrt(md2);
+  }
+
+  // The closing half-kick with one mass per sphere; sums |v|^2 (double) for the blow-up check.
+  template <int Dim>
+  struct ClosingKickPerSphere {
+    const T* half_inv_mass;
+    T* v;
+    const T* f;
+    double v2 = 0.0;
+    void operator()(std::size_t i) {
+      const std::size_t i3 = 3 * i;
+      for (std::size_t m = i3; m < i3 + std::size_t(Dim); ++m) {
+        v[m] += half_inv_mass[i] * f[m];
+        if constexpr (std::is_same_v<T, double>) v2 += v[m] * v[m];
+      }
+    }
+  };
+
   // No kick (the forces of the initial state).
   struct NoKick {
     void operator()(std::size_t) const {}

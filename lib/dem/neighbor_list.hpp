@@ -73,12 +73,43 @@ struct NeighborList {
 
   // The whole list for the current state.
   void build(const packing::Packing& pk, const Embedding<T>& emb, const Boundaries<T>& bd, const T& skin, const std::vector<T>& d) {
-    std::vector<Pair> found = find_pairs(emb, bd, math::to_double(emb.two_a + skin), d);
+    const double cut = math::to_double(emb.two_a + skin), cut2 = cut * cut;
+    std::vector<Pair> found = find_pairs(emb, bd, cut, d, [cut2](std::uint32_t, std::uint32_t, double r2) { return r2 < cut2; });
     assign_kinds(pk, emb, found);
     pairs = std::move(found);
     index_rows(emb.n);
     refresh_kinds(bd);
     find_wall_candidates(pk, emb, bd, skin, d);
+    finish_build(emb, bd, d);
+  }
+
+  // The list of a packing given sphere by sphere (d = the absolute positions, radius r_i): the pairs with
+  // |x_j - x_i| < r_i + r_j + skin (minimum image; cells 2 r_max + skin wide) and the sphere-wall pairs
+  // with r_i - (distance to the wall) > -skin. Pairs carry no kind; a wall candidate's c0 is r_i.
+  void build_particles(const Embedding<T>& emb, const Boundaries<T>& bd, const T& skin, const std::vector<T>& d,
+                       const std::vector<T>& radius) {
+    const double s = math::to_double(skin);
+    std::vector<double> r(emb.n);
+    for (std::size_t i = 0; i < emb.n; ++i) r[i] = math::to_double(radius[i]);
+    pairs = find_pairs(emb, bd, math::to_double(emb.two_a + skin), d, [&r, s](std::uint32_t i, std::uint32_t j, double r2) {
+      const double c = r[i] + r[j] + s;
+      return r2 < c * c;
+    });
+    kinds_base.clear();
+    index_rows(emb.n);
+    refresh_kinds(bd);
+    wall_candidates.clear();
+    for (std::size_t i = 0; i < emb.n && bd.walls; ++i)
+      for (std::size_t w = 0; w < bd.wall_count(); ++w) {
+        const std::size_t ax = w / 2;
+        const T sigma = (w % 2) ? T(1) : T(-1);
+        const T gap = sigma * ((bd.wall_rest[w] + bd.wall_u[w]) - d[3 * i + ax]);  // center to wall, inside positive
+        if (radius[i] - gap > -skin) wall_candidates.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), radius[i]});
+      }
+    finish_build(emb, bd, d);
+  }
+
+  void finish_build(const Embedding<T>& emb, const Boundaries<T>& bd, const std::vector<T>& d) {
     d_build.resize(3 * emb.n);
     for (std::size_t k = 0; k < 3 * emb.n; ++k) d_build[k] = math::to_double(d[k]);
     for (std::size_t k = 0; k < 3; ++k) dL_build[k] = math::to_double(bd.dL[k]);
@@ -127,12 +158,12 @@ struct NeighborList {
   struct Grid {
     std::array<double, 3> lo{}, ext{}, L{};
     std::array<int, 3> nc{};
-    bool periodic = false;
+    std::array<bool, 3> wrap{};  // periodic axes
     int cell_of(const double* xi) const {
       std::array<int, 3> c{};
       for (std::size_t k = 0; k < 3; ++k) {
         double xk = xi[k] - lo[k];
-        if (periodic) xk -= std::floor(xk / L[k]) * L[k];
+        if (wrap[k]) xk -= std::floor(xk / L[k]) * L[k];
         const int ci = ext[k] > 0 ? static_cast<int>(xk / ext[k] * nc[k]) : 0;
         c[k] = std::clamp(ci, 0, nc[k] - 1);
       }
@@ -149,7 +180,7 @@ struct NeighborList {
             int q[3] = {cx + dx, cy + dy, cz + dz};
             bool ok = true;
             for (std::size_t k = 0; k < 3; ++k) {
-              if (periodic)
+              if (wrap[k])
                 q[k] = (q[k] % nc[k] + nc[k]) % nc[k];
               else if (q[k] < 0 || q[k] >= nc[k])
                 ok = false;
@@ -163,11 +194,11 @@ struct NeighborList {
 
   static Grid make_grid(const Boundaries<T>& bd, const std::vector<double>& x, std::size_t n, double cut) {
     Grid g;
-    g.periodic = bd.periodic;
+    g.wrap = bd.wrap;
     for (std::size_t k = 0; k < 3; ++k) {
-      if (bd.periodic) {
+      if (bd.wrap[k]) {
         g.L[k] = math::to_double(bd.L0[k] + bd.dL[k]);
-        g.lo[k] = 0.0;
+        g.lo[k] = math::to_double(bd.low[k]);
         g.ext[k] = g.L[k];
       } else {
         double mn = x[k], mx = x[k];
@@ -185,8 +216,10 @@ struct NeighborList {
     return g;
   }
 
-  // All pairs i < j with |x_j - x_i| < cut (minimum image), sorted by (i, j), kind not yet assigned.
-  std::vector<Pair> find_pairs(const Embedding<T>& emb, const Boundaries<T>& bd, double cut, const std::vector<T>& d) const {
+  // All pairs i < j with accept(i, j, |x_j - x_i|^2) (minimum image), sorted by (i, j), kind not yet assigned;
+  // accept is false beyond `cut`, the cell width.
+  template <class Accept>
+  std::vector<Pair> find_pairs(const Embedding<T>& emb, const Boundaries<T>& bd, double cut, const std::vector<T>& d, Accept accept) const {
     const std::size_t n = emb.n;
     std::vector<double> x(3 * n);
     for (std::size_t i = 0; i < n; ++i)
@@ -220,14 +253,14 @@ struct NeighborList {
             Pair p{i, j, 0, {0, 0, 0}, 0};
             for (std::size_t k = 0; k < 3; ++k) {
               double dk = x[3 * j + k] - x[3 * i + k];
-              if (bd.periodic) {
+              if (bd.wrap[k]) {
                 const double m = -std::nearbyint(dk / grid.L[k]);
                 dk += m * grid.L[k];
                 p.image[k] = static_cast<std::int8_t>(m);
               }
               r2 += dk * dk;
             }
-            if (r2 < cut * cut) out.push_back(p);
+            if (accept(i, j, r2)) out.push_back(p);
           }
       }
     }
@@ -270,7 +303,7 @@ struct NeighborList {
     wall_candidates.clear();
     if (!bd.walls) return;
     for (std::size_t i = 0; i < emb.n; ++i)
-      for (std::size_t w = 0; w < 6; ++w) {
+      for (std::size_t w = 0; w < bd.wall_count(); ++w) {
         const auto& wall = pk.walls[w];
         const std::size_t ax = static_cast<std::size_t>(wall.axis);
         const std::int64_t gap = std::abs(std::int64_t(emb.site[3 * i + ax]) - wall.site_coordinate);

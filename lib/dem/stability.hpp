@@ -66,6 +66,52 @@ T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n,
   return sqrt(T(lambda));
 }
 
+// The same for spheres of their own masses: power iteration on M^(-1/2) K M^(-1/2), inv_sqrt_mass[i] = 1/sqrt(m_i),
+// K the springs of stiffness k.
+template <class T>
+T highest_mode_frequency(const std::vector<Contact<T>>& contacts, const std::vector<double>& inv_sqrt_mass, double stiffness) {
+  using std::sqrt;
+  if (contacts.empty()) return T(0);
+  const std::size_t n = inv_sqrt_mass.size();
+  std::vector<double> x(3 * n), y(3 * n), u(3 * n);
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
+  for (auto& v : x) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    v = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  }
+  double lambda = 0;
+  for (int it = 0; it < 2000; ++it) {
+    for (std::size_t m = 0; m < 3 * n; ++m) u[m] = x[m] * inv_sqrt_mass[m / 3];
+    std::fill(y.begin(), y.end(), 0.0);
+    for (const auto& c : contacts) {
+      const double nv[3] = {math::to_double(c.normal[0]), math::to_double(c.normal[1]), math::to_double(c.normal[2])};
+      const std::size_t i = c.i;
+      if (c.j >= 0) {
+        const std::size_t j = static_cast<std::size_t>(c.j);
+        const double r =
+            stiffness * (nv[0] * (u[3 * j] - u[3 * i]) + nv[1] * (u[3 * j + 1] - u[3 * i + 1]) + nv[2] * (u[3 * j + 2] - u[3 * i + 2]));
+        for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
+      } else {
+        const double r = stiffness * (nv[0] * u[3 * i] + nv[1] * u[3 * i + 1] + nv[2] * u[3 * i + 2]);
+        for (int k = 0; k < 3; ++k) y[3 * i + k] += r * nv[k];
+      }
+    }
+    for (std::size_t m = 0; m < 3 * n; ++m) y[m] *= inv_sqrt_mass[m / 3];
+    double xy = 0, xx = 0, yy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) xy += x[k] * y[k], xx += x[k] * x[k], yy += y[k] * y[k];
+    const double next = xy / xx;
+    if (yy == 0) return T(0);
+    const double scale = 1 / std::sqrt(yy);
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = y[k] * scale;
+    if (it > 20 && std::abs(next - lambda) <= 1e-7 * next) {
+      lambda = next;
+      break;
+    }
+    lambda = next;
+  }
+  return sqrt(T(lambda));
+}
+
 // The velocity Verlet limit of a scene: omega_max is the highest normal mode of its contact network and at
 // least that of one sphere-sphere contact, omega0 = sqrt(k/m12), m12 = m/2 (a contact that forms later).
 template <class T>
@@ -79,6 +125,17 @@ template <class T>
 StabilityLimit<T> stability_limit(const T& stiffness, const T& mass, const T& network_frequency) {
   StabilityLimit<T> s;
   s.omega0 = physics::undamped_frequency(stiffness, physics::reduced_mass_of_equal(mass));
+  s.omega_max = std::max(s.omega0, network_frequency);
+  s.dt_max = physics::verlet_stability_limit(s.omega_max);
+  return s;
+}
+
+// The same for spheres of their own masses: omega0 = sqrt(k/m12) with m12 the smallest reduced mass of any pair
+// (eq. 118, the two lightest spheres; the stiffness is the same for every pair).
+template <class T>
+StabilityLimit<T> stability_limit_of_reduced_mass(const T& stiffness, const T& m12, const T& network_frequency) {
+  StabilityLimit<T> s;
+  s.omega0 = physics::undamped_frequency(stiffness, m12);
   s.omega_max = std::max(s.omega0, network_frequency);
   s.dt_max = physics::verlet_stability_limit(s.omega_max);
   return s;

@@ -57,8 +57,8 @@ struct SystemSpec {
   packing::Packing packing;
   std::optional<Particles> particles;   // [packing] file = ..., or the generator's result
   std::optional<RandomPacking> random;  // lattice = "random": resolved into `particles` before the engine is built
-  double radius = 1e-3;  // a, m
-  double overlap = 0.0;  // delta of the packing, m: the branch length is l = 2a - delta
+  double radius = 1e-3;                 // a, m
+  double overlap = 0.0;                 // delta of the packing, m: the branch length is l = 2a - delta
   Material material;
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // m/s^2
   double dt = 0.0;                               // s; <= 0 means "auto" = t_c / 50 (eq. 117)

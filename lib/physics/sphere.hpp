@@ -21,6 +21,18 @@ T sphere_mass(const T& density, const T& r) {
   return density * T(4) / T(3) * math::pi<T>() * r * r * r;
 }
 
+// A = pi r^2: the area of a disk (2D)
+template <class T>
+T disk_area(const T& r) {
+  return math::pi<T>() * r * r;
+}
+
+// m = rho pi r^2: a disk (2D) with rho per unit area (= a disk of unit thickness), the 2D mass convention.
+template <class T>
+T disk_mass(const T& density, const T& r) {
+  return density * math::pi<T>() * r * r;
+}
+
 // Sum of the sphere volumes over the box volume, as the thesis' ene files report it (overlaps not subtracted):
 // N (4/3) pi a^3 / V (eqs. 131/142). Evaluated left to right as N 4 / 3 pi a a a / V, the order summary.json and
 // the validation cases have always used (their printed fractions stay bit-identical).
