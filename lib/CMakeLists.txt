@@ -52,7 +52,7 @@ grainproof_module(io DIRS io DEPS analysis dem packing core math
 # the user's workflows: the one simulation protocol with its observers, run a scene, analyse files, export to LAMMPS
 grainproof_module(sim DIRS sim DEPS io explain dem analysis physics LINK_PRIVATE fmt::fmt
   PUBLIC_HEADERS sim/protocol.hpp sim/schedule.hpp sim/probe.hpp sim/run_scene.hpp sim/run_outputs.hpp sim/engine_points.hpp
-                 sim/analyze_files.hpp sim/lammps_export.hpp)
+                 sim/analyze_files.hpp sim/lammps_export.hpp sim/random_packing.hpp)
 # the validation suite: cases, observables, the runner
 grainproof_module(validation DIRS validation DEPS sim io analysis dem physics theory LINK_PRIVATE fmt::fmt
   PUBLIC_HEADERS validation/case.hpp validation/runner.hpp)

@@ -1,5 +1,5 @@
 // The engine's current state as the point set the analysis reads: wrapped positions, radii, box or walls
-// (what a snapshot file of the same state holds).
+// (what a snapshot file of the same state holds); per-sphere radii, the dimension.
 #pragma once
 
 #include "lib/core/point_set.hpp"
@@ -18,7 +18,9 @@ core::PointSet<T> engine_points(const dem::Engine<T>& engine) {
   for (std::size_t k = 0; k < 3; ++k) ps.box_low[k] = lo[k], ps.box_length[k] = hi[k] - lo[k];
   ps.position.reserve(engine.size());
   for (std::size_t i = 0; i < engine.size(); ++i) ps.position.push_back(engine.wrapped_position(i));
-  ps.radius.assign(engine.size(), engine.radius());
+  ps.radius.reserve(engine.size());
+  for (std::size_t i = 0; i < engine.size(); ++i) ps.radius.push_back(engine.radius(i));
+  ps.dimension = engine.dimension();
   return ps;
 }
 

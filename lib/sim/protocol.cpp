@@ -3,11 +3,19 @@
 #include <algorithm>
 #include <utility>
 
+#include "lib/sim/random_packing.hpp"
+
 namespace grainproof::sim {
+
+dem::SystemSpec resolved_system(const dem::SystemSpec& system) {
+  dem::SystemSpec spec = system;
+  if (spec.random && !spec.particles) spec.particles = make_random_packing(spec);
+  return spec;
+}
 
 template <class T>
 Protocol<T>::Protocol(const io::Scene& scene) : loads_(scene.system.loads), relax_(scene.relax) {
-  dem::SystemSpec spec = scene.system;
+  dem::SystemSpec spec = resolved_system(scene.system);
   if (relax_.enabled) spec.loads.clear();  // the loads start after the relaxation
   engine_ = std::make_unique<dem::Engine<T>>(std::move(spec));
   schedule_ = sim::schedule(scene, math::to_double(engine_->dt()));

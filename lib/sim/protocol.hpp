@@ -1,5 +1,6 @@
 // The simulation protocol: what `grainproof run` and `grainproof verify` (and the LAMMPS deck) do with a scene.
-//   1. Set up: the engine of the scene's SystemSpec; with [relax] its loads are held back.
+//   1. Set up: the engine of the scene's SystemSpec (a random packing generated first: resolved_system); with
+//      [relax] its loads are held back.
 //   2. Relax (sec. 5.2.2) until calm or out of time: the relaxation ends after step s when s is a check step
 //      (a multiple of relax.check_every's steps, s > 0) with E_kin < relax.kinetic_energy_below, or when
 //      s reaches relax.time_limit's steps. Both are checked on the state after step s.
@@ -49,6 +50,11 @@ class Observer {
   // The final state: the run phase is over.
   virtual void on_end(const dem::Engine<T>&, const Phase&) {}
 };
+
+// The scene's system as the engine takes it: lattice = "random" (SystemSpec::random) made into its particles by
+// make_random_packing (random_packing.hpp), so that run, verify, the validation runner and the library share the
+// one generated packing; any other system unchanged.
+dem::SystemSpec resolved_system(const dem::SystemSpec& system);
 
 template <class T>
 class Protocol {

@@ -19,6 +19,7 @@
 #include "lib/physics/sphere.hpp"
 #include "lib/sim/engine_points.hpp"
 #include "lib/sim/protocol.hpp"
+#include "lib/sim/random_packing.hpp"
 #include "lib/sim/run_outputs.hpp"
 
 namespace grainproof::sim {
@@ -67,6 +68,13 @@ class SceneWriter final : public Observer<T> {
     std::filesystem::remove(summary_path());
     for (auto& [k, f] : files_) f.open_new();
     if (files_.count("ene")) io::write_ene_header(files_.at("ene").stream());
+    // lattice = "random": the generated packing as a MercuryDPM .data file that [packing] file = reads back
+    const auto& spec = engine().spec();
+    if (sc_.system.random && spec.particles) {
+      std::ostringstream os;
+      io::write_data(os, packing_snapshot(*spec.particles, spec.dimension), 17);
+      io::write_file_atomically((std::filesystem::path(opt_.out_dir) / (sc_.output.name + ".packing.data")).string(), os.str());
+    }
   }
   void resume();
   // The run completed: the files committed, the .pvd and the summary written, the checkpoint removed.
@@ -153,11 +161,12 @@ void SceneWriter<T>::output() {
     series_["kinetic_energy"].push_back(to_double(e.kinetic_energy()));
     series_["potential_energy"].push_back(to_double(potential()));
   }
-  if (o.wants("stress")) series_["stress"].push_back(outputs::mat(e.stress()));
+  if (o.wants("stress")) series_["stress"].push_back(outputs::mat(e.stress(), e.dimension()));
   if (o.wants("contacts")) series_["contact_count"].push_back(e.contact_count());
   if (o.wants("wall_forces")) {
     json w = json::array();
-    for (const auto& f : e.wall_forces()) w.push_back(outputs::vec(f));
+    const auto fw = e.wall_forces();
+    for (std::size_t k = 0; k < (e.dimension() == 2 ? 4u : 6u); ++k) w.push_back(outputs::vec(fw[k], e.dimension()));
     series_["wall_forces"].push_back(w);
   }
   if (o.wants("box")) series_["box"].push_back(outputs::box_json(e));
@@ -218,22 +227,26 @@ json SceneWriter<T>::summary_json(double wall_seconds) const {
   const auto& e = engine();
   json j;
   j["N"] = e.size();
+  const int dim = e.dimension();
+  if (dim == 2) j["dimension"] = 2;
   if (sc_.system.packing.boundary == packing::BoundaryKind::walls) {
     json w;
     const auto pos = e.wall_positions();
     const auto f = e.wall_forces();
     const char* names[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
-    for (std::size_t k = 0; k < 6; ++k) w[names[k]] = {{"position", to_double(pos[k])}, {"force", outputs::vec(f[k])}};
+    for (std::size_t k = 0; k < (dim == 2 ? 4u : 6u); ++k)
+      w[names[k]] = {{"position", to_double(pos[k])}, {"force", outputs::vec(f[k], dim)}};
     j["walls"] = w;
   } else {
     j["box"] = outputs::box_json(e);
   }
   const T V = e.volume();
-  j["volume"] = to_double(V);
-  j["volume_fraction"] = to_double(physics::solid_fraction_of_equal_spheres(e.size(), e.radius(), V));  // eqs. 131/142
+  // 2D: the area and the area fraction
+  j[dim == 2 ? "area" : "volume"] = to_double(V);
+  j[dim == 2 ? "area_fraction" : "volume_fraction"] = to_double(outputs::solid_fraction(e));  // eqs. 131/142
   j["kinetic_energy"] = to_double(e.kinetic_energy());
   j["potential_energy"] = to_double(e.potential_energy());
-  j["stress"] = outputs::mat(e.stress());
+  j["stress"] = outputs::mat(e.stress(), dim);
   j["stress_convention"] = "eq. 11, sigma_ij = (1/V) sum_c l_i F_j with l = x_2 - x_1 and F the force on sphere 1: tension positive";
   j["time"] = to_double(e.time());
   j["steps"] = e.steps();
@@ -253,7 +266,7 @@ json SceneWriter<T>::summary_json(double wall_seconds) const {
   if (sc_.output.wants("contacts")) j["contact_count"] = e.contact_count();
   if (sc_.output.wants("positions")) {
     json p = json::array();
-    for (std::size_t i = 0; i < e.size(); ++i) p.push_back(outputs::vec(e.wrapped_position(i)));
+    for (std::size_t i = 0; i < e.size(); ++i) p.push_back(outputs::vec(e.wrapped_position(i), dim));
     j["positions"] = p;
   }
   return j;

@@ -1,0 +1,213 @@
+// The random packing generator (lib/sim/random_packing.hpp) and its place in the protocol: the same bytes on
+// every run, the target volume (area) fraction reached, the discrete radius distribution, 2D and 3D, periodic
+// and walls, the .data file that reads back bit for bit, the protocol resolving lattice = "random"; and the
+// engine on a generated polydisperse packing: momentum to round-off, energy to O(dt^2).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "lib/dem/engine.hpp"
+#include "lib/io/mercury.hpp"
+#include "lib/io/scene.hpp"
+#include "lib/physics/sphere.hpp"
+#include "lib/sim/protocol.hpp"
+#include "lib/sim/random_packing.hpp"
+
+namespace dem = grainproof::dem;
+namespace gp = grainproof::packing;
+namespace io = grainproof::io;
+namespace sim = grainproof::sim;
+
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+dem::SystemSpec random_spec(int dim, gp::BoundaryKind boundary, std::size_t count, double phi, std::uint64_t seed = 7) {
+  dem::SystemSpec s;
+  s.dimension = dim;
+  s.packing.boundary = boundary;
+  dem::RandomPacking r;
+  r.count = count;
+  r.radius_min = 0.8e-3;
+  r.radius_max = 1.2e-3;
+  r.volume_fraction = phi;
+  r.seed = seed;
+  s.random = r;
+  s.material = {2000.0, 1e5, 0.0, 0.0};
+  return s;
+}
+
+std::string bytes(const dem::Particles& p, int dim) {
+  std::ostringstream os;
+  io::write_data(os, sim::packing_snapshot(p, dim), 17);
+  return os.str();
+}
+
+double fraction(const dem::Particles& p, int dim) {
+  double solid = 0, box = 1;
+  for (double r : p.radius) solid += dim == 3 ? grainproof::physics::sphere_volume(r) : grainproof::physics::disk_area(r);
+  for (int k = 0; k < dim; ++k) box *= p.box_high[static_cast<std::size_t>(k)] - p.box_low[static_cast<std::size_t>(k)];
+  return solid / box;
+}
+
+}  // namespace
+
+// Same spec, same bytes; another seed, another packing. The fraction is the target to the rounding of the box
+// edge (d roundings of L^d, the cube root to 1 ulp: 1e-14 relative); every center lies in the box.
+TEST(SimRandomPacking, DeterministicAndReachesTheTargetFraction) {
+  for (int dim : {2, 3})
+    for (auto boundary : {gp::BoundaryKind::periodic, gp::BoundaryKind::walls}) {
+      SCOPED_TRACE(testing::Message() << "dim " << dim << (boundary == gp::BoundaryKind::walls ? " walls" : " periodic"));
+      const double phi = dim == 3 ? 0.6 : 0.8;
+      const auto spec = random_spec(dim, boundary, dim == 3 ? 150 : 120, phi);
+      const auto a = sim::make_random_packing(spec), b = sim::make_random_packing(spec);
+      EXPECT_EQ(bytes(a, dim), bytes(b, dim));
+      EXPECT_NE(bytes(a, dim), bytes(sim::make_random_packing(random_spec(dim, boundary, dim == 3 ? 150 : 120, phi, 8)), dim));
+      EXPECT_NEAR(fraction(a, dim), phi, 1e-14 * phi);
+      ASSERT_EQ(a.position.size(), spec.random->count);
+      for (std::size_t i = 0; i < a.position.size(); ++i) {
+        EXPECT_GE(a.radius[i], 0.8e-3);
+        EXPECT_LE(a.radius[i], 1.2e-3);
+        EXPECT_EQ(a.id[i], static_cast<std::int64_t>(i) + 1);
+        for (int k = 0; k < 3; ++k) {
+          const auto u = static_cast<std::size_t>(k);
+          if (k == 2 && dim == 2) {
+            EXPECT_EQ(a.position[i][u], 0.0);
+            continue;
+          }
+          EXPECT_GE(a.position[i][u], a.box_low[u]);
+          EXPECT_LE(a.position[i][u], a.box_high[u]);
+        }
+      }
+      // relaxed: an engine built on it is nearly at rest, and its contacts overlap little (below 5% of r_min)
+      auto s = spec;
+      s.random.reset();
+      s.particles = a;
+      dem::Engine<double> e(s);
+      double worst = 0;
+      for (const auto& c : e.contacts()) worst = std::max(worst, c.overlap);
+      EXPECT_LT(worst, 0.05 * 0.8e-3);
+    }
+}
+
+// radii + fractions: the counts are N f_k / sum f rounded by the largest remainders (3 : 1 of 10 -> 8 and 2... here
+// 0.75 / 0.25 of 10: 7.5 and 2.5, the tie to the lower k: 8 and 2).
+TEST(SimRandomPacking, DiscreteRadiiTakeTheirNumberFractions) {
+  auto spec = random_spec(2, gp::BoundaryKind::periodic, 10, 0.5);
+  spec.random->radii = {1e-3, 2e-3};
+  spec.random->fractions = {0.75, 0.25};
+  const auto p = sim::make_random_packing(spec);
+  std::map<double, int> count;
+  for (double r : p.radius) ++count[r];
+  EXPECT_EQ(count[1e-3], 8);
+  EXPECT_EQ(count[2e-3], 2);
+}
+
+// The .data file (17 digits) reads back bit for bit: positions, radii, box.
+TEST(SimRandomPacking, DataFileReadsBackBitForBit) {
+  for (int dim : {2, 3}) {
+    const auto p = sim::make_random_packing(random_spec(dim, gp::BoundaryKind::periodic, 100, 0.5));
+    std::istringstream in(bytes(p, dim));
+    const auto snaps = io::read_data(in, "random.data");
+    ASSERT_EQ(snaps.size(), 1u);
+    ASSERT_EQ(snaps[0].particles.size(), p.position.size());
+    for (std::size_t i = 0; i < p.position.size(); ++i) {
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(snaps[0].particles[i][k], p.position[i][k]);
+      EXPECT_EQ(snaps[0].particles[i][6], p.radius[i]);
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+      EXPECT_EQ(snaps[0].box[k], p.box_low[k]);
+      EXPECT_EQ(snaps[0].box[3 + k], p.box_high[k]);
+    }
+  }
+}
+
+// Bad parameters name the field.
+TEST(SimRandomPacking, RefusesBadParameters) {
+  auto expect = [](dem::SystemSpec s, const std::string& what) {
+    try {
+      sim::make_random_packing(s);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  auto s = random_spec(3, gp::BoundaryKind::periodic, 100, 0.5);
+  s.random->volume_fraction = 1.2;
+  expect(s, "packing.volume_fraction = 1.2");
+  s = random_spec(3, gp::BoundaryKind::periodic, 0, 0.5);
+  expect(s, "packing.count = 0");
+  s = random_spec(3, gp::BoundaryKind::periodic, 100, 0.5);
+  s.random->radius_min = -1;
+  expect(s, "packing.radius = [-1, 0.0012]");
+  s = random_spec(3, gp::BoundaryKind::periodic, 3, 0.5);
+  expect(s, "packing.count = 3: the periodic box edge");
+  s = random_spec(3, gp::BoundaryKind::periodic, 100, 0.5);
+  s.random->radii = {1e-3};
+  s.random->fractions = {0.5, 0.5};
+  expect(s, "packing.fractions: 2 fractions for 1 radii");
+}
+
+// The protocol makes the packing before the engine: run, verify and the validation runner share it.
+TEST(SimRandomPacking, ProtocolResolvesTheRandomPacking) {
+  io::Scene sc;
+  sc.system = random_spec(3, gp::BoundaryKind::periodic, 120, 0.55);
+  sc.duration = 1e-4;
+  sim::Protocol<double> protocol(sc);
+  const auto& e = protocol.engine();
+  EXPECT_TRUE(e.sphere_by_sphere());
+  EXPECT_EQ(e.size(), 120u);
+  EXPECT_EQ(bytes(*e.spec().particles, 3), bytes(sim::make_random_packing(sc.system), 3));
+}
+
+// The engine on a generated polydisperse packing, compressed to 0.7 (3D) / 0.86 (2D) so that the network is
+// connected, with random velocities, no damping: periodic momentum to round-off, energy error O(dt^2).
+TEST(SimRandomPacking, GeneratedPackingConservesMomentumAndEnergy) {
+  for (int dim : {2, 3})
+    for (auto boundary : {gp::BoundaryKind::periodic, gp::BoundaryKind::walls}) {
+      SCOPED_TRACE(testing::Message() << "dim " << dim << (boundary == gp::BoundaryKind::walls ? " walls" : " periodic"));
+      auto spec = random_spec(dim, boundary, dim == 3 ? 120 : 100, dim == 3 ? 0.7 : 0.86);
+      spec.particles = sim::make_random_packing(spec);
+      spec.random.reset();
+      std::uint64_t st = 99;
+      for (std::size_t i = 0; i < spec.particles->position.size(); ++i) {
+        std::array<double, 3> v{};
+        for (int k = 0; k < dim; ++k) {
+          st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+          v[static_cast<std::size_t>(k)] = 1e-2 * (static_cast<double>(st >> 11) * 0x1.0p-53 - 0.5);
+        }
+        spec.initial_velocity.push_back(v);
+      }
+      double err[2];
+      for (int h = 0; h < 2; ++h) {
+        auto s = spec;
+        s.dt = dem::Engine<double>::contact_time(spec) / (h == 0 ? 40 : 80);
+        dem::Engine<double> e(s);
+        const double E0 = e.kinetic_energy() + e.potential_energy();
+        std::array<double, 3> P0{};
+        double pscale = 0;
+        for (std::size_t i = 0; i < e.size(); ++i)
+          for (std::size_t k = 0; k < 3; ++k) P0[k] += e.mass(i) * e.velocity(i)[k], pscale += e.mass(i) * std::abs(e.velocity(i)[k]);
+        err[h] = 0;
+        const int steps = h == 0 ? 2000 : 4000, every = h == 0 ? 10 : 20;
+        for (int t = 0; t < steps; t += every) {
+          e.advance(every);
+          err[h] = std::max(err[h], std::abs(e.kinetic_energy() + e.potential_energy() - E0));
+        }
+        if (boundary == gp::BoundaryKind::periodic) {
+          std::array<double, 3> P{};
+          for (std::size_t i = 0; i < e.size(); ++i)
+            for (std::size_t k = 0; k < 3; ++k) P[k] += e.mass(i) * e.velocity(i)[k];
+          // the same number added to j and subtracted from i: only the rounding of the force sums, eps per step
+          for (std::size_t k = 0; k < 3; ++k) EXPECT_LE(std::abs(P[k] - P0[k]), 10 * steps * eps * pscale);
+        }
+      }
+      EXPECT_GT(err[0] / err[1], 3.5);
+      EXPECT_LT(err[0] / err[1], 4.5);
+    }
+}
