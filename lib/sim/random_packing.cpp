@@ -42,7 +42,13 @@ struct Xoshiro256 {
     return result;
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1), exact
-  std::uint64_t below(std::uint64_t m) { return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next()) * m) >> 64); }
+  // the high 64 bits of the 128-bit product draw * m, in 32-bit halves (portable C++)
+  std::uint64_t below(std::uint64_t m) {
+    const std::uint64_t a = next(), a0 = a & 0xFFFFFFFFULL, a1 = a >> 32, b0 = m & 0xFFFFFFFFULL, b1 = m >> 32;
+    const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+    const std::uint64_t mid = (p00 >> 32) + (p01 & 0xFFFFFFFFULL) + (p10 & 0xFFFFFFFFULL);
+    return p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+  }
 };
 
 // x^(1/3) for x > 0 by Newton's iteration in basic operations (std::cbrt is not correctly rounded everywhere):
@@ -237,6 +243,9 @@ dem::Particles make_random_packing(const dem::SystemSpec& spec) {
     s.material.background_damping = 0.1 * std::sqrt(s.material.stiffness * m_min);
   }
   auto run = [&](double edge, std::int64_t steps, bool until_calm) {
+    if (!periodic)  // a center pushed onto a wall by a contact stays inside (the engine refuses one outside)
+      for (auto& xi : x)
+        for (int k = 0; k < dim; ++k) xi[static_cast<std::size_t>(k)] = std::clamp(xi[static_cast<std::size_t>(k)], 0.0, edge);
     p.position = x;
     p.box_high = {edge, edge, dim == 3 ? edge : 0.0};
     s.particles = p;

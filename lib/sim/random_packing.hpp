@@ -14,7 +14,8 @@
 //   5. DEM compression (the engine, the scene's stiffness and density, a dashpot gamma0 = sqrt(k m12)/2 and a
 //      background damping sqrt(k m_min)/10 for the lightest pair and sphere): 100 stages from 1.6 L down to L,
 //      the box edge linear in the stage (the last stage exactly L); each stage scales the positions about the
-//      low corner onto the new box (the walls are the box faces) and runs 200 steps of dt = t_c/50.
+//      low corner onto the new box (the walls are the box faces; a center a contact pushed beyond a wall is put
+//      back onto it) and runs 200 steps of dt = t_c/50, the velocities carried from stage to stage.
 //   6. Relaxation at L with the same damping until E_kin < 1e-12 N k r_mean^2 (checked every 500 steps) or 40000 steps.
 // The result: the positions (periodic: wrapped into [0, L)), the radii, ids 1..N, no masses (from the density,
 // as a file read back gives them), box [0, L]^d (2D: z = 0). Everything runs in IEEE double with +, -, *, /,

@@ -17,6 +17,11 @@
 #include "lib/physics/sphere.hpp"
 #include "lib/sim/protocol.hpp"
 #include "lib/sim/random_packing.hpp"
+#include "lib/sim/run_scene.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace dem = grainproof::dem;
 namespace gp = grainproof::packing;
@@ -210,4 +215,47 @@ TEST(SimRandomPacking, GeneratedPackingConservesMomentumAndEnergy) {
       EXPECT_GT(err[0] / err[1], 3.5);
       EXPECT_LT(err[0] / err[1], 4.5);
     }
+}
+
+// `grainproof run` on a 2D random packing between walls: DIR/<name>.packing.data is the generated packing (it reads
+// back bit for bit), the .data snapshots carry each sphere's radius, the .fstat the ids, the summary the area and
+// the area fraction (the target), the 2x2 stress and four walls; nothing of a z axis.
+TEST(SimRandomPacking, RunWritesThePackingAndPerSphereOutputs) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("grainproof_random_run_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  io::Scene sc;
+  sc.path = "random2d.toml";
+  sc.system = random_spec(2, gp::BoundaryKind::walls, 60, 0.8);
+  sc.duration = 2e-3;
+  sc.output.files = {"data", "fstat"};
+  sc.output.observables = {"stress", "wall_forces"};
+  sc.output.name = "r";
+  sim::RunOptions opt;
+  opt.out_dir = dir.string();
+  const auto res = sim::run_scene(sc, opt);
+  ASSERT_TRUE(res.completed);
+  const auto packing = sim::make_random_packing(sc.system);
+  std::ifstream pin(dir / "r.packing.data");
+  const auto written = io::read_data(pin, "r.packing.data");
+  ASSERT_EQ(written.size(), 1u);
+  for (std::size_t i = 0; i < packing.position.size(); ++i) {
+    EXPECT_EQ(written[0].particles[i][0], packing.position[i][0]);
+    EXPECT_EQ(written[0].particles[i][1], packing.position[i][1]);
+    EXPECT_EQ(written[0].particles[i][6], packing.radius[i]);
+  }
+  std::ifstream din(dir / "r.data");
+  const auto snaps = io::read_data(din, "r.data");
+  ASSERT_GE(snaps.size(), 2u);
+  for (std::size_t i = 0; i < packing.radius.size(); ++i) EXPECT_EQ(snaps.back().particles[i][6], packing.radius[i]);
+  const auto& j = res.summary;
+  EXPECT_EQ(j["dimension"], 2);
+  EXPECT_FALSE(j.contains("volume"));
+  EXPECT_NEAR(j["area_fraction"].get<double>(), 0.8, 1e-14);
+  EXPECT_EQ(j["stress"].size(), 2u);
+  EXPECT_EQ(j["stress"][0].size(), 2u);
+  EXPECT_EQ(j["walls"].size(), 4u);
+  EXPECT_EQ(j["series"]["wall_forces"][0].size(), 4u);
+  EXPECT_EQ(j["series"]["wall_forces"][0][0].size(), 2u);
+  fs::remove_all(dir);
 }
