@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <istream>
@@ -62,6 +63,9 @@ bool is_section(const std::string& l) {
   return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0][0])) != 0;
 }
 
+// A finite number (LAMMPS rejects nan and inf in a data file; so do we).
+bool finite_num(const std::string& t, double& x) { return num(t, x) && std::isfinite(x); }
+
 // The header after the title line: until the first section keyword (r.line holds it, or the file ended: returns
 // false). Sets the box; returns the number of atoms in n_atoms.
 bool read_header(Reader& r, LammpsData& d, long& n_atoms) {
@@ -107,21 +111,24 @@ void read_atom_line(Reader& r, LammpsData& d, std::size_t a, bool sphere, std::m
   if (v.size() != base && v.size() != base + 3) r.fail(what);
   long id = 0, type = 0;
   if (!integer(v[0], id) || !integer(v[1], type)) r.fail(what + " with integer id and type");
-  if (!index.emplace(id, a).second) r.fail(fmt::format("a unique atom id (id {} appears twice)", id));
+  if (id < 1) r.fail(fmt::format("an atom id >= 1 (LAMMPS ids are positive; found {})", id));
+  if (!index.emplace(id, a).second)
+    r.fail(fmt::format("a unique atom id (id {} appears twice: lines {} and {})", id, d.line[index.at(id)], r.line_no));
   d.id[a] = id;
+  d.line[a] = r.line_no;
   d.type[a] = static_cast<int>(type);
   std::size_t c = 2;
   if (sphere) {
     double dia = 0, rho = 0;
-    if (!num(v[2], dia) || !(dia > 0)) r.fail("a positive diameter in column 3");
-    if (!num(v[3], rho) || !(rho > 0)) r.fail("a positive density in column 4");
+    if (!finite_num(v[2], dia) || !(dia > 0)) r.fail("a positive finite diameter in column 3");
+    if (!finite_num(v[3], rho) || !(rho > 0)) r.fail("a positive finite density in column 4");
     d.radius[a] = dia / 2;
     d.density[a] = rho;
     c = 4;
   }
   for (std::size_t k = 0; k < 3; ++k) {
     double x = 0;
-    if (!num(v[c + k], x)) r.fail(fmt::format("a number for {} in column {}", "xyz"[k], c + k + 1));
+    if (!finite_num(v[c + k], x)) r.fail(fmt::format("a finite number for {} in column {}", "xyz"[k], c + k + 1));
     if (v.size() == base + 3) {
       long im = 0;
       if (!integer(v[base + k], im)) r.fail(fmt::format("an integer image flag in column {}", base + k + 1));
@@ -138,6 +145,7 @@ void read_atoms(Reader& r, LammpsData& d, std::size_t n, const std::string& styl
   d.atom_style = style.empty() ? "sphere" : style;
   const bool sphere = d.atom_style == "sphere";
   d.id.resize(n);
+  d.line.resize(n);
   d.type.resize(n);
   d.position.resize(n);
   if (sphere) {
@@ -146,6 +154,8 @@ void read_atoms(Reader& r, LammpsData& d, std::size_t n, const std::string& styl
   }
   for (std::size_t a = 0; a < n; ++a) {
     if (!r.next_nonblank()) r.truncated(fmt::format("atom line {} of {} in Atoms", a + 1, n));
+    if (is_section(r.line))
+      r.fail(fmt::format("atom line {} of {} in Atoms (the header says {} atoms; the section has {} lines)", a + 1, n, n, a));
     read_atom_line(r, d, a, sphere, index);
   }
 }
@@ -161,7 +171,7 @@ void read_velocities(Reader& r, LammpsData& d, std::size_t n, const std::map<lon
     const auto it = index.find(id);
     if (it == index.end()) r.fail(fmt::format("the id of an atom in Atoms (id {} is not there)", id));
     for (std::size_t k = 0; k < 3; ++k)
-      if (!num(v[1 + k], d.velocity[it->second][k])) r.fail(fmt::format("a number in column {}", k + 2));
+      if (!finite_num(v[1 + k], d.velocity[it->second][k])) r.fail(fmt::format("a finite number in column {}", k + 2));
   }
 }
 
@@ -183,6 +193,7 @@ void sort_by_id(LammpsData& d, std::size_t n) {
     for (std::size_t k = 0; k < n; ++k) vec[k] = copy[order[k]];
   };
   permute(d.id);
+  permute(d.line);
   permute(d.type);
   permute(d.position);
   permute(d.radius);
@@ -205,6 +216,8 @@ LammpsData read_lammps_data(std::istream& is, const std::string& name) {
   while (more) {
     const std::string section = r.line;
     const std::string style = trim(r.comment);
+    if (!is_section(section))
+      r.fail(fmt::format("a section name (Atoms, Velocities, ...) after the last section: more lines than the header's {} atoms?", n));
     if (!r.next()) r.truncated("a blank line after the section name \"" + section + "\"");
     if (!r.line.empty()) r.fail("a blank line after the section name \"" + section + "\"");
     if (section == "Atoms") {

@@ -24,10 +24,12 @@ struct LammpsData {
   std::vector<double> radius;                   // sphere: diameter / 2; atomic: empty
   std::vector<double> density;                  // sphere only
   std::vector<std::array<double, 3>> velocity;  // empty without a Velocities section
+  std::vector<std::size_t> line;                // the file line (1-based) of each atom's Atoms entry
 };
 
 // Throws std::runtime_error "<name>:<line>: expected <what>, found \"...\"" on malformed or truncated input,
-// for a triclinic box, duplicate or unknown atom ids and an atom count that does not match the header.
+// for a triclinic box, duplicate, unknown or non-positive atom ids, non-finite numbers, and an atom count that
+// does not match the header (more Atoms lines than "N atoms": the line after the N-th is not a section name).
 LammpsData read_lammps_data(std::istream& is, const std::string& name);
 LammpsData read_lammps_data_file(const std::string& path);
 

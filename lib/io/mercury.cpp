@@ -1,5 +1,6 @@
 #include "lib/io/mercury.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -74,12 +75,23 @@ bool integral(double x, double lo, double hi) { return std::isfinite(x) && x == 
 }  // namespace
 
 void write_data(std::ostream& os, const DataSnapshot& s, int digits) {
+  // format 8 (2D): header "N time xmin ymin xmax ymax", lines "x y vx vy r angleZ omegaZ info" = columns
+  // 0 1 3 4 6 9 12 13 of the 14 (the reader's mapping, inverted)
+  const bool two_d = s.format == 8;
+  static constexpr std::array<std::size_t, 14> kAll = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
+  static constexpr std::array<std::size_t, 8> k2D = {0, 1, 3, 4, 6, 9, 12, 13};
   std::string out = fmt::format("{} {}", s.particles.size(), g(s.time, digits));
-  for (double b : s.box) out += " " + g(b, digits);
+  if (two_d)
+    for (std::size_t k : {0, 1, 3, 4}) out += " " + g(s.box[k], digits);
+  else
+    for (double b : s.box) out += " " + g(b, digits);
   out += "\n";
   for (const auto& p : s.particles) {
-    for (std::size_t k = 0; k < 14; ++k) {
-      if (k) out += ' ';
+    const std::size_t* cols = two_d ? k2D.data() : kAll.data();
+    const std::size_t ncols = two_d ? k2D.size() : kAll.size();
+    for (std::size_t c = 0; c < ncols; ++c) {
+      const std::size_t k = cols[c];
+      if (c) out += ' ';
       out += k == 13 ? fmt::format("{}", static_cast<long>(p[k])) : g(p[k], digits);
     }
     out += '\n';
@@ -119,6 +131,12 @@ std::vector<DataSnapshot> read_data(std::istream& is, const std::string& name) {
     const auto h = numbers(*header);
     if (!h || (h->size() != 8 && h->size() != 6))
       r.fail("a snapshot header \"N time xmin ymin zmin xmax ymax zmax\" (3D) or \"N time xmin ymin xmax ymax\" (2D)", *header);
+    if (!out.empty() && (h->size() == 6) != (out.front().format == 8))
+      r.fail(out.front().format == 8 ? "a 2D snapshot header \"N time xmin ymin xmax ymax\" (6 numbers, as the file's first; does the "
+                                       "previous count N match its lines?)"
+                                     : "a 3D snapshot header \"N time xmin ymin zmin xmax ymax zmax\" (8 numbers, as the file's first; "
+                                       "does the previous count N match its lines?)",
+             *header);
     if (!integral((*h)[0], 0, 1e12)) r.fail("the particle count N (a whole number >= 0) first in the snapshot header", *header);
     const bool three_d = h->size() == 8;
     DataSnapshot s;
@@ -131,6 +149,8 @@ std::vector<DataSnapshot> read_data(std::istream& is, const std::string& name) {
     const std::size_t header_line = r.line();
     s.particles.reserve(std::min<std::size_t>(n, 1u << 16));  // N is not trusted before the lines exist
     s.format = three_d ? 0 : 8;
+    // later 3D snapshots keep the first one's column layout (14 or 7)
+    if (three_d && !out.empty() && !out.front().particles.empty()) s.format = out.front().format;
     for (std::size_t i = 0; i < n; ++i) {
       const auto line = r.next();
       if (!line) r.fail_eof(fmt::format("{} particle lines after the header at line {} (read {})", n, header_line, i));
@@ -152,6 +172,7 @@ std::vector<DataSnapshot> read_data(std::istream& is, const std::string& name) {
       else
         p = {x[0], x[1], 0, x[2], x[3], 0, x[4], 0, 0, x[5], 0, 0, x[6], x[7]};
       s.particles.push_back(p);
+      s.line.push_back(r.line());
     }
     if (s.format == 0) s.format = 14;  // N = 0
     out.push_back(std::move(s));

@@ -8,7 +8,11 @@
 //          3D  same header + "x z y vx vz vy r info" (XBalls format 7: y and z swapped, 8 columns)
 //          2D  "N time xmin ymin xmax ymax" + "x y vx vy r angleZ omegaZ info" (format 8)
 //          The reader maps all three onto the 14 columns of format 14 (missing values 0; 2D angle and
-//          angular velocity into e3 and wz as written, the 2D box z range 0..0).
+//          angular velocity into e3 and wz as written, the 2D box z range 0..0). All snapshots of a file
+//          have the first one's layout (a 2D header after a 3D one, or a format-7 line in a format-14 file,
+//          is an error: it is how a particle count that does not match the lines shows).
+//          The writer writes format 14, or format 8 when DataSnapshot::format == 8 (a 2D run: z, vz, e1, e2,
+//          wx, wy and the box z range are not written).
 //   .fstat per snapshot: "# time marker" (marker 1: columns 4-6 are the contact point; 0: older files,
 //          a center), "# xmin ymin zmin xmax ymax zmax", "# rmin rmax 0 0 0 0" (nan nan when there are no
 //          particles), then per contact and side "time i j cx cy cz delta deltat fn ft nx ny nz tx ty tz"
@@ -34,7 +38,8 @@ struct DataSnapshot {
   double time = 0;
   std::array<double, 6> box{};                    // xmin ymin zmin xmax ymax zmax
   std::vector<std::array<double, 14>> particles;  // x y z vx vy vz r e1 e2 e3 wx wy wz info
-  int format = 14;                                // as read: 14, 7 or 8 (the writer always writes 14)
+  int format = 14;                                // as read: 14, 7 or 8; the writer writes 8 if 8, else 14
+  std::vector<std::size_t> line;                  // as read: the file line (1-based) of each particle
 };
 
 struct FstatContact {

@@ -34,8 +34,11 @@ struct OutputSpec {
 struct Scene {
   std::string path;  // the file it came from (for messages)
   std::string description;
-  std::string lattice = "hcp";
+  std::string lattice = "hcp";  // hcp, fcc, sc, hex2d, square2d, "random", or "file" ([packing] file = ...)
   std::string boundary = "periodic";
+  std::string packing_file;          // [packing] file, resolved against the scene file's folder; empty: none
+  std::string packing_format;        // "mercury-data" | "lammps-data": the packing file's format, as read
+  double max_initial_overlap = 0.1;  // [packing] max_initial_overlap: the largest starting overlap / smaller radius
   math::Precision precision = math::Precision::double_;
   dem::SystemSpec system;
   double duration = 0.0;  // s of the run phase (after the relaxation, if any)

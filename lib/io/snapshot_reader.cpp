@@ -12,9 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "lib/analysis/rotation.hpp"
+#include "lib/io/lammps_data.hpp"
 #include "lib/io/lammps_dump.hpp"
 #include "lib/io/lammps_walls.hpp"
 #include "lib/io/mercury.hpp"
+#include "lib/io/packing_file.hpp"
 
 namespace grainproof::io {
 
@@ -102,6 +104,11 @@ Snapshot from_data(const std::string& file, const std::string& which, std::optio
     ps.box_low[a] = d.box[a];
     ps.box_length[a] = d.box[3 + a] - d.box[a];
   }
+  if (d.format == 8) {  // a 2D file: disks in the x-y plane; z (0) ignored, its box -0.5..0.5 (a disk of unit thickness)
+    ps.dimension = 2;
+    ps.box_low[2] = -0.5;
+    ps.box_length[2] = 1.0;
+  }
   for (std::size_t i = 0; i < d.particles.size(); ++i) {
     const auto& p = d.particles[i];
     ps.position.push_back({p[0], p[1], p[2]});
@@ -185,7 +192,68 @@ Snapshot from_dump(const std::string& file, const std::string& which, const Snap
   return out;
 }
 
+// A LAMMPS data file (read_data format) as one snapshot: atom_style sphere gives the radii, atomic needs
+// options.radius; the file's ids; periodic unless the caller says otherwise (a data file does not say).
+Snapshot from_lammps_data(const std::string& file, const std::string& which, const SnapshotOptions& o) {
+  const LammpsData d = read_lammps_data_file(file);
+  (void)pick(which, {0.0}, file);  // one snapshot: first, last, #0 or 0
+  Snapshot out;
+  out.source = file;
+  out.format = "lammps-data";
+  out.count = 1;
+  auto& ps = out.points;
+  ps.boundary = o.boundary.value_or(core::Boundary::periodic);
+  for (std::size_t a = 0; a < 3; ++a) {
+    ps.box_low[a] = d.box[2 * a];
+    ps.box_length[a] = d.box[2 * a + 1] - d.box[2 * a];
+  }
+  if (d.radius.empty() && !o.radius)
+    throw std::runtime_error(file + ": atom_style " + d.atom_style + " has no diameter column: give the radius (--radius)");
+  for (std::size_t i = 0; i < d.position.size(); ++i) {
+    ps.position.push_back({d.position[i][0], d.position[i][1], d.position[i][2]});
+    ps.radius.push_back(d.radius.empty() ? *o.radius : d.radius[i]);
+    ps.id.push_back(d.id[i]);
+  }
+  return out;
+}
+
+bool is_lammps_data(const std::string& path) {
+  try {
+    return detect_packing_format(path) == "lammps-data";
+  } catch (const std::runtime_error&) {
+    return false;  // the MercuryDPM reader names what is wrong
+  }
+}
+
 }  // namespace
+
+void check_snapshot_numbers(const Snapshot& s) {
+  // Coordinates beyond 1e6 box lengths from the box (or 1e308) make the box arithmetic meaningless: wrapping
+  // and minimum image keep fewer than 33 of the 53 bits, and L + x overflows to inf at 1e308.
+  constexpr double kMaxBoxLengths = 1e6;
+  const auto& ps = s.points;
+  const std::size_t dim = ps.dimension == 2 ? 2 : 3;
+  const char* axis = "xyz";
+  for (std::size_t k = 0; k < dim; ++k)
+    if (!std::isfinite(ps.box_low[k]) || !std::isfinite(ps.box_length[k]))
+      throw std::runtime_error(
+          fmt::format("{}: box {}: low = {:.17g}, length = {:.17g}: must be finite", s.source, axis[k], ps.box_low[k], ps.box_length[k]));
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const long id = ps.id.empty() ? static_cast<long>(i + 1) : ps.id[i];
+    if (!std::isfinite(ps.radius[i]))
+      throw std::runtime_error(fmt::format("{}: sphere id {}: radius = {:.17g}: must be finite", s.source, id, ps.radius[i]));
+    for (std::size_t k = 0; k < dim; ++k) {
+      const double x = ps.position[i][k];
+      if (!std::isfinite(x))
+        throw std::runtime_error(fmt::format("{}: sphere id {}: {} = {:.17g}: coordinates must be finite", s.source, id, axis[k], x));
+      if (ps.boundary != core::Boundary::open && !(std::abs(x - ps.box_low[k]) <= kMaxBoxLengths * ps.box_length[k]))
+        throw std::runtime_error(fmt::format(
+            "{}: sphere id {}: {} = {:.17g}: |{} - {}lo| must be <= 1e6 box lengths (box length {:.17g}): farther, wrapping and minimum "
+            "image lose the position's precision",
+            s.source, id, axis[k], x, axis[k], axis[k], ps.box_length[k]));
+    }
+  }
+}
 
 Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
   auto [path, which] = split_snapshot_name(name);
@@ -206,6 +274,8 @@ Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
     s = from_data(data[0].string(), which, b, "grainproof-run");
   } else if (looks_like_lammps_dump(path)) {
     s = from_dump(path, which, o);
+  } else if (is_lammps_data(path)) {
+    s = from_lammps_data(path, which, o);
   } else {
     auto b = o.boundary;
     const fs::path summary = fs::path(path).parent_path() / "summary.json";
@@ -217,6 +287,7 @@ Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(s.source + ": " + e.what());
   }
+  check_snapshot_numbers(s);
   return s;
 }
 

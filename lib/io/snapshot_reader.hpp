@@ -3,7 +3,8 @@
 //
 // A snapshot is named "PATH" or "PATH:WHICH":
 //   PATH   a grainproof run directory (DIR/summary.json and the run's one DIR/<name>.data file), a MercuryDPM
-//          .data file (several snapshots), or a LAMMPS `dump custom` file (recognised by "ITEM: TIMESTEP").
+//          .data file (several snapshots), a LAMMPS `dump custom` file (recognised by "ITEM: TIMESTEP"), or a
+//          LAMMPS data file (recognised by "N atoms" in its header; one snapshot; atom_style sphere gives radii).
 //   WHICH  first | last | #K (the K-th snapshot, 0-based) | a time (.data: the output time in s; dump: the
 //          timestep), matched to 1e-9 relative of the largest time in the file.
 //   Without WHICH, --ref takes the first snapshot and --cur the last (`default_which`).
@@ -19,7 +20,12 @@
 // become one rotation matrix per sphere, and `orientation_angles` says whether any angle is nonzero (a run of
 // frictionless spheres writes zeros). A dump carries none here.
 // Radii: .data gives them; a dump gives them if it has a radius or diameter column, else `radius` must be
-// given. Ids: .data -> 1..N (the thesis numbering), dump -> the file's ids, sorted.
+// given. Ids: .data -> 1..N (the thesis numbering), dump and LAMMPS data -> the file's ids, sorted.
+// Dimension: a MercuryDPM 2D .data file (format 8) gives PointSet::dimension = 2 (its z box -0.5..0.5, unused);
+// everything else 3 (`grainproof analyze --dimension 2` forces 2).
+// Numbers (`check_snapshot_numbers`): radii and coordinates finite, and every coordinate within 1e6 box
+// lengths of the box's low face (|x - xlo| <= 1e6 Lx; 2D: x and y), else std::runtime_error naming the file,
+// the sphere id, the value and the rule: beyond that the box arithmetic (wrapping, minimum image) is meaningless.
 #pragma once
 
 #include <optional>
@@ -40,7 +46,7 @@ struct SnapshotOptions {
 struct Snapshot {
   core::PointSet<double> points;
   std::string source;                           // the file read
-  std::string format;                           // "grainproof-run", "mercury-data", "lammps-dump"
+  std::string format;                           // "grainproof-run", "mercury-data", "lammps-dump", "lammps-data"
   std::size_t index = 0;                        // which snapshot of the file (0-based)
   std::size_t count = 0;                        // snapshots in the file
   double time = 0;                              // .data: s; dump: the timestep
@@ -53,6 +59,10 @@ struct Snapshot {
 // Throws std::runtime_error naming the file (and line, for malformed input) and std::invalid_argument for a
 // bad WHICH, naming the value and the rule.
 Snapshot read_snapshot(const std::string& name, const SnapshotOptions& options = {});
+
+// The rule on radii and coordinates above (read_snapshot applies it; a caller that changes the dimension or
+// boundary may apply it again). Throws std::runtime_error.
+void check_snapshot_numbers(const Snapshot& s);
 
 // The warning for a wall dump read without its wall file (the walls stay where they started).
 std::string missing_wall_file_warning(const std::string& dump);
