@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -40,8 +42,9 @@ bool lammps_atoms_line(std::string line) {
   return f.size() == 2 && f[1] == "atoms" && text::to_long(f[0], n);
 }
 
-PackingFile from_mercury(const std::string& path) {
-  const auto all = read_data_file(path);
+PackingFile from_mercury(const std::string& text, const std::string& path) {
+  std::istringstream is(text);
+  const auto all = read_data(is, path);
   if (all.empty())
     throw std::runtime_error(path + ": no snapshot (expected a MercuryDPM .data header \"N time xmin ymin zmin xmax ymax zmax\")");
   const DataSnapshot& s = all.front();
@@ -64,8 +67,9 @@ PackingFile from_mercury(const std::string& path) {
   return f;
 }
 
-PackingFile from_lammps(const std::string& path) {
-  const LammpsData d = read_lammps_data_file(path);
+PackingFile from_lammps(const std::string& text, const std::string& path) {
+  std::istringstream is(text);
+  const LammpsData d = read_lammps_data(is, path);
   if (d.atom_style != "sphere")
     throw std::runtime_error(path + ": atom style \"" + d.atom_style +
                              "\": a packing needs atom_style sphere (\"Atoms # sphere\": id type diameter density x y z)");
@@ -88,9 +92,8 @@ PackingFile from_lammps(const std::string& path) {
 
 }  // namespace
 
-std::string detect_packing_format(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+std::string detect_packing_format_text(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   std::size_t seen = 0;  // non-blank lines
   while (std::getline(in, line) && seen < 200) {
@@ -107,13 +110,26 @@ std::string detect_packing_format(const std::string& path) {
                            "first) nor a LAMMPS data header (\"N atoms\" after the title line); give packing.format");
 }
 
-PackingFile read_packing_file(const std::string& path, const std::string& format, int dimension) {
-  const std::string fmt_ = format.empty() ? detect_packing_format(path) : format;
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a regular file (a packing file is a MercuryDPM .data or LAMMPS data file)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string detect_packing_format(const std::string& path) { return detect_packing_format_text(read_text(path), path); }
+
+PackingFile read_packing(const std::string& text, const std::string& path, const std::string& format, int dimension) {
+  const std::string fmt_ = format.empty() ? detect_packing_format_text(text, path) : format;
   PackingFile f;
   if (fmt_ == "mercury-data")
-    f = from_mercury(path);
+    f = from_mercury(text, path);
   else if (fmt_ == "lammps-data")
-    f = from_lammps(path);
+    f = from_lammps(text, path);
   else
     throw std::invalid_argument(path + ": format \"" + fmt_ + "\": must be \"mercury-data\" or \"lammps-data\"");
   if (dimension == 3 && f.dimension == 2)
@@ -121,6 +137,10 @@ PackingFile read_packing_file(const std::string& path, const std::string& format
                              ": a MercuryDPM 2D file (its header has 6 numbers) but packing.dimension = 3: leave dimension out or set 2");
   if (dimension == 2) f.dimension = 2;
   return f;
+}
+
+PackingFile read_packing_file(const std::string& path, const std::string& format, int dimension) {
+  return read_packing(read_text(path), path, format, dimension);
 }
 
 void check_packing(const PackingFile& f, bool periodic, double max_overlap, const std::string& overlap_key) {
@@ -201,7 +221,8 @@ void check_packing(const PackingFile& f, bool periodic, double max_overlap, cons
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
   std::array<std::int64_t, 3> nc{1, 1, 1};
   for (std::size_t k = 0; k < dim; ++k)
-    nc[k] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(L[k] / (2 * rmax))), 1, 1 << 20);
+    nc[k] = static_cast<std::int64_t>(
+        std::clamp(std::floor(L[k] / (2 * rmax)), 1.0, double(1 << 20)));  // clamped as a double: no overflowing cast
   std::vector<std::array<double, 3>> u(n);  // position relative to the low corner; periodic: wrapped into [0, L)
   std::vector<std::array<std::int64_t, 3>> cell(n);
   std::vector<std::uint64_t> key(n);

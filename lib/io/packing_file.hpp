@@ -35,11 +35,14 @@ struct PackingFile {
 // "mercury-data" if the first non-blank line is a MercuryDPM header (6 or 8 numbers, the first a whole
 // number), "lammps-data" if a later header line reads "N atoms"; otherwise std::runtime_error naming the file.
 std::string detect_packing_format(const std::string& path);
+std::string detect_packing_format_text(const std::string& text, const std::string& path);
 
 // Reads `path` as `format` ("" = detect). `dimension`: 0 = from the file, 2 or 3 = what the scene asks (a
 // MercuryDPM 2D file with 3, or a particle with z != 0 with 2, is an error). Throws std::runtime_error
 // "<path>:<line>: ..." naming the value and the rule.
 PackingFile read_packing_file(const std::string& path, const std::string& format, int dimension);
+// The same on the file's text (`path` only names it in messages; tests/fuzz).
+PackingFile read_packing(const std::string& text, const std::string& path, const std::string& format, int dimension);
 
 // The rules of a starting packing (std::runtime_error "<path>:<line>: ...", naming the particle, its id, the
 // value and the rule):

@@ -274,7 +274,7 @@ void parse_packing_file(const Ctx& cx, const toml::table& pk, Scene& sc, int dim
 
 // lattice = "random": the generator's parameters (the generator itself: lib/sim/random_packing.hpp)
 void parse_random(const Ctx& cx, const toml::table& pk, Scene& sc) {
-  refuse(cx, pk, {"n", "p", "q", "overlap", "format", "max_initial_overlap"},
+  refuse(cx, pk, {"n", "p", "q", "overlap"},
          "not a key of lattice = \"random\" (count, radius = [min, max] | radii + fractions, volume_fraction, seed)");
   dem::RandomPacking rp;
   const long count = get_int(cx, pk, "packing", "count", true, 0);

@@ -18,3 +18,10 @@ add_test(NAME cli.analyze_vtk
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_vtk.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_vtk_work)
 set_tests_properties(cli.analyze_vtk PROPERTIES LABELS quick TIMEOUT 120)
+# Bad input through the binary (issue 12): radii, ids, overlaps, 2D z, counts, 1e308 coordinates, run.duration = 1e30
+# -> exit 2 with a message naming the file, line or key, the value and the rule.
+add_test(NAME cli.bad_input
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.py --grainproof $<TARGET_FILE:grainproof>
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+set_tests_properties(cli.bad_input PROPERTIES LABELS quick TIMEOUT 120)

@@ -1,4 +1,5 @@
-# Fuzz targets for the input readers: the scene parser and the .data, .fstat, .ene, LAMMPS dump and wall-file readers.
+# Fuzz targets for the input readers: the scene parser and the .data, .fstat, .ene, LAMMPS dump and wall-file readers,
+# and the packing-file reader with its starting-packing checks ([packing] file = ...).
 #  - Every build (GCC included): each target linked with replay_main.cpp runs once over its seed corpus
 #    (tests/fuzz/corpus/<target>/, and scenes/ for the scene parser): ctest label quick, milliseconds.
 #  - With clang and -DGRAINPROOF_FUZZ=ON (preset "fuzz": ASan + UBSan + libFuzzer, build/fuzz): real libFuzzer
@@ -7,7 +8,7 @@
 #    The libFuzzer runtime is in Debian's libclang-rt-14-dev (script/bootstrap with GRAINPROOF_WITH_FUZZ=1).
 option(GRAINPROOF_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 set(GRAINPROOF_FUZZ_SECONDS 20 CACHE STRING "seconds of libFuzzer time per target in the full label")
-set(GP_FUZZ_TARGETS scene mercury_data mercury_fstat mercury_ene lammps_dump lammps_walls)
+set(GP_FUZZ_TARGETS scene mercury_data mercury_fstat mercury_ene lammps_dump lammps_walls packing_file)
 
 if(GRAINPROOF_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -16,7 +17,8 @@ if(GRAINPROOF_FUZZ)
   # Only the sources the readers need, so that a fuzz build does not compile the engine, the analysis or CGAL.
   add_library(grainproof_fuzz_io STATIC
     ${PROJECT_SOURCE_DIR}/lib/io/scene.cpp ${PROJECT_SOURCE_DIR}/lib/io/mercury.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_dump.cpp
-    ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp
+    ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_data.cpp
+    ${PROJECT_SOURCE_DIR}/lib/io/packing_file.cpp ${PROJECT_SOURCE_DIR}/lib/io/lattice_2d.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/close_packed.cpp ${PROJECT_SOURCE_DIR}/lib/packing/cubic.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/hcp.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice_frame.cpp)
   target_include_directories(grainproof_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR})
