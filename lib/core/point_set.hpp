@@ -7,9 +7,11 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lib/math/vec.hpp"
@@ -24,7 +26,7 @@ struct PointSet {
   std::vector<T> radius;  // one per sphere
   std::vector<long> id;   // the file's ids (thesis numbering starts at 1); may be empty -> 1..N
   Boundary boundary = Boundary::open;
-  int dimension = 3;  // 2: disks in the x-y plane; z is ignored and results are 2x2 ("volume" is an area)
+  int dimension = 3;                           // 2: disks in the x-y plane; z is ignored and results are 2x2 ("volume" is an area)
   math::Vec3<T> box_low{T(0), T(0), T(0)};     // periodic: the box is [low, low + length) per axis
   math::Vec3<T> box_length{T(0), T(0), T(0)};  // periodic: box edge lengths; walls: wall positions high - low
   std::size_t size() const { return position.size(); }
@@ -44,16 +46,85 @@ struct PointSet {
   }
 };
 
-// Minimum-image difference b - a in a periodic point set (identity otherwise).
+// Periodic images: one convention for every analysis (contacts, the strain definitions, selections).
+//   wrapped_coordinate: a coordinate brought into [low, low + L) by subtracting floor((x - low) / L) box
+//     lengths; a coordinate already inside is returned as is. The count is formed in T, never as an integer,
+//     so any number of box lengths is exact (x = x0 + k L with x0 + k L representable gives back x0 bit for
+//     bit, for k = 1 or 1e6 alike).
+//   image_count: the nearest integer to a difference s in box lengths (ties toward zero), in T.
+//   minimum_image: d - image_count(d / L) L per axis, so |result| <= L/2 (d - k L with one rounding: fma in double).
+// Coordinates whose magnitude makes the wrapped value meaningless (|x - low| / L > 2^26: fewer than 26 of the
+// 53 bits left below the box length) are refused before any analysis (analysis::check_input_magnitudes).
+template <class T>
+T image_count(const T& s) {
+  using std::ceil;
+  using std::floor;
+  return s > T(0) ? ceil(s - T(0.5)) : floor(s + T(0.5));  // nearest image; a tie (|s| = k + 1/2) toward zero
+}
+
+template <class T>
+T subtract_images(const T& d, const T& k, const T& L) {  // d - k L
+  if constexpr (std::is_floating_point_v<T>)
+    return std::fma(-k, L, d);
+  else
+    return d - k * L;
+}
+
+template <class T>
+T wrapped_coordinate(const T& x, const T& low, const T& L) {
+  using std::floor;
+  T r = x - low;
+  if (!(r < T(0) || !(r < L))) return x;  // inside: as is
+  r -= floor(r / L) * L;
+  if (!(r < L)) r -= L;  // rounding of the floor correction
+  if (r < T(0)) r = T(0);
+  return low + r;
+}
+
+// The position of a sphere wrapped into the periodic box (as is when not periodic).
+template <class T>
+math::Vec3<T> wrapped_position(const PointSet<T>& ps, const math::Vec3<T>& x) {
+  if (ps.boundary != Boundary::periodic) return x;
+  math::Vec3<T> w;
+  for (std::size_t k = 0; k < 3; ++k) w[k] = wrapped_coordinate(x[k], ps.box_low[k], ps.box_length[k]);
+  return w;
+}
+template <class T>
+std::vector<math::Vec3<T>> wrapped_positions(const PointSet<T>& ps) {
+  std::vector<math::Vec3<T>> w;
+  w.reserve(ps.size());
+  for (const auto& x : ps.position) w.push_back(wrapped_position(ps, x));
+  return w;
+}
+
+// Minimum-image difference vector d in a periodic point set (identity otherwise).
 template <class T>
 math::Vec3<T> minimum_image(const PointSet<T>& ps, math::Vec3<T> d) {
   if (ps.boundary != Boundary::periodic) return d;
   for (std::size_t k = 0; k < 3; ++k) {
     const T L = ps.box_length[k];
-    while (d[k] > L / T(2)) d[k] -= L;
-    while (d[k] < -L / T(2)) d[k] += L;
+    const T n = image_count(d[k] / L);
+    if (n != T(0)) d[k] = subtract_images(d[k], n, L);
   }
   return d;
+}
+
+// The displacement of sphere p from snapshot `ref` to `cur` (same spheres, same order). Periodic: the current
+// position taken at the image nearest, in fractional box coordinates, to the wrapped reference position
+// (the current box may be scaled per axis): u = x_cur + k L_cur - wrap(x_ref), k = image_count(f_ref - f_cur);
+// else x_cur - x_ref.
+template <class T>
+math::Vec3<T> displacement(const PointSet<T>& ref, const PointSet<T>& cur, std::size_t p) {
+  if (ref.boundary != Boundary::periodic) return cur.position[p] - ref.position[p];
+  math::Vec3<T> u;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const T xr = wrapped_coordinate(ref.position[p][a], ref.box_low[a], ref.box_length[a]);
+    const T fr = (xr - ref.box_low[a]) / ref.box_length[a];
+    const T fc = (cur.position[p][a] - cur.box_low[a]) / cur.box_length[a];
+    const T k = image_count(fr - fc);
+    u[a] = cur.position[p][a] + k * cur.box_length[a] - xr;
+  }
+  return u;
 }
 
 // A selection of spheres (e.g. the thesis' center selection or an axis-aligned box).
