@@ -69,10 +69,41 @@ struct Cell {
     Image img{0, 0, 0};
     if (periodic) {
       const math::Vec3<T> s = h_inv * d;
-      for (std::size_t k = 0; k < 3; ++k) img[k] = -static_cast<int>(std::lround(as_double(s[k])));
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double n = core::image_count(as_double(s[k]));
+        // callers pass differences of wrapped positions (a few cells at most); never convert a huge count
+        if (!(std::abs(n) < 1e9))
+          throw std::invalid_argument("cell: a difference of " + std::to_string(as_double(s[k])) + " cell vectors along axis " +
+                                      std::to_string(k) + " (wrap the positions first: core::wrapped_position)");
+        img[k] = -static_cast<int>(n);
+      }
     }
     if (m) *m = img;
     return img == Image{0, 0, 0} ? d : d + shift(img);
+  }
+
+  // A position brought into the cell: an orthorhombic cell per axis by core::wrapped_coordinate (the one
+  // convention of lib/core/point_set.hpp); a general cell by whole cell vectors from the fractional
+  // coordinates. A position inside is returned as is.
+  math::Vec3<T> wrapped(const math::Vec3<T>& x) const {
+    if (!periodic) return x;
+    bool diagonal = true;
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t k = 0; k < 3; ++k) diagonal = diagonal && (r == k || h(r, k) == T(0));
+    if (diagonal) {
+      math::Vec3<T> w;
+      for (std::size_t k = 0; k < 3; ++k) w[k] = core::wrapped_coordinate(x[k], origin[k], h(k, k));
+      return w;
+    }
+    using std::floor;
+    const math::Vec3<T> s = h_inv * (x - origin);
+    math::Vec3<T> n;
+    bool inside = true;
+    for (std::size_t k = 0; k < 3; ++k) {
+      n[k] = floor(s[k]);
+      inside = inside && n[k] == T(0);
+    }
+    return inside ? x : x - h * n;
   }
 
   // Widths of the cell (distances between opposite faces): V / |a_l x a_m|.

@@ -144,15 +144,15 @@ inline void neighbour_bins_of(const Bins& bins, std::size_t p, bool periodic, st
 
 // Appends the contacts (p, q > p) of sphere p with the spheres of the given bins, ordered by q.
 template <class T>
-void append_contacts_of(const core::PointSet<T>& ps, const T& k, const Cell<T>& cell, const Bins& bins, std::size_t p,
-                        const std::vector<std::size_t>& neighbour_bins, ContactNetwork<T>& net) {
+void append_contacts_of(const core::PointSet<T>& ps, const std::vector<math::Vec3<T>>& pos, const T& k, const Cell<T>& cell,
+                        const Bins& bins, std::size_t p, const std::vector<std::size_t>& neighbour_bins, ContactNetwork<T>& net) {
   const std::size_t first_of_p = net.contacts.size();
   for (const std::size_t b : neighbour_bins)
     for (std::size_t s = bins.start[b]; s < bins.start[b + 1]; ++s) {
       const std::size_t q = bins.order[s];
       if (q <= p) continue;
       Image m{0, 0, 0};
-      const math::Vec3<T> l = cell.minimum_image(ps.position[q] - ps.position[p], &m);
+      const math::Vec3<T> l = cell.minimum_image(pos[q] - pos[p], &m);
       const T delta = overlap(ps.radius[p], ps.radius[q], l);
       if (!(delta > T(0))) continue;
       Contact<T> c;
@@ -190,10 +190,15 @@ ContactNetwork<T> find_contacts(const core::PointSet<T>& ps, const T& k, const C
   for (const auto& r : ps.radius) rmax = std::max(rmax, as_double(r));
   const double cutoff = 2.0 * rmax * (1.0 + 1e-12);
   const contacts_detail::Bins bins = contacts_detail::make_bins(ps, cell, cutoff);
+  // Branches from the positions wrapped into the cell (as is when inside): a sphere stored any number of
+  // periods away gives the same contact, bit for bit, as the one stored inside.
+  std::vector<math::Vec3<T>> pos;
+  pos.reserve(N);
+  for (const auto& x : ps.position) pos.push_back(cell.wrapped(x));
   std::vector<std::size_t> neighbour_bins;
   for (std::size_t p = 0; p < N; ++p) {
     contacts_detail::neighbour_bins_of(bins, p, cell.periodic, neighbour_bins);
-    contacts_detail::append_contacts_of(ps, k, cell, bins, p, neighbour_bins, net);
+    contacts_detail::append_contacts_of(ps, pos, k, cell, bins, p, neighbour_bins, net);
   }
   for (auto& v : net.of_sphere) v.reserve(16);
   for (std::size_t c = 0; c < net.contacts.size(); ++c) {

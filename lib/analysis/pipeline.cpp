@@ -113,9 +113,9 @@ void strains_stage(Run& run) {
   }
   if (run.wants("cambou_delaunay")) {
     run.stage("cambou_delaunay");
-    std::vector<std::pair<std::size_t, std::size_t>> e;
-    for (const auto& ed : out.bagi->edges().edges) e.push_back({ed.m, ed.n});
-    const auto pairs = minimum_image_pairs(run.R(), e);
+    // the Delaunay edges with their own images (l = Bagi's branch, also for a sphere joined to its image)
+    std::vector<Pair> pairs;
+    for (const auto& ed : out.bagi->edges().edges) pairs.push_back({ed.m, ed.n, {int(ed.r[0]), int(ed.r[1]), int(ed.r[2])}});
     const auto& d = out.displacements;
     out.strains.push_back(cambou_pairs(run.R(), pairs, d.u, d.cell_gradient, {}, run.volume));
   }
@@ -128,7 +128,7 @@ void strains_stage(Run& run) {
   }
   if (run.wants("satake") || q.explain == ExplainKind::satake) {
     run.stage("regular");
-    out.satake = std::make_shared<const SatakeSystem<double>>(run.R(), run.sel);
+    out.satake = std::make_shared<const SatakeSystem<double>>(run.R(), run.sel, tessellation::Options{}, q.satake_hull);
     if (run.wants("satake")) {
       run.stage("satake");
       out.strains.push_back(from_tessellation(out.satake->strain(out.satake->displacement_to(run.C())), "satake"));
@@ -224,6 +224,8 @@ AnalysisResult run_analysis(const AnalysisRequest& q) {
     throw std::invalid_argument(
         fmt::format("current snapshot: {} spheres, the reference has {} (the snapshots must hold the same spheres)", C.size(), R.size()));
   if (!R.id.empty() && R.id != C.id) throw std::invalid_argument("current snapshot: the sphere ids differ from the reference's");
+  check_input_magnitudes(R, "reference snapshot");
+  check_input_magnitudes(C, "current snapshot");
   AnalysisResult out;
   Run run{q, out, parse_selection(q.selection, R), {}};
   out.spheres = R.size();
@@ -237,6 +239,7 @@ AnalysisResult run_analysis(const AnalysisRequest& q) {
   if (q.particle_strains) particle_strain_stage(run);
   if (q.stress || q.emt || q.contacts) current_contacts_stage(run);
   volume_fraction_stages(run);
+  check_finite(out);
   return out;
 }
 

@@ -56,6 +56,9 @@ struct AnalysisRequest {
   std::optional<MovingAverageOptions> moving_average;  // its fraction.subtract_lenses is set from subtract_lenses
   bool subtract_lenses = false;                        // volume fraction and moving average
   bool particle_strains = false;                       // per-sphere bagi and bestfit strains at the current positions
+  // satake on an open or walled packing with everything selected: SatakeHull::closed (the hull's boundary
+  // term: an affine field gives its gradient exactly) or dropped (the open faces left out, as the thesis)
+  SatakeHull satake_hull = SatakeHull::closed;
   ExplainKind explain = ExplainKind::none;
   std::function<void(const std::string&)> on_stage;  // called as each stage starts (may be empty)
 };
@@ -119,6 +122,19 @@ struct AnalysisResult {
 // The selection named by `text` (Selection::parse, or division:D: the center sub-cell of Table 14's division
 // D of the reference's box). Throws std::invalid_argument naming the text and the rule.
 core::Selection parse_selection(const std::string& text, const core::PointSet<double>& reference);
+
+// The analysis-side guard against inputs whose magnitude makes the arithmetic meaningless (a LAMMPS dump
+// coordinate of 1e308, a radius of 1e308): throws std::invalid_argument naming the snapshot, the sphere (its
+// file id), the field, the value and the rule. The rules: every coordinate, radius and box bound finite;
+// |coordinate| and radius <= 1e75 (the tessellation forms fourth powers of coordinate differences -- Satake's
+// power centers -- and the volume fraction cubes of radii: 1e75^4 = 1e300 < 1.8e308); radius >= 1e-75 (its
+// fourth power stays a normal double); periodic: |x - low| <= 2^26 box lengths (beyond, the wrapped position
+// keeps fewer than 26 of its 53 bits below the box length). Called by run_analysis on both snapshots.
+void check_input_magnitudes(const core::PointSet<double>& points, const std::string& snapshot);
+
+// Throws std::runtime_error naming the stage and the quantity when a number of `result` is not finite (NaN or
+// infinite): no non-finite number leaves run_analysis. Called by run_analysis on its result.
+void check_finite(const AnalysisResult& result);
 
 // The whole computation. Throws std::invalid_argument for a bad request or input (naming it) and what the
 // computations throw (std::domain_error for a singular fit, ...).

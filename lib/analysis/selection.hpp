@@ -66,18 +66,9 @@ std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel
     std::fill(in.begin(), in.end(), 1);
     return in;
   }
-  const Cell<T> cell = Cell<T>::of(ps);
-  auto wrapped = [&](std::size_t p) {
-    std::array<double, 3> x{};
-    for (std::size_t k = 0; k < 3; ++k) {
-      double v = as_double(ps.position[p][k]);
-      if (ps.boundary == core::Boundary::periodic) {
-        const double lo = as_double(ps.box_low[k]), L = as_double(ps.box_length[k]);
-        v = lo + (v - lo) - L * std::floor((v - lo) / L);
-      }
-      x[k] = v;
-    }
-    return x;
+  auto wrapped = [&](std::size_t p) {  // core::wrapped_position: the one convention (point_set.hpp)
+    const math::Vec3<T> w = core::wrapped_position(ps, ps.position[p]);
+    return std::array<double, 3>{as_double(w[0]), as_double(w[1]), as_double(w[2])};
   };
   if (sel.kind == core::Selection::Kind::box) {
     for (std::size_t p = 0; p < N; ++p) {
@@ -95,7 +86,8 @@ std::vector<char> select(const core::PointSet<T>& ps, const core::Selection& sel
   const auto b = system_box(ps);
   const math::Vec3<T> c{T((b[0] + b[1]) / 2), T((b[2] + b[3]) / 2), T((b[4] + b[5]) / 2)};
   std::vector<double> d2(N);
-  for (std::size_t p = 0; p < N; ++p) d2[p] = as_double(math::norm2(cell.minimum_image(ps.position[p] - c)));
+  for (std::size_t p = 0; p < N; ++p)
+    d2[p] = as_double(math::norm2(core::minimum_image(ps, core::wrapped_position(ps, ps.position[p]) - c)));
   std::vector<std::size_t> idx(N);
   std::iota(idx.begin(), idx.end(), 0);
   std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b2) { return d2[a] < d2[b2]; });

@@ -48,9 +48,10 @@ struct Pair {
   Image image{0, 0, 0};
 };
 
-// Displacements between two snapshots with the same order: u_p = minimum image of (x_cur - x_ref) in the
-// current cell (a sphere stored one current period away is the same sphere), and the cell's own gradient
-// H = diag(L_cur / L_ref) - I (zero when not periodic).
+// Displacements between two snapshots with the same order: u_p = core::displacement (periodic: the current
+// position at the image nearest, in fractional coordinates, to the wrapped reference position -- a sphere
+// stored any number of periods away is the same sphere; the same u as Bagi's and Satake's), and the cell's
+// own gradient H = diag(L_cur / L_ref) - I (zero when not periodic).
 template <class T>
 struct DisplacementField {
   std::vector<math::Vec3<T>> u;
@@ -63,9 +64,8 @@ DisplacementField<T> displacements(const core::PointSet<T>& ref, const core::Poi
                                 " (the snapshots must share ids and order)");
   if (ref.boundary != cur.boundary) throw std::invalid_argument("strain: reference and current snapshots have different boundary kinds");
   DisplacementField<T> f;
-  const Cell<T> cell = Cell<T>::of(cur);
   f.u.resize(ref.size());
-  for (std::size_t p = 0; p < ref.size(); ++p) f.u[p] = cell.minimum_image(cur.position[p] - ref.position[p]);
+  for (std::size_t p = 0; p < ref.size(); ++p) f.u[p] = core::displacement(ref, cur, p);  // the one convention (point_set.hpp)
   if (ref.boundary == core::Boundary::periodic)
     for (std::size_t k = 0; k < 3; ++k) f.cell_gradient(k, k) = cur.box_length[k] / ref.box_length[k] - T(1);
   return f;
@@ -93,19 +93,21 @@ StrainResult<T> zero_result(std::string name, std::size_t n, std::optional<T> vo
 }
 }  // namespace detail
 
-// eqs. (30)-(33) over the spheres with in[p] != 0 (empty: all). Positions are the reference ones as stored
-// (a periodic snapshot's wrapped positions: the fit then depends on where the box is cut -- see the tests).
+// eqs. (30)-(33) over the spheres with in[p] != 0 (empty: all). Positions are the reference ones wrapped into
+// the periodic box (core::wrapped_position, as Bagi's frame; as stored otherwise): the fit then depends on
+// where the box is cut -- see the tests -- but not on how many periods away a sphere was stored.
 template <class T>
 StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::vector<math::Vec3<T>>& u, const std::vector<char>& in = {},
                                      std::optional<T> volume = std::nullopt) {
   const std::size_t N = ref.size();
   if (u.size() != N)
     throw std::invalid_argument("strain bestfit: " + std::to_string(u.size()) + " displacements for " + std::to_string(N) + " spheres");
+  const std::vector<math::Vec3<T>> pos = core::wrapped_positions(ref);
   math::Vec3<T> xm, um;
   std::size_t n = 0;
   for (std::size_t p = 0; p < N; ++p)
     if (in.empty() || in[p]) {
-      xm += ref.position[p];
+      xm += pos[p];
       um += u[p];
       ++n;
     }
@@ -115,7 +117,7 @@ StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::ve
   math::Mat3<T> A, B;
   for (std::size_t p = 0; p < N; ++p) {
     if (!(in.empty() || in[p])) continue;
-    const math::Vec3<T> x = ref.position[p] - xm;
+    const math::Vec3<T> x = pos[p] - xm;
     const math::Vec3<T> v = u[p] - um;
     for (std::size_t a = 0; a < 3; ++a)
       for (std::size_t b = 0; b < 3; ++b) {
@@ -126,12 +128,13 @@ StrainResult<T> bestfit_translations(const core::PointSet<T>& ref, const std::ve
   return detail::finish("bestfit", B, A, n, volume);
 }
 
-// eq. (41): Cambou on given pairs (Delaunay edges), l from the reference positions and cell.
+// eq. (41): Cambou on given pairs (Delaunay edges), l from the wrapped reference positions and the cell.
 template <class T>
 StrainResult<T> cambou_pairs(const core::PointSet<T>& ref, const std::vector<Pair>& pairs, const std::vector<math::Vec3<T>>& u,
                              const math::Mat3<T>& cell_gradient = {}, const std::vector<char>& in = {},
                              std::optional<T> volume = std::nullopt, std::string name = "cambou_delaunay") {
   const Cell<T> cell = Cell<T>::of(ref);
+  const std::vector<math::Vec3<T>> pos = core::wrapped_positions(ref);
   math::Mat3<T> F, D;
   std::size_t n = 0;
   for (const auto& pr : pairs) {
@@ -140,7 +143,7 @@ StrainResult<T> cambou_pairs(const core::PointSet<T>& ref, const std::vector<Pai
                                   " names a sphere beyond the " + std::to_string(ref.size()) + " of the snapshot");
     if (!in.empty() && !(in[pr.i] && in[pr.j])) continue;
     const math::Vec3<T> hm = cell.shift(pr.image);
-    const math::Vec3<T> l = ref.position[pr.j] + hm - ref.position[pr.i];
+    const math::Vec3<T> l = pos[pr.j] + hm - pos[pr.i];
     const math::Vec3<T> du = u[pr.j] - u[pr.i] + cell_gradient * hm;
     for (std::size_t a = 0; a < 3; ++a)
       for (std::size_t b = 0; b < 3; ++b) {
@@ -152,10 +155,11 @@ StrainResult<T> cambou_pairs(const core::PointSet<T>& ref, const std::vector<Pai
   return detail::finish(std::move(name), D, F, n, volume);
 }
 
-// Pairs given as (i, j) only: the image is the minimum one in the reference cell.
+// Pairs given as (i, j) only: the image is the minimum one in the reference cell (of the wrapped positions).
 template <class T>
 std::vector<Pair> minimum_image_pairs(const core::PointSet<T>& ref, const std::vector<std::pair<std::size_t, std::size_t>>& edges) {
   const Cell<T> cell = Cell<T>::of(ref);
+  const std::vector<math::Vec3<T>> pos = core::wrapped_positions(ref);
   std::vector<Pair> out;
   out.reserve(edges.size());
   for (const auto& [i, j] : edges) {
@@ -163,7 +167,7 @@ std::vector<Pair> minimum_image_pairs(const core::PointSet<T>& ref, const std::v
       throw std::invalid_argument("strain: edge " + std::to_string(i) + "-" + std::to_string(j) + " names a sphere beyond the " +
                                   std::to_string(ref.size()) + " of the snapshot");
     Pair p{i, j, {0, 0, 0}};
-    cell.minimum_image(ref.position[j] - ref.position[i], &p.image);
+    cell.minimum_image(pos[j] - pos[i], &p.image);
     out.push_back(p);
   }
   return out;

@@ -187,7 +187,7 @@ VolumeFraction<T> volume_fraction(const core::PointSet<T>& ps, const AlignedBox<
   T whole_volume(0);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const T r = ps.radius[i];
-    const math::Vec3<T>& p = ps.position[i];
+    const math::Vec3<T> p = core::wrapped_position(ps, ps.position[i]);  // as is inside the box
     std::array<std::int64_t, 3> m_lo{0, 0, 0}, m_hi{0, 0, 0};
     if (periodic)
       for (std::size_t k = 0; k < 3; ++k) {

@@ -34,16 +34,7 @@ Frame<T> make_frame(const core::PointSet<T>& ps) {
   if (ps.boundary != core::Boundary::periodic) return f;
   f.low = ps.box_low;
   f.length = ps.box_length;
-  using std::floor;
-  for (auto& p : f.x)
-    for (std::size_t a = 0; a < 3; ++a) {
-      const T L = f.length[a];
-      T r = p[a] - f.low[a];
-      if (r < T(0) || !(r < L)) r -= floor(r / L) * L;
-      if (!(r < L)) r -= L;  // rounding of the floor correction
-      if (r < T(0)) r = T(0);
-      p[a] = f.low[a] + r;
-    }
+  for (auto& p : f.x) p = core::wrapped_position(ps, p);  // one convention: lib/core/point_set.hpp
   return f;
 }
 
@@ -105,15 +96,9 @@ Displacement<T> displacement_between(const core::PointSet<T>& ref, const Frame<T
     return d;
   }
   cur.validate();
-  using std::floor;
+  (void)f;  // f.x[i] is core::wrapped_position(ref, x_ref[i]), which core::displacement forms itself
   for (std::size_t a = 0; a < 3; ++a) d.box_gradient(a, a) = cur.box_length[a] / ref.box_length[a] - T(1);
-  for (std::size_t i = 0; i < ref.size(); ++i)
-    for (std::size_t a = 0; a < 3; ++a) {
-      const T fr = (f.x[i][a] - ref.box_low[a]) / ref.box_length[a];
-      const T fc = (cur.position[i][a] - cur.box_low[a]) / cur.box_length[a];
-      const T k = floor(fr - fc + T(0.5));
-      d.u[i][a] = cur.position[i][a] + k * cur.box_length[a] - f.x[i][a];
-    }
+  for (std::size_t i = 0; i < ref.size(); ++i) d.u[i] = core::displacement(ref, cur, i);
   return d;
 }
 
