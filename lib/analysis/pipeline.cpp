@@ -28,6 +28,8 @@ void validate(const AnalysisRequest& q) {
         "FILE");
   if (q.density_reference && !want_emt)
     throw std::invalid_argument(fmt::format("--density-correction {}: needs --emt (it scales the EMT)", *q.density_reference));
+  if (q.dimension != 0 && q.dimension != 2 && q.dimension != 3)
+    throw std::invalid_argument(fmt::format("--dimension {}: must be 2 (disks in the x-y plane) or 3", q.dimension));
   if (q.explain == ExplainKind::bestfit && q.sphere == 0) throw std::invalid_argument("--explain bestfit needs --sphere ID");
   if ((q.stress || want_emt || q.contacts) && !(q.stiffness > 0) && !(want_emt && *q.emt == EmtConvention::tav && !q.stress && !q.contacts))
     throw std::invalid_argument(
@@ -218,6 +220,7 @@ void volume_fraction_stages(Run& run) {
 
 AnalysisResult run_analysis(const AnalysisRequest& q) {
   validate(q);
+  if (analysis_dimension(q) == 2) return run_analysis_2d(q);
   const core::PointSet<double>& R = q.reference.points;
   const core::PointSet<double>& C = q.current.points;
   if (R.size() != C.size())

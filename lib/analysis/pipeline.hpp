@@ -57,6 +57,7 @@ struct AnalysisRequest {
   bool subtract_lenses = false;                        // volume fraction and moving average
   bool particle_strains = false;                       // per-sphere bagi and bestfit strains at the current positions
   ExplainKind explain = ExplainKind::none;
+  int dimension = 0;  // 0: the snapshots' own (PointSet::dimension); 2 or 3 forces it (grainproof analyze --dimension)
   std::function<void(const std::string&)> on_stage;  // called as each stage starts (may be empty)
 };
 
@@ -94,6 +95,7 @@ struct ContactSummary {
 };
 
 struct AnalysisResult {
+  int dimension = 3;  // 2: disks in the x-y plane, every matrix's third row and column zero (pipeline2d.cpp)
   std::size_t spheres = 0;
   std::vector<StrainResult<double>> strains;  // in the order of strain_definitions()
   std::optional<RotationSummary> rotations;   // when liao or cambou was computed
@@ -123,5 +125,12 @@ core::Selection parse_selection(const std::string& text, const core::PointSet<do
 // The whole computation. Throws std::invalid_argument for a bad request or input (naming it) and what the
 // computations throw (std::domain_error for a singular fit, ...).
 AnalysisResult run_analysis(const AnalysisRequest& request);
+
+// The dimension the request is analysed in: request.dimension if set, else the snapshots' (both must agree).
+int analysis_dimension(const AnalysisRequest& request);
+// The 2D pipeline (lib/analysis/pipeline2d.cpp): run_analysis for dimension 2. Bestfit, liao, cambou,
+// cambou_delaunay, bagi, satake in their 2D forms (strain2d_bestfit.hpp, strain2d_cells.hpp), stress per unit
+// area, the contact count, the area fraction (disk_box_area.hpp); the rest throws std::invalid_argument.
+AnalysisResult run_analysis_2d(const AnalysisRequest& request);
 
 }  // namespace grainproof::analysis
