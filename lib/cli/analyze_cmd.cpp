@@ -24,6 +24,7 @@ struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary;
   std::string moving_average, density_correction, vtk, walls;
   long sphere = 0;
+  int dimension = 0;  // 0: the snapshots' own
   bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false;
   double stiffness = 0, radius = 0;
 };
@@ -37,16 +38,18 @@ std::vector<std::string> split_list(const std::string& s, char sep) {
   return out;
 }
 
+// x0,x1,y0,y1,z0,z1, or x0,x1,y0,y1 (a 2D rectangle: z0 = z1 = 0, which a 3D snapshot refuses as a zero width).
 std::array<double, 6> parse_box(const std::string& text, const std::string& what) {
   const auto v = split_list(text, ',');
   std::array<double, 6> b{};
-  bool ok = v.size() == 6;
-  for (std::size_t k = 0; ok && k < 6; ++k) {
+  bool ok = v.size() == 6 || v.size() == 4;
+  for (std::size_t k = 0; ok && k < v.size(); ++k) {
     char* end = nullptr;
     b[k] = std::strtod(v[k].c_str(), &end);
-    ok = end != v[k].c_str() && *end == '\0';
+    ok = end != v[k].c_str() && *end == '\0' && std::isfinite(b[k]);
   }
-  if (!ok) throw std::invalid_argument(what + " = \"" + text + "\": must be six numbers x0,x1,y0,y1,z0,z1");
+  if (!ok)
+    throw std::invalid_argument(what + " = \"" + text + "\": must be six finite numbers x0,x1,y0,y1,z0,z1 (or four, x0,x1,y0,y1, in 2D)");
   return b;
 }
 
@@ -128,6 +131,7 @@ sim::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
   q.sphere = o.sphere;
   q.stiffness = o.stiffness;
   q.subtract_lenses = o.subtract_lenses;
+  q.dimension = o.dimension;
   if (!o.volume_fraction.empty()) {
     const auto b = parse_box(o.volume_fraction, "--volume-fraction");
     analysis::AlignedBox<double> box;
@@ -165,8 +169,9 @@ void register_analyze(CLI::App& app) {
       "(id x y z [radius]); WHICH = first | last | #K | a time (s; dump: timestep). Without WHICH --ref takes the first "
       "snapshot, --cur the last. A LAMMPS wall dump (no periodic BOX BOUNDS) takes each snapshot's walls from its wall "
       "file (--walls, default grainproof.walls beside it), as import lammps does. Only what is asked is computed "
-      "(--log-stages lists the stages). Strain gradients are e_ij = du_i/dx_j; the symmetric part is the strain. Exit 0 ok, "
-      "1 failed, 2 bad usage or input.");
+      "(--log-stages lists the stages). Strain gradients are e_ij = du_i/dx_j; the symmetric part is the strain. 2D snapshots "
+      "(a MercuryDPM 2D .data file, or --dimension 2): disks in the x-y plane, 2x2 gradients and stress (per unit area), "
+      "volumes are areas; --select box:... ignores its z range. Exit 0 ok, 1 failed, 2 bad usage or input.");
   cmd->add_option("--ref", o->ref, "reference snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--cur", o->cur, "current snapshot (PATH[:WHICH])")->required();
   cmd->add_option("--select", o->select,
@@ -180,7 +185,9 @@ void register_analyze(CLI::App& app) {
       ->check(CLI::IsMember({"eq74", "tav"}))
       ->expected(0, 1)
       ->default_str("eq74");
-  cmd->add_option("--volume-fraction", o->volume_fraction, "x0,x1,y0,y1,z0,z1: exact volume fraction of that box (current snapshot)");
+  cmd->add_option("--volume-fraction", o->volume_fraction,
+                  "x0,x1,y0,y1,z0,z1: exact volume fraction of that box (current snapshot); 2D: x0,x1,y0,y1, the exact area "
+                  "fraction of that rectangle");
   cmd->add_option("--moving-average", o->moving_average,
                   "DIR[:K]: moving-average volume fraction (sec. 4.4.2, Table 7), the 3x3x3 center cell shifted along x, y, z "
                   "or diagonal in K steps (default 11), current snapshot");
@@ -201,6 +208,10 @@ void register_analyze(CLI::App& app) {
                   "upper:U,lower:L (theory/hcp/space_cells.hpp)");
   cmd->add_option("--boundary", o->boundary, "override the snapshots' boundary: periodic | walls | open")
       ->check(CLI::IsMember({"periodic", "walls", "open"}));
+  cmd->add_option("--dimension", o->dimension,
+                  "2 | 3: analyse the snapshots as 2D disks in the x-y plane (z ignored; 2x2 strains and stress, areas) or 3D "
+                  "spheres, whatever the files say (a LAMMPS dump or data file does not say; a MercuryDPM 2D .data file is 2D)")
+      ->check(CLI::IsMember({2, 3}));
   cmd->add_option("--radius", o->radius, "sphere radius for a LAMMPS dump without a radius column");
   cmd->add_option("--walls", o->walls,
                   "wall file of a LAMMPS wall dump (default: grainproof.walls beside the dump, if present): each snapshot's "
@@ -218,6 +229,9 @@ void register_analyze(CLI::App& app) {
       std::cerr << "grainproof analyze: " << e.what() << "\n";
       set_exit_code(exit_usage);
     } catch (const std::runtime_error& e) {
+      std::cerr << "grainproof analyze: " << e.what() << "\n";
+      set_exit_code(exit_usage);
+    } catch (const std::domain_error& e) {  // a singular fit: the input's points or branches span too few dimensions
       std::cerr << "grainproof analyze: " << e.what() << "\n";
       set_exit_code(exit_usage);
     } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 // JSON views of the analysis results for `grainproof analyze --json` (issue 4): `strain.<name>` with
-// `gradient` (3x3, e_ij = du_i/dx_j), `symmetric`, `volume` (null when the definition has none), `n_used`;
+// `gradient` (3x3, e_ij = du_i/dx_j; 2x2 for a 2D snapshot), `symmetric`, `volume` (null when the definition has
+// none; an area in 2D), `n_used`;
 // `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components). Numbers as
 // doubles; the library keeps the working precision, the JSON is for reading. Rendering only (lib/explain):
 // the numbers come from lib/analysis.
@@ -26,10 +27,24 @@ nlohmann::json matrix_json(const math::Mat<T, R, C>& m) {
   return rows;
 }
 
+// The top-left 2x2 block of a 3x3 matrix: a 2D result (disks in the x-y plane; its third row and column are zero).
 template <class T>
-nlohmann::json strain_json(const analysis::StrainResult<T>& s) {
-  return {{"gradient", matrix_json(s.gradient)},
-          {"symmetric", matrix_json(s.symmetric)},
+nlohmann::json matrix_json_2d(const math::Mat3<T>& m) {
+  return nlohmann::json::array(
+      {nlohmann::json::array({as_double(m(0, 0)), as_double(m(0, 1))}), nlohmann::json::array({as_double(m(1, 0)), as_double(m(1, 1))})});
+}
+
+// A matrix of a `dimension`-D result: 3x3, or its 2x2 block in 2D.
+template <class T>
+nlohmann::json matrix_json(const math::Mat3<T>& m, int dimension) {
+  return dimension == 2 ? matrix_json_2d(m) : matrix_json(m);
+}
+
+// strain.<name>: gradient and symmetric (3x3; 2x2 in 2D), volume (an area in 2D; null when none), n_used.
+template <class T>
+nlohmann::json strain_json(const analysis::StrainResult<T>& s, int dimension = 3) {
+  return {{"gradient", matrix_json(s.gradient, dimension)},
+          {"symmetric", matrix_json(s.symmetric, dimension)},
           {"volume", s.volume ? nlohmann::json(as_double(*s.volume)) : nlohmann::json(nullptr)},
           {"n_used", s.n_used}};
 }

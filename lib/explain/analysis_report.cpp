@@ -19,6 +19,14 @@ std::string matrix_text(const math::Mat3<double>& m) {
 
 namespace {
 
+// A matrix of a `dimension`-D result as text: 3x3, or in 2D its 2x2 block (the third row and column are zero).
+std::string matrix_text_in(const math::Mat3<double>& m, int dimension) {
+  if (dimension != 2) return matrix_text(m);
+  std::string s;
+  for (std::size_t i = 0; i < 2; ++i) s += fmt::format("    [{:>14.6e} {:>14.6e}]\n", m(i, 0), m(i, 1));
+  return s;
+}
+
 const char* rotation_source =
     "orientations (MercuryDPM Euler angles or LAMMPS quaternions) of the reference and current snapshots: Q = R_cur R_ref^T per sphere";
 
@@ -32,11 +40,11 @@ std::string voigt_text(const math::Voigt6<double>& C) {
   return text;
 }
 
-json rotations_json(const analysis::RotationSummary& r) {
+json rotations_json(const analysis::RotationSummary& r, int dimension) {
   json rot = {{"present", r.present}, {"used", r.used}};
   if (r.present) {
     rot["source"] = rotation_source;
-    rot["rotational"] = strain_json(r.rotational);
+    rot["rotational"] = strain_json(r.rotational, dimension);
   } else {
     rot["source"] = !r.carried ? "the input format carries no orientations" : "every orientation angle is zero";
     rot["note"] = "no rotations: frictionless spheres do not rotate, Liao = Cambou and eq. (42)'s rotational part is zero";
@@ -44,8 +52,13 @@ json rotations_json(const analysis::RotationSummary& r) {
   return rot;
 }
 
-json contacts_json(const analysis::ContactSummary& c) {
+json contacts_json(const analysis::ContactSummary& c, int dimension) {
   const auto& chk = c.check;
+  if (dimension == 2)  // 2D: no HCP check; the count, the mean coordination 2 C / N and the overlaps
+    return {{"count", c.count},
+            {"disks", chk.spheres},
+            {"coordination", chk.spheres ? 2.0 * double(c.count) / double(chk.spheres) : 0.0},
+            {"overlap", {{"min", chk.overlap_min}, {"max", chk.overlap_max}, {"mean", chk.overlap_mean}}}};
   return {{"count", c.count},
           {"spheres", chk.spheres},
           {"spheres_with_12", chk.spheres_with_12},
@@ -63,20 +76,32 @@ std::string strains_text(const AnalysisResult& r) {
       if (s.name == name) return true;
     return false;
   };
+  const int dim = r.dimension;
   for (const auto& s : r.strains) {
-    text +=
-        fmt::format("\nstrain {} (n_used {}, volume {}):\n  gradient e_ij = du_i/dx_j\n{}  symmetric\n{}", s.name, s.n_used,
-                    s.volume ? fmt::format("{:.10g}", *s.volume) : std::string("none"), matrix_text(s.gradient), matrix_text(s.symmetric));
+    text += fmt::format("\nstrain {} (n_used {}, {} {}):\n  gradient e_ij = du_i/dx_j\n{}  symmetric\n{}", s.name, s.n_used,
+                        dim == 2 ? "area" : "volume", s.volume ? fmt::format("{:.10g}", *s.volume) : std::string("none"),
+                        matrix_text_in(s.gradient, dim), matrix_text_in(s.symmetric, dim));
     const bool last_contact_strain = s.name == "cambou" || (s.name == "liao" && !has("cambou"));
     if (last_contact_strain && r.rotations && r.rotations->present)
       text += fmt::format("\nrotations: present in the input and used (eqs. 42-43); rotational part e_rot = liao - cambou\n{}",
-                          matrix_text(r.rotations->rotational.gradient));
+                          matrix_text_in(r.rotations->rotational.gradient, dim));
   }
   return text;
 }
 
 std::string current_text(const AnalysisResult& r) {
   std::string text;
+  if (r.dimension == 2) {
+    if (r.stress)
+      text += fmt::format("\nstress (eq. 11 per unit area, 2D, tension positive, N/m), current snapshot, A = {:.10g}:\n{}",
+                          *r.current_volume, matrix_text_in(*r.stress, 2));
+    if (const auto& c = r.contacts)
+      text += fmt::format(
+          "\ncontacts (current snapshot, 2D): {} contacts, {} disks, coordination {:.6g}, overlap min {:.6e} max {:.6e} mean {:.6e}\n",
+          c->count, c->check.spheres, c->check.spheres ? 2.0 * double(c->count) / double(c->check.spheres) : 0.0, c->check.overlap_min,
+          c->check.overlap_max, c->check.overlap_mean);
+    return text;
+  }
   if (r.stress)
     text += fmt::format("\nstress (eq. 11, tension positive, Pa), current snapshot, V = {:.10g}:\n{}", *r.current_volume,
                         matrix_text(*r.stress));
@@ -105,26 +130,36 @@ std::string current_text(const AnalysisResult& r) {
 
 json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const ReportLabels& labels) {
   json out;
+  const int dim = r.dimension;
+  if (dim == 2) out["dimension"] = 2;
   out["selection"] = q.selection;
   if (!r.strains.empty()) {
     json strain_out = json::object();
-    for (const auto& s : r.strains) strain_out[s.name] = strain_json(s);
+    for (const auto& s : r.strains) strain_out[s.name] = strain_json(s, dim);
     out["strain"] = strain_out;
   }
-  if (r.rotations) out["rotations"] = rotations_json(*r.rotations);
+  if (r.rotations) out["rotations"] = rotations_json(*r.rotations, dim);
   if (const auto& p = r.particles)
     out["vtk"] = {{"file", labels.vtk_file},
                   {"spheres", q.current.points.size()},
                   {"bagi_valid", p->bagi.valid_count()},
                   {"bestfit_valid", p->bestfit.valid_count()}};
-  if (r.stress) out["stress"] = matrix_json(*r.stress);
+  if (r.stress) out["stress"] = matrix_json(*r.stress, dim);
   if (const auto& e = r.emt) {
     out["emt"] = emt_json(e->emt, e->convention);
     if (const auto& d = e->density_corrected)
       out["emt"]["density_corrected"] = {{"phi_measured", d->phi_measured}, {"phi_reference", d->phi_reference}, {"C", matrix_json(d->C)}};
   }
-  if (r.contacts) out["contacts"] = contacts_json(*r.contacts);
-  if (const auto& vf = r.volume_fraction)
+  if (r.contacts) out["contacts"] = contacts_json(*r.contacts, dim);
+  if (const auto& vf = r.volume_fraction; vf && dim == 2)
+    out["area_fraction"] = {{"fraction", vf->fraction},
+                            {"box_area", vf->box_volume},
+                            {"solid_area", vf->solid_volume},
+                            {"disks", vf->spheres},
+                            {"error_bound", vf->error_bound},
+                            {"whole", vf->whole},
+                            {"cut", vf->cut}};
+  else if (vf)
     out["volume_fraction"] = {{"fraction", vf->fraction},
                               {"box_volume", vf->box_volume},
                               {"solid_volume", vf->solid_volume},
@@ -154,7 +189,10 @@ std::string analysis_text(const AnalysisRequest& q, const AnalysisResult& r, con
         "computable for bagi, {} for bestfit)\n",
         labels.vtk_file, p->bagi.valid_count(), q.current.points.size(), p->bestfit.valid_count());
   if (r.stress || r.emt || r.contacts) text += current_text(r);
-  if (const auto& vf = r.volume_fraction)
+  if (const auto& vf = r.volume_fraction; vf && r.dimension == 2)
+    text += fmt::format("\narea fraction of box {} (exact disk-box areas, current snapshot): {:.15g} (+- {:.1e}), {:.6g} disks\n",
+                        labels.volume_fraction_box, vf->fraction, vf->error_bound, vf->spheres);
+  else if (vf)
     text += fmt::format("\nvolume fraction of box {} (exact sphere-box volumes, current snapshot): {:.15g} (+- {:.1e}), {:.6g} spheres\n",
                         labels.volume_fraction_box, vf->fraction, vf->error_bound, vf->spheres);
   if (const auto& ma = r.moving_average)

@@ -18,3 +18,11 @@ add_test(NAME cli.analyze_vtk
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_vtk.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_vtk_work)
 set_tests_properties(cli.analyze_vtk PROPERTIES LABELS quick TIMEOUT 120)
+# `grainproof analyze` on 2D snapshots: a MercuryDPM 2D .data pair and a periodic LAMMPS dump pair of a disordered
+# polydisperse disk packing under u = H x; every 2x2 gradient of --strain all is H; 2D stress, contacts, area
+# fraction, --dimension and the errors of what 2D does not do (check_analyze_2d.py).
+add_test(NAME cli.analyze_2d
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_2d.py --grainproof $<TARGET_FILE:grainproof>
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_2d_work)
+set_tests_properties(cli.analyze_2d PROPERTIES LABELS quick TIMEOUT 120)
