@@ -142,8 +142,7 @@ TEST(Strain2d, Hex2dDefinitionsAgree) {
       bestfit_differs = err > 1e-6;
     else
       EXPECT_LT(err, 1e-12) << s.name;
-    if (s.name == "cambou" || s.name == "liao") EXPECT_EQ(s.n_used, 3 * ref.size()) << s.name;  // 3 contacts per disk
-    if (s.name == "bagi" || s.name == "satake" || s.name == "cambou_delaunay") EXPECT_EQ(s.n_used, 3 * ref.size()) << s.name;
+    EXPECT_EQ(s.n_used, s.name == "bestfit" ? ref.size() : 3 * ref.size()) << s.name;  // 3 contacts and 3 edges per disk
   }
   EXPECT_TRUE(bestfit_differs);
   // an affine field: all six give H

@@ -58,7 +58,9 @@ TEST(Tessellation2d, PeriodicDelaunayCoversTheBox) {
     EXPECT_NEAR(area_sum(t, ps, &smallest), A, 1e-12 * A);
     EXPECT_GT(smallest, 0.0);  // every triangle counter-clockwise
     // Euler on the torus: V - E + F = 0 and 3F = 2E, so F = 2V, V the disks that are vertices.
-    if (kind == Kind::delaunay) EXPECT_EQ(t.hidden, 0u);
+    if (kind == Kind::delaunay) {
+      EXPECT_EQ(t.hidden, 0u);
+    }
     const std::size_t V = ps.size() - t.hidden;
     EXPECT_EQ(t.triangles.size(), 2 * V);
     const auto et = edge_table2d(t);
