@@ -247,6 +247,60 @@ TEST(Strain2d, QuadPrecisionAffine) {
   }
 }
 
+// Satake's geometry itself, not only its identity: between two used triangles h_c is the power-diagram side,
+// normal to the power line and so parallel to l_c (eq. 50: h = s_c n_c, n_c along l_c) and its length is the
+// distance of the two power centers; on the boundary of an equal-radius packing the closing piece vanishes (power
+// point = midpoint), so there too h || l. Parallel to 1e-12 |l||h|: a cross product of O(1) rounded vectors.
+TEST(Strain2d, SatakeDualVectorsAreThePowerSides) {
+  for (const bool equal : {false, true}) {
+    auto ps = disordered_disks(10, 9, core::Boundary::open, 61);
+    if (equal) std::fill(ps.radius.begin(), ps.radius.end(), 1.1);
+    const Satake2dSystem<double> s(planar(ps, 64.0));
+    const auto& et = s.triangles().edges();
+    std::size_t inner = 0, outer = 0;
+    for (std::size_t e = 0; e < et.edges.size(); ++e) {
+      const auto& l = s.triangles().branch()[e];
+      const auto& h = s.dual_branch()[e];
+      const double par = std::abs(cross_z(l, h)) / (std::sqrt(math::norm2(l)) * std::sqrt(math::norm2(h)) + 1e-300);
+      if (et.triangles_around[e] == 2 || equal) EXPECT_LT(par, 1e-12) << "edge " << e << " equal radii " << equal;
+      (et.triangles_around[e] == 2 ? inner : outer)++;
+    }
+    EXPECT_GT(inner, 100u);
+    EXPECT_GT(outer, 5u);  // the hull edges (a jittered lattice: about a third of the boundary disks are on the hull)
+    // unequal radii: some boundary h is not parallel to l (the closing piece is there and is normal to l)
+    if (!equal) {
+      double worst = 0;
+      for (std::size_t e = 0; e < et.edges.size(); ++e)
+        if (et.triangles_around[e] == 1) {
+          const auto& l = s.triangles().branch()[e];
+          const auto& h = s.dual_branch()[e];
+          worst = std::max(worst, std::abs(cross_z(l, h)) / (std::sqrt(math::norm2(l)) * std::sqrt(math::norm2(h))));
+        }
+      EXPECT_GT(worst, 1e-3);
+    }
+  }
+}
+
+// Widely spread radii (0.2 to 2.4): the power diagram hides some small disks (no cell: not a vertex of the regular
+// triangulation). Satake then uses the others, Bagi every disk, and both still return an affine field exactly.
+TEST(Strain2d, HiddenDisksInThePowerDiagram) {
+  auto ps = disordered_disks(14, 12, core::Boundary::periodic, 71);
+  testing2d::Uniform u(72);
+  for (auto& r : ps.radius) r = u() < 0.3 ? 0.2 : 2.4;
+  const auto P = planar(ps, 64.0);
+  const Satake2dSystem<double> satake(P);
+  const Bagi2dSystem<double> bagi(P);
+  EXPECT_GT(satake.triangles().tessellation().hidden, 0u);
+  EXPECT_EQ(bagi.triangles().tessellation().hidden, 0u);
+  math::Mat3<double> E;
+  E(0, 0) = 1e-3, E(0, 1) = 3e-4, E(1, 0) = -7e-4, E(1, 1) = -2e-4;
+  const double H[2][2] = {{1e-3, 3e-4}, {-7e-4, -2e-4}};
+  EXPECT_LT(rel_error(satake.strain(satake.triangles().affine(E)).gradient, H), 1e-12);
+  EXPECT_LT(rel_error(bagi.strain(bagi.triangles().affine(E)).gradient, H), 1e-12);
+  const double A = ps.box_length[0] * ps.box_length[1];
+  EXPECT_NEAR(satake.area(), A, 1e-12 * A);
+}
+
 // Bad input and what 2D does not do: clear errors naming the option or field.
 TEST(Strain2d, ClearErrors) {
   const auto ref = disordered_disks(6, 6, core::Boundary::periodic, 1);
