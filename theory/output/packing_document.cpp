@@ -72,4 +72,27 @@ json packing_document(PackingSize s, const ThesisParameters& p) {
           {"dt", inexact(tc / 50, "t_c/50 (sec. 4.1.1), the engine's dt = \"auto\"")}};
 }
 
+json packing2d_document(lattice2d::Lattice lattice, lattice2d::PackingSize s, bool periodic, const ThesisParameters& p) {
+  const auto v =
+      periodic ? lattice2d::periodic_packing(lattice, s, p.radius, p.overlap) : lattice2d::wall_packing(lattice, s, p.radius, p.overlap);
+  json doc{{"lattice", std::string(lattice2d::name(lattice))},
+           {"n", s.n},
+           {"p", s.p},
+           {"boundary", periodic ? "periodic" : "walls"},
+           {"N", v.disks},
+           {"pair_contacts", v.pair_contacts},
+           {"box", json::array({to_json_number(v.box[0]), to_json_number(v.box[1])})},
+           {"area", to_json_number(v.area)},
+           {"area_fraction", to_json_number(v.area_fraction)},
+           {"energy_density_coefficient", to_json_number(v.energy_density_coefficient)},
+           {"units", "box m, area m^2 (Table 15's a and delta); energy density u = energy_density_coefficient * k delta^2 (1/m^2)"}};
+  if (!periodic) {
+    const char* walls[] = {"x-", "x+", "y-", "y+"};
+    json contacts;
+    for (std::size_t i = 0; i < 4; ++i) contacts[walls[i]] = v.wall_contacts[i];
+    doc["wall_contacts"] = contacts;
+  }
+  return doc;
+}
+
 }  // namespace grainproof::theory

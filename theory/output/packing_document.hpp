@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "theory/hcp/counts.hpp"
+#include "theory/lattice2d/counts2d.hpp"
 #include "theory/output/document.hpp"
 
 namespace grainproof::theory {
@@ -30,5 +31,11 @@ double contact_time_of(const ThesisParameters& p);
 
 // {"n","p","q","N","box","volume_fraction","wall_contacts":{"x-",...},"t_c","dt"} of the wall packing of size s
 nlohmann::json packing_document(PackingSize s, const ThesisParameters& p);
+
+// A 2D lattice packing of the scene keys `[packing] dimension = 2, lattice, n, p` (theory/lattice2d/counts2d.hpp),
+// for the thesis' radius and overlap (Table 15): {"lattice","n","p","boundary","N","pair_contacts","wall_contacts":
+// {"x-",...} (walls only),"box","area","area_fraction","energy_density_coefficient"}; u = coefficient k delta^2.
+// No contact time: the 2D mass convention (density per area) has no value in Table 15.
+nlohmann::json packing2d_document(lattice2d::Lattice lattice, lattice2d::PackingSize s, bool periodic, const ThesisParameters& p);
 
 }  // namespace grainproof::theory
