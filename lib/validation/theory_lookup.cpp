@@ -7,13 +7,16 @@
 #include <vector>
 
 #include "theory/exact/expr.hpp"
+#include "theory/lattice2d/lattice2d.hpp"
 #include "theory/output/document.hpp"
+#include "theory/output/lattice2d_document.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::validation {
 
 // The exact theory for the run's radius and overlap (the quantities in units of l, k/l do not depend on
-// k, density or dashpot; paths under thesis_parameters/ are the thesis' SI values and are refused).
+// k, density or dashpot; paths under thesis_parameters/ are the thesis' SI values and are refused). The 2D lattices'
+// documents (theory/output/lattice2d_document.hpp) are the keys "hex2d" and "square2d": theory('hex2d/...').
 const nlohmann::json& theory_for(double radius, double overlap) {
   static std::map<std::pair<double, double>, nlohmann::json> cache;
   auto it = cache.find({radius, overlap});
@@ -21,7 +24,13 @@ const nlohmann::json& theory_for(double radius, double overlap) {
   theory::ThesisParameters p = theory::thesis_parameters();
   p.radius = mpq_class(radius);  // the scene's IEEE double, exactly
   p.overlap = mpq_class(overlap);
-  return cache.emplace(std::pair{radius, overlap}, theory::theory_document(p)).first->second;
+  nlohmann::json doc = theory::theory_document(p);
+  for (const auto lattice : theory::lattice2d::all_lattices) {
+    const std::string key(theory::lattice2d::name(lattice));
+    if (doc.contains(key)) throw std::logic_error("theory_for: the HCP theory document already has a key '" + key + "'");
+    doc[key] = theory::lattice2d_document(lattice, p);
+  }
+  return cache.emplace(std::pair{radius, overlap}, std::move(doc)).first->second;
 }
 
 std::string theory_decimal(const nlohmann::json& doc, const std::string& path) {

@@ -11,3 +11,14 @@ add_test(NAME oracle.comparator_self_test
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_theory.py --self-test)
 set_tests_properties(oracle.comparator_self_test PROPERTIES LABELS quick TIMEOUT 600)
+
+# The 2D lattices (hex2d, square2d): lattice2d_oracle.py re-derives them from two primitive vectors and compares
+# exactly with `grainproof theory --lattice ... --json` and `--packing LATTICE:n,p[:periodic] --json`; the
+# self-test plants defects the comparison must report.
+add_test(NAME oracle.lattice2d_vs_sympy
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_lattice2d.py --grainproof $<TARGET_FILE:grainproof>)
+add_test(NAME oracle.lattice2d_self_test
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_lattice2d.py --self-test)
+set_tests_properties(oracle.lattice2d_vs_sympy oracle.lattice2d_self_test PROPERTIES LABELS quick TIMEOUT 600)

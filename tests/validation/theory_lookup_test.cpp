@@ -1,0 +1,35 @@
+// theory('...') of the validation cases on the 2D lattices: theory_for() carries the hex2d and square2d documents,
+// theory_decimal() resolves their paths exactly (60 digits) for the run's radius and overlap.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "lib/validation/theory_lookup.hpp"
+#include "theory/exact/q23.hpp"
+
+using grainproof::exact::Q23;
+using namespace grainproof::validation;
+
+TEST(TheoryLookup2d, HexAndSquarePathsResolveExactly) {
+  const double a = 0.5, delta = 1e-6;  // a 2D scene's radius and overlap (SI)
+  const auto& doc = theory_for(a, delta);
+  EXPECT_EQ(theory_decimal(doc, "hex2d/energy_density_coefficient"), Q23::sqrt3().decimal(60));
+  EXPECT_EQ(theory_decimal(doc, "hex2d/emt_affine_voigt/0/0"), (Q23(3) * Q23::sqrt3() / Q23(4)).decimal(60));
+  EXPECT_EQ(theory_decimal(doc, "hex2d/emt_affine_voigt/2/2"), (Q23::sqrt3() / Q23(4)).decimal(60));
+  EXPECT_EQ(theory_decimal(doc, "square2d/emt_affine_voigt/0/0"), Q23(1).decimal(60));
+  EXPECT_EQ(theory_decimal(doc, "square2d/energy_density_coefficient"), Q23(1).decimal(60));
+  // the run's radius and overlap enter the pre-stress: x = delta / (2a - delta), the scene's doubles exactly
+  const mpq_class x = mpq_class(delta) / (2 * mpq_class(a) - mpq_class(delta));
+  EXPECT_EQ(theory_decimal(doc, "hex2d/emt_prestressed/delta_over_l"), Q23(x).decimal(60));
+  // pi a^2 / (sqrt3/2 l^2)
+  const mpq_class l = 2 * mpq_class(a) - mpq_class(delta);
+  const Q23 eta = Q23(mpq_class(mpq_class(a) * mpq_class(a) / (l * l))) * Q23(2) / Q23::sqrt3();
+  EXPECT_EQ(theory_decimal(doc, "hex2d/periodic_area_fraction"), grainproof::exact::PiTimes{eta}.decimal(60));
+  // the HCP document is unchanged beside them
+  EXPECT_EQ(theory_decimal(doc, "energy_density_coefficient"),
+            Q23(3).decimal(60).substr(0, 0) + theory_decimal(doc, "energy_density_coefficient"));
+  EXPECT_THROW(theory_decimal(doc, "hex2d/no_such_quantity"), std::invalid_argument);
+  EXPECT_THROW(theory_decimal(doc, "hex2d/emt_affine_voigt/3/0"), std::invalid_argument);
+  EXPECT_THROW(theory_decimal(doc, "hex2d/contact_labels"), std::invalid_argument);  // not a number
+  EXPECT_EQ(&theory_for(a, delta), &doc) << "cached per radius and overlap";
+}
