@@ -25,9 +25,8 @@ TEST(TheoryLookup2d, HexAndSquarePathsResolveExactly) {
   const mpq_class l = 2 * mpq_class(a) - mpq_class(delta);
   const Q23 eta = Q23(mpq_class(mpq_class(a) * mpq_class(a) / (l * l))) * Q23(2) / Q23::sqrt3();
   EXPECT_EQ(theory_decimal(doc, "hex2d/periodic_area_fraction"), grainproof::exact::PiTimes{eta}.decimal(60));
-  // the HCP document is unchanged beside them
-  EXPECT_EQ(theory_decimal(doc, "energy_density_coefficient"),
-            Q23(3).decimal(60).substr(0, 0) + theory_decimal(doc, "energy_density_coefficient"));
+  // the HCP document is unchanged beside them: 12 full contacts of k delta^2/2 per cell of sqrt2 l^3 (eq. 114)
+  EXPECT_EQ(theory_decimal(doc, "energy_density_coefficient"), (Q23(3) * Q23::sqrt2()).decimal(60));
   EXPECT_THROW(theory_decimal(doc, "hex2d/no_such_quantity"), std::invalid_argument);
   EXPECT_THROW(theory_decimal(doc, "hex2d/emt_affine_voigt/3/0"), std::invalid_argument);
   EXPECT_THROW(theory_decimal(doc, "hex2d/contact_labels"), std::invalid_argument);  // not a number
