@@ -136,6 +136,21 @@ TEST(Lattice2d, PrestressedEmtIsLinearInX) {
   }
 }
 
+TEST(Lattice2d, AffineStrainLeavesEveryDiskInEquilibrium) {
+  // Why relaxed = affine (one disk per cell): the force change on disk 1 under a homogeneous strain E is
+  // sum over all its contacts of H(n) (E n), H = n n - x (I - n n); the contacts come in pairs n, -n, which cancel.
+  for (const Lattice L : all_lattices)
+    for (const Q23& x : {Q23(0), Q23::rational(1, 2139)})
+      for (std::size_t I = 0; I < 3; ++I) {
+        V2 force;
+        for (const V2& n : contact_normals(L)) {
+          const M2 H = outer(n, n) - x * (M2::identity() - outer(n, n));
+          force += H * (unit_voigt_strain(I) * n);
+        }
+        EXPECT_EQ(force, (V2{Q23(0), Q23(0)})) << name(L) << " Voigt " << I;
+      }
+}
+
 TEST(Lattice2d, EnergyDensity) {
   const EnergyDensity hex = energy_density(Lattice::hex2d), sq = energy_density(Lattice::square2d);
   EXPECT_EQ(hex.coefficient, r3);  // 3 contacts of k delta^2/2 on sqrt3/2 l^2
