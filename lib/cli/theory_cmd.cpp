@@ -25,7 +25,7 @@ struct TheoryOptions {
 
 // A comma-separated list of `count` positive integers (the sizes of --packing); throws std::invalid_argument naming
 // the text and the rule.
-std::vector<int> parse_sizes(std::string_view text, std::size_t count, const std::string& what) {
+std::vector<int> parse_sizes(std::string_view text, std::size_t count, const std::string& what, const std::string& spec) {
   std::vector<int> out;
   std::size_t start = 0;
   while (true) {
@@ -34,15 +34,14 @@ std::vector<int> parse_sizes(std::string_view text, std::size_t count, const std
     int v = 0;
     const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
     if (part.empty() || ec != std::errc() || ptr != part.data() + part.size() || v < 1)
-      throw std::invalid_argument("--packing '" + std::string(text) + "': '" + std::string(part) + "' is not a positive integer (" + what +
-                                  ")");
+      throw std::invalid_argument("--packing '" + spec + "': '" + std::string(part) + "' is not a positive integer (" + what + ")");
     out.push_back(v);
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
   if (out.size() != count)
-    throw std::invalid_argument("--packing '" + std::string(text) + "': " + std::to_string(out.size()) + " numbers, expected " +
-                                std::to_string(count) + " (" + what + ")");
+    throw std::invalid_argument("--packing '" + spec + "': " + std::to_string(out.size()) + " numbers, expected " + std::to_string(count) +
+                                " (" + what + ")");
   return out;
 }
 
@@ -50,7 +49,7 @@ std::vector<int> parse_sizes(std::string_view text, std::size_t count, const std
 nlohmann::json packing_json(const std::string& spec) {
   const std::size_t colon = spec.find(':');
   if (colon == std::string::npos) {
-    const auto v = parse_sizes(spec, 3, "n,p,q of the HCP wall packing, or LATTICE:n,p for a 2D lattice");
+    const auto v = parse_sizes(spec, 3, "n,p,q of the HCP wall packing, or LATTICE:n,p for a 2D lattice", spec);
     return theory::packing_document(theory::PackingSize{v[0], v[1], v[2]}, theory::thesis_parameters());
   }
   const auto lattice = theory::lattice2d::parse_lattice(std::string_view(spec).substr(0, colon));
@@ -63,7 +62,7 @@ nlohmann::json packing_json(const std::string& spec) {
     periodic = boundary == "periodic";
     rest.erase(c2);
   }
-  const auto v = parse_sizes(rest, 2, "n,p of the 2D lattice: n disks a row, p rows");
+  const auto v = parse_sizes(rest, 2, "n,p of the 2D lattice: n disks a row, p rows", spec);
   return theory::packing2d_document(lattice, theory::lattice2d::PackingSize{v[0], v[1]}, periodic, theory::thesis_parameters());
 }
 
