@@ -262,7 +262,9 @@ TEST(Strain2d, SatakeDualVectorsAreThePowerSides) {
       const auto& l = s.triangles().branch()[e];
       const auto& h = s.dual_branch()[e];
       const double par = std::abs(cross_z(l, h)) / (std::sqrt(math::norm2(l)) * std::sqrt(math::norm2(h)) + 1e-300);
-      if (et.triangles_around[e] == 2 || equal) EXPECT_LT(par, 1e-12) << "edge " << e << " equal radii " << equal;
+      if (et.triangles_around[e] == 2 || equal) {
+        EXPECT_LT(par, 1e-12) << "edge " << e << " equal radii " << equal;
+      }
       (et.triangles_around[e] == 2 ? inner : outer)++;
     }
     EXPECT_GT(inner, 100u);
