@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "lib/analysis/disk_box_area.hpp"
@@ -53,6 +54,24 @@ void refuse_unsupported_2d(const AnalysisRequest& q) {
   if (q.explain != ExplainKind::none) no("--explain");
   if (q.contacts && q.sphere > 0) no("--contacts --sphere (the HCP contact listing)");
   if (q.selection.rfind("division:", 0) == 0) no("--select " + q.selection);
+}
+
+// A result that overflowed (a coordinate or radius near the double range) is an error, never a NaN or null.
+void refuse_non_finite(const AnalysisResult& out) {
+  const auto finite = [](const math::Mat3<double>& m) {
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        if (!std::isfinite(m(i, j))) return false;
+    return true;
+  };
+  for (const auto& s : out.strains)
+    if (!finite(s.gradient) || (s.volume && !std::isfinite(*s.volume)))
+      throw std::domain_error("strain " + s.name +
+                              " (2D): the result is not finite (a coordinate, radius or displacement beyond the range of double?)");
+  if (out.stress && !finite(*out.stress))
+    throw std::domain_error("stress (2D): the result is not finite (a coordinate or overlap beyond the range of double?)");
+  if (out.volume_fraction && !std::isfinite(out.volume_fraction->fraction))
+    throw std::domain_error("area fraction (2D): the result is not finite (a coordinate or radius beyond the range of double?)");
 }
 
 struct Run2d {
@@ -181,6 +200,7 @@ AnalysisResult run_analysis_2d(const AnalysisRequest& q) {
     run.stage("area_fraction");
     out.volume_fraction = area_fraction(run.C, *q.volume_fraction_box);
   }
+  refuse_non_finite(out);
   return out;
 }
 

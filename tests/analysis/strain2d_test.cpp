@@ -331,6 +331,15 @@ TEST(Strain2d, ClearErrors) {
   EXPECT_THROW(run_analysis(q4), std::domain_error);
   q4.strains = {"bagi"};
   EXPECT_THROW(run_analysis(q4), std::invalid_argument);
+  // a coordinate of 1e308 (open boundaries): an error, not a NaN (best-fit's sums overflow: singular; the cells'
+  // areas overflow: not finite)
+  auto far = disordered_disks(6, 6, core::Boundary::open, 2);
+  far.position[7][0] = 1e308;
+  for (const char* name : {"bestfit", "bagi", "satake", "cambou_delaunay"}) {
+    auto q5 = request_2d(far, far);
+    q5.strains = {name};
+    EXPECT_THROW(run_analysis(q5), std::exception) << name;
+  }
 }
 
 // Forced 2D: a 3D point set whose z is garbage, analysed with dimension = 2, ignores z.
