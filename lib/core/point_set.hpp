@@ -41,7 +41,7 @@ struct PointSet {
     for (std::size_t i = 0; i < radius.size(); ++i)
       if (!(radius[i] > T(0))) throw std::invalid_argument("point set: radius of sphere " + std::to_string(i + 1) + " must be > 0");
     if (boundary != Boundary::open)
-      for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t k = 0; k < (dimension == 2 ? 2u : 3u); ++k)  // 2D: z has no box
         if (!(box_length[k] > T(0))) throw std::invalid_argument("point set: box length along axis " + std::to_string(k) + " must be > 0");
   }
 };
