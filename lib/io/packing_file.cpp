@@ -247,6 +247,20 @@ void check_packing(const PackingFile& f, bool periodic, double max_overlap, cons
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] != key[b] ? key[a] < key[b] : a < b; });
   std::vector<std::uint64_t> sorted_keys(n);
   for (std::size_t s = 0; s < n; ++s) sorted_keys[s] = key[order[s]];
+  // the particles of one cell: order[first, last); a table of cell starts when there are few cells (<= 4N + 64),
+  // else a binary search (a dilute box has far more cells than particles)
+  const double cells = double(nc[0]) * double(nc[1]) * double(nc[2]);
+  std::vector<std::size_t> start;
+  if (cells <= 4.0 * double(n) + 64) {
+    start.assign(static_cast<std::size_t>(cells) + 1, 0);
+    for (std::size_t s = 0; s < n; ++s) ++start[sorted_keys[s] + 1];
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  }
+  auto cell_range = [&](std::uint64_t c) -> std::pair<std::size_t, std::size_t> {
+    if (!start.empty()) return {start[c], start[c + 1]};
+    const auto [lo, hi] = std::equal_range(sorted_keys.begin(), sorted_keys.end(), c);
+    return {static_cast<std::size_t>(lo - sorted_keys.begin()), static_cast<std::size_t>(hi - sorted_keys.begin())};
+  };
   std::vector<std::uint64_t> neighbours;
   const std::int64_t dz = dim == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -267,9 +281,9 @@ void check_packing(const PackingFile& f, bool periodic, double max_overlap, cons
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
     for (const std::uint64_t nb : neighbours) {
-      const auto [lo, hi] = std::equal_range(sorted_keys.begin(), sorted_keys.end(), nb);
-      for (auto s = lo; s != hi; ++s) {
-        const std::size_t j = order[static_cast<std::size_t>(s - sorted_keys.begin())];
+      const auto [first, last] = cell_range(nb);
+      for (std::size_t s = first; s != last; ++s) {
+        const std::size_t j = order[s];
         if (j <= i) continue;
         double d2 = 0;
         for (std::size_t k = 0; k < dim; ++k) {

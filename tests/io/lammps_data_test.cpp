@@ -87,7 +87,7 @@ TEST(LammpsData, ErrorsNameFileLineAndRule) {
   const std::string dup = "t\n2 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms\n\n1 1 0.1 1 0 0 0\n1 1 0.1 1 0 0 0\n";
   EXPECT_NE(error_of(dup).find("id 1 appears twice"), std::string::npos) << error_of(dup);
   const std::string neg = "t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms\n\n1 1 -0.1 1 0 0 0\n";
-  EXPECT_NE(error_of(neg).find("t.data:9: expected a positive diameter"), std::string::npos) << error_of(neg);
+  EXPECT_NE(error_of(neg).find("t.data:9: expected a positive finite diameter"), std::string::npos) << error_of(neg);
   EXPECT_NE(error_of("t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms # ellipsoid\n\n").find("sphere or atomic"),
             std::string::npos);
   EXPECT_NE(error_of("").find("empty file"), std::string::npos);

@@ -162,7 +162,9 @@ TEST(PackingFile, LammpsSphereIdsMassesImages) {
   // image flag -1 along x: x - Lx, unwrapped (within one box length of the box: accepted)
   EXPECT_EQ(p.position[1][0], 0.0085 - 0.01);
   // 2D: the scene says so (a data file does not); z must be 0
-  write("sub/l2.data", std::string(kLammps).substr(0, std::string(kLammps).find("0 0.01 zlo")) +
+  std::string two_atoms = std::string(kLammps).substr(0, std::string(kLammps).find("0 0.01 zlo"));
+  two_atoms.replace(two_atoms.find("3 atoms"), 7, "2 atoms");
+  write("sub/l2.data", two_atoms +
                            "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 1 0.003 0.003 0\n2 1 0.002 1 0.007 0.007 0\n");
   const io::Scene s2 = parse("dimension = 2\nfile = \"l2.data\"");
   EXPECT_EQ(s2.system.dimension, 2);
@@ -219,7 +221,7 @@ TEST(PackingFile, BadParticlesNameFileLineValueRule) {
       {"radius 1e308", h3 + "0.002 0.002 0.002 0 0 0 1e308 0 0 0 0 0 0 0\n" + ok2, "", "radius = 1e+308",
        "the diameter must be < half the smallest box edge (0.01) in a periodic box"},
       {"radius above half the box", h3 + "0.002 0.002 0.002 0 0 0 0.0026 0 0 0 0 0 0 0\n" + ok2, "",
-       "bad.data:2: particle id 1: radius = 0.0026", "half the smallest box edge"},
+       "bad.data:2: particle id 1: radius = 0.0025999999999999999", "half the smallest box edge"},
       {"radius larger than the walls' box", h3 + "0.005 0.005 0.005 0 0 0 0.0051 0 0 0 0 0 0 0\n" + ok2, "boundary = \"walls\"",
        "radius = 0.0051", "the diameter must be < the smallest box edge (0.01) between walls"},
       {"nan coordinate", h3 + "nan 0.002 0.002 0 0 0 0.001 0 0 0 0 0 0 0\n" + ok2, "", "particle id 1: x = nan",

@@ -83,7 +83,7 @@ TEST(SceneFile, EachRuleHasAClearError) {
       {"radius = 1.07e-3", "radius = -1.0", "bad.toml: packing.radius = -1: must be > 0"},
       {"overlap = 1e-6", "overlap = 2e-3", "bad.toml: packing.overlap = 0.002: must be smaller than packing.radius"},
       {"lattice = \"hcp\"", "lattice = \"hpc\"",
-       "packing.lattice = \"hpc\": must be one of \"hcp\", \"fcc\", \"sc\"; did you mean \"hcp\"?"},
+       "packing.lattice = \"hpc\": must be one of \"hcp\", \"fcc\", \"sc\", \"hex2d\", \"square2d\", \"random\"; did you mean \"hcp\"?"},
       {"boundary = \"periodic\"", "boundary = \"wall\"", "did you mean \"walls\"?"},
       {"stiffness = 1e5", "stiffness = 0", "bad.toml: material.stiffness = 0: must be > 0"},
       {"stiffness = 1e5", "stiffness = \"stiff\"", "bad.toml: material.stiffness = \"stiff\": must be a number"},
