@@ -503,6 +503,7 @@ void parse_relax(const Ctx& cx, const toml::table& rx, Scene& sc) {
   sc.relax.time_limit = positive(cx, rx, "relax", "time_limit", true, 0, false);
   check_step_count(cx, rx, "relax", "time_limit", sc.relax.time_limit, sc);
   sc.relax.check_every = positive(cx, rx, "relax", "check_every", false, 0.0, false);
+  check_step_count(cx, rx, "relax", "check_every", sc.relax.check_every, sc);
 }
 
 // [[load]]: one table per moved boundary
@@ -534,6 +535,7 @@ void parse_loads(const Ctx& cx, const toml::node& ln, Scene& sc) {
 // [output]: after [relax] and [packing] (its rules refer to both)
 void parse_output(const Ctx& cx, const toml::table& o, Scene& sc) {
   sc.output.every = positive(cx, o, "output", "every", false, 0.0, true);
+  check_step_count(cx, o, "output", "every", sc.output.every, sc);
   sc.output.observables = get_list(cx, o, "output", "observables", kObservables);
   sc.output.files = get_list(cx, o, "output", "files", kFiles);
   sc.output.digits = static_cast<int>(get_int(cx, o, "output", "digits", false, 17));

@@ -164,8 +164,7 @@ TEST(PackingFile, LammpsSphereIdsMassesImages) {
   // 2D: the scene says so (a data file does not); z must be 0
   std::string two_atoms = std::string(kLammps).substr(0, std::string(kLammps).find("0 0.01 zlo"));
   two_atoms.replace(two_atoms.find("3 atoms"), 7, "2 atoms");
-  write("sub/l2.data", two_atoms +
-                           "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 1 0.003 0.003 0\n2 1 0.002 1 0.007 0.007 0\n");
+  write("sub/l2.data", two_atoms + "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 1 0.003 0.003 0\n2 1 0.002 1 0.007 0.007 0\n");
   const io::Scene s2 = parse("dimension = 2\nfile = \"l2.data\"");
   EXPECT_EQ(s2.system.dimension, 2);
   EXPECT_EQ(s2.system.particles->mass[0], grainproof::physics::sphere_mass(1.0, 0.001));  // LAMMPS 20220106 in 2D too
@@ -461,6 +460,10 @@ TEST(PackingFile, StepCountMustFit) {
   EXPECT_HAS(run_error("duration = 9.1e9\ndt = 1e-6\n"), "must be <= 2^53");  // 9.1e15 > 2^53 = 9.007e15
   EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[relax]\nkinetic_energy_below = 1e-9\ntime_limit = 1e40\n"),
              "relax.time_limit = 1e+40");
+  EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[relax]\nkinetic_energy_below = 1e-9\ntime_limit = 1\ncheck_every = 1e40\n"),
+             "relax.check_every = 1e+40");
+  // output.every = 1e30 used to become one snapshot every step (llround overflows, then max(1, ...))
+  EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[output]\nevery = 1e30\n"), "output.every = 1e+30: 1e+36 steps");
 }
 
 // The 2D MercuryDPM layout (format 8) written and read back: the same doubles bit for bit with 17 digits, and
