@@ -520,3 +520,25 @@ TEST(PackingFile, Mercury2DWriteReadRoundTrip) {
   std::istringstream is3(os3.str());
   EXPECT_EQ(io::read_data(is3, "rt3.data")[0].format, 14);
 }
+
+// A file written by LAMMPS itself (29 Sep 2021 = Debian 20220106, `write_data` after `dimension 2`, `atom_style
+// sphere`, three `create_atoms single` with `set atom N diameter D density 2500` and `velocity all set 0.01
+// -0.02 0`), read as a 2D packing: ids, radii, velocities, and the masses LAMMPS gives them.
+TEST(PackingFile, ReadsWhatLammpsWriteDataWrites) {
+  write("sub/lmp2d.data",
+        "LAMMPS data file via write_data, version 29 Sep 2021, timestep = 0\n\n3 atoms\n1 atom types\n\n0 0.01 xlo xhi\n0 0.01 ylo "
+        "yhi\n-0.0005 0.0005 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 2500 0.002 0.002 0 0 0 0\n2 1 0.0024 2500 0.0065 0.0031 0 0 0 0\n3 1 "
+        "0.0018 2500 0.004 0.008 0 0 0 0\n\nVelocities\n\n1 0.01 -0.02 0 0 0 0\n2 0.01 -0.02 0 0 0 0\n3 0.01 -0.02 0 0 0 0\n");
+  const io::Scene sc = parse("file = \"lmp2d.data\"\ndimension = 2");
+  const auto& p = *sc.system.particles;
+  EXPECT_EQ(sc.system.dimension, 2);
+  EXPECT_EQ(p.id, (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(p.radius, (std::vector<double>{0.001, 0.0012, 0.0009}));
+  EXPECT_EQ(sc.system.initial_velocity, (std::vector<std::array<double, 3>>(3, {0.01, -0.02, 0})));
+  EXPECT_EQ(p.mass[1], grainproof::physics::sphere_mass(2500.0, 0.0012));
+  // LAMMPS' own mass for diameter 2, density 3 in 2D (`variable m equal mass[1]`, printed with %.17g): 4 pi, the
+  // sphere volume times the density, not 3 pi
+  write("sub/lmp_mass.data",
+        "t\n\n1 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 2.0 3.0 5 5 0\n");
+  EXPECT_EQ(parse("file = \"lmp_mass.data\"\ndimension = 2").system.particles->mass[0], 12.566370614359172);
+}
