@@ -162,8 +162,9 @@ TEST(PackingFile, LammpsSphereIdsMassesImages) {
   // image flag -1 along x: x - Lx, unwrapped (within one box length of the box: accepted)
   EXPECT_EQ(p.position[1][0], 0.0085 - 0.01);
   // 2D: the scene says so (a data file does not); z must be 0
-  write("sub/l2.data", std::string(kLammps).substr(0, std::string(kLammps).find("0 0.01 zlo")) +
-                           "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 1 0.003 0.003 0\n2 1 0.002 1 0.007 0.007 0\n");
+  std::string two_atoms = std::string(kLammps).substr(0, std::string(kLammps).find("0 0.01 zlo"));
+  two_atoms.replace(two_atoms.find("3 atoms"), 7, "2 atoms");
+  write("sub/l2.data", two_atoms + "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 1 0.003 0.003 0\n2 1 0.002 1 0.007 0.007 0\n");
   const io::Scene s2 = parse("dimension = 2\nfile = \"l2.data\"");
   EXPECT_EQ(s2.system.dimension, 2);
   EXPECT_EQ(s2.system.particles->mass[0], grainproof::physics::sphere_mass(1.0, 0.001));  // LAMMPS 20220106 in 2D too
@@ -219,7 +220,7 @@ TEST(PackingFile, BadParticlesNameFileLineValueRule) {
       {"radius 1e308", h3 + "0.002 0.002 0.002 0 0 0 1e308 0 0 0 0 0 0 0\n" + ok2, "", "radius = 1e+308",
        "the diameter must be < half the smallest box edge (0.01) in a periodic box"},
       {"radius above half the box", h3 + "0.002 0.002 0.002 0 0 0 0.0026 0 0 0 0 0 0 0\n" + ok2, "",
-       "bad.data:2: particle id 1: radius = 0.0026", "half the smallest box edge"},
+       "bad.data:2: particle id 1: radius = 0.0025999999999999999", "half the smallest box edge"},
       {"radius larger than the walls' box", h3 + "0.005 0.005 0.005 0 0 0 0.0051 0 0 0 0 0 0 0\n" + ok2, "boundary = \"walls\"",
        "radius = 0.0051", "the diameter must be < the smallest box edge (0.01) between walls"},
       {"nan coordinate", h3 + "nan 0.002 0.002 0 0 0 0.001 0 0 0 0 0 0 0\n" + ok2, "", "particle id 1: x = nan",
@@ -459,6 +460,10 @@ TEST(PackingFile, StepCountMustFit) {
   EXPECT_HAS(run_error("duration = 9.1e9\ndt = 1e-6\n"), "must be <= 2^53");  // 9.1e15 > 2^53 = 9.007e15
   EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[relax]\nkinetic_energy_below = 1e-9\ntime_limit = 1e40\n"),
              "relax.time_limit = 1e+40");
+  EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[relax]\nkinetic_energy_below = 1e-9\ntime_limit = 1\ncheck_every = 1e40\n"),
+             "relax.check_every = 1e+40");
+  // output.every = 1e30 used to become one snapshot every step (llround overflows, then max(1, ...))
+  EXPECT_HAS(run_error("duration = 1e-3\ndt = 1e-6\n[output]\nevery = 1e30\n"), "output.every = 1e+30: 1e+36 steps");
 }
 
 // The 2D MercuryDPM layout (format 8) written and read back: the same doubles bit for bit with 17 digits, and
@@ -514,4 +519,26 @@ TEST(PackingFile, Mercury2DWriteReadRoundTrip) {
   io::write_data(os3, s, 17);
   std::istringstream is3(os3.str());
   EXPECT_EQ(io::read_data(is3, "rt3.data")[0].format, 14);
+}
+
+// A file written by LAMMPS itself (29 Sep 2021 = Debian 20220106, `write_data` after `dimension 2`, `atom_style
+// sphere`, three `create_atoms single` with `set atom N diameter D density 2500` and `velocity all set 0.01
+// -0.02 0`), read as a 2D packing: ids, radii, velocities, and the masses LAMMPS gives them.
+TEST(PackingFile, ReadsWhatLammpsWriteDataWrites) {
+  write("sub/lmp2d.data",
+        "LAMMPS data file via write_data, version 29 Sep 2021, timestep = 0\n\n3 atoms\n1 atom types\n\n0 0.01 xlo xhi\n0 0.01 ylo "
+        "yhi\n-0.0005 0.0005 zlo zhi\n\nAtoms # sphere\n\n1 1 0.002 2500 0.002 0.002 0 0 0 0\n2 1 0.0024 2500 0.0065 0.0031 0 0 0 0\n3 1 "
+        "0.0018 2500 0.004 0.008 0 0 0 0\n\nVelocities\n\n1 0.01 -0.02 0 0 0 0\n2 0.01 -0.02 0 0 0 0\n3 0.01 -0.02 0 0 0 0\n");
+  const io::Scene sc = parse("file = \"lmp2d.data\"\ndimension = 2");
+  const auto& p = *sc.system.particles;
+  EXPECT_EQ(sc.system.dimension, 2);
+  EXPECT_EQ(p.id, (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(p.radius, (std::vector<double>{0.001, 0.0012, 0.0009}));
+  EXPECT_EQ(sc.system.initial_velocity, (std::vector<std::array<double, 3>>(3, {0.01, -0.02, 0})));
+  EXPECT_EQ(p.mass[1], grainproof::physics::sphere_mass(2500.0, 0.0012));
+  // LAMMPS' own mass for diameter 2, density 3 in 2D (`variable m equal mass[1]`, printed with %.17g): 4 pi, the
+  // sphere volume times the density, not 3 pi
+  write("sub/lmp_mass.data",
+        "t\n\n1 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 2.0 3.0 5 5 0\n");
+  EXPECT_EQ(parse("file = \"lmp_mass.data\"\ndimension = 2").system.particles->mass[0], 12.566370614359172);
 }
