@@ -53,7 +53,7 @@ constexpr double spacing = 2.4, box = 12.0;  // 5 x 5 x 5 grid
 
 // Jittered grid of 125 polydisperse spheres. Periodic: box [0, 12)^3; walls: the walls 1.5 outside the grid
 // cell so every sphere is inside; open: no box.
-core::PointSet<double> jittered(core::Boundary boundary, std::uint64_t seed) {
+core::PointSet<double> jittered(core::Boundary boundary, std::uint64_t seed, double jitter = 0.8) {
   Lcg rng{seed};
   core::PointSet<double> ps;
   ps.boundary = boundary;
@@ -62,7 +62,7 @@ core::PointSet<double> jittered(core::Boundary boundary, std::uint64_t seed) {
       for (int k = 0; k < 5; ++k) {
         const int g[3] = {i, j, k};
         V3 x;
-        for (int a = 0; a < 3; ++a) x[a] = dyadic((g[a] + 0.5) * spacing + 0.8 * (rng() - 0.5));
+        for (int a = 0; a < 3; ++a) x[a] = dyadic((g[a] + 0.5) * spacing + jitter * (rng() - 0.5));
         ps.position.push_back(x);
         ps.radius.push_back(dyadic(0.5 + rng()));
       }
@@ -175,6 +175,29 @@ TEST(AnyPacking, WallsAndOpenAffineFieldFromEveryDefinition) {
       expect_every_definition_affine(all_strains(ref, moved(ref, H)), H,
                                      std::string(b == core::Boundary::walls ? "walls" : "open") + " seed " + std::to_string(seed));
     }
+}
+
+// Degenerate cells: a simple cubic lattice (8 co-spherical centers per cube: the Delaunay split is CGAL's
+// symbolic perturbation, alike in every periodic image) with polydisperse radii (the power diagram is not
+// degenerate), and a selection: every definition but Satake is exact for any selection (Satake over a
+// selection gives E M, M = sum l (x) h / V, satake.hpp).
+TEST(AnyPacking, DegenerateLatticeWithUnequalRadiiAndSelections) {
+  for (auto b : {core::Boundary::periodic, core::Boundary::open}) {
+    const auto ref = jittered(b, 13, 0.0);
+    const Mat3<double> H = b == core::Boundary::periodic ? diagonal_field() : general_field();
+    expect_every_definition_affine(all_strains(ref, moved(ref, H)), H, b == core::Boundary::periodic ? "sc periodic" : "sc open");
+  }
+  const auto ref = jittered(core::Boundary::periodic, 14);
+  auto q = all_strains(ref, moved(ref, diagonal_field()));
+  q.selection = "box:2,10,2,10,2,10";
+  const auto r = ga::run_analysis(q);
+  const ga::SatakeSystem<double> satake(ref, core::Selection::parse(q.selection));
+  const Mat3<double> M = satake.branch_dual_sum() * (1 / satake.volume());
+  for (const auto& s : r.strains) {
+    const Mat3<double> want = s.name == "satake" ? diagonal_field() * M : diagonal_field();
+    EXPECT_LT(rel_err(s.gradient, want), affine_tol) << "box selection: " << s.name;
+  }
+  EXPECT_GT(ga::frobenius(M - Mat3<double>::identity()), 1e-3) << "the selection's boundary faces are missing";
 }
 
 // Satake's volume is the hull's (open, walls) or the box's (periodic), Bagi's too: both tile the same region.
