@@ -140,8 +140,8 @@ ga::AnalysisRequest all_strains(const core::PointSet<double>& ref, const core::P
 // Each definition then divides a sum of ~10^3 products by its normal matrix (best-fit A, Liao/Cambou F: cond
 // < 20 on these packings) or its volume (Bagi, Satake: sums of complementary area vectors whose
 // cancellation is exact in exact arithmetic): the round-off is a few hundred eps, 1e-13 at most, so 1e-12
-// leaves a margin of 10 and still fails on any wrong or missing term (a missing cell, face or contact moves the
-// result by ~1e-3 relative on a disordered packing, as the old open-boundary Satake did).
+// leaves a margin of 10 (measured: at most 2e-14 over 60 seeded packings, Liao/Cambou) and still fails on any wrong or missing term (a
+// missing cell, face or contact moves the result by ~1e-3 relative on a disordered packing, as the old open-boundary Satake did).
 constexpr double affine_tol = 1e-12;
 
 void expect_every_definition_affine(const ga::AnalysisRequest& q, const Mat3<double>& H, const std::string& what) {
