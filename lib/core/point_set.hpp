@@ -103,7 +103,7 @@ math::Vec3<T> minimum_image(const PointSet<T>& ps, math::Vec3<T> d) {
   if (ps.boundary != Boundary::periodic) return d;
   for (std::size_t k = 0; k < 3; ++k) {
     const T L = ps.box_length[k];
-    const T n = image_count(d[k] / L);
+    const T n = image_count(T(d[k] / L));
     if (n != T(0)) d[k] = subtract_images(d[k], n, L);
   }
   return d;
@@ -121,7 +121,7 @@ math::Vec3<T> displacement(const PointSet<T>& ref, const PointSet<T>& cur, std::
     const T xr = wrapped_coordinate(ref.position[p][a], ref.box_low[a], ref.box_length[a]);
     const T fr = (xr - ref.box_low[a]) / ref.box_length[a];
     const T fc = (cur.position[p][a] - cur.box_low[a]) / cur.box_length[a];
-    const T k = image_count(fr - fc);
+    const T k = image_count(T(fr - fc));
     u[a] = cur.position[p][a] + k * cur.box_length[a] - xr;
   }
   return u;
