@@ -10,13 +10,15 @@
 #include "theory/lattice2d/lattice2d.hpp"
 #include "theory/output/document.hpp"
 #include "theory/output/lattice2d_document.hpp"
+#include "theory/output/packing_document.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::validation {
 
 // The exact theory for the run's radius and overlap (the quantities in units of l, k/l do not depend on
 // k, density or dashpot; paths under thesis_parameters/ are the thesis' SI values and are refused). The 2D lattices'
-// documents (theory/output/lattice2d_document.hpp) are the keys "hex2d" and "square2d": theory('hex2d/...').
+// documents (theory/output/lattice2d_document.hpp) are the keys "hex2d" and "square2d": theory('hex2d/...'); a 2D
+// packing of a given size is theory('packing2d/LATTICE:n,p:walls|periodic/...') (theory_decimal).
 const nlohmann::json& theory_for(double radius, double overlap) {
   static std::map<std::pair<double, double>, nlohmann::json> cache;
   auto it = cache.find({radius, overlap});
@@ -33,11 +35,42 @@ const nlohmann::json& theory_for(double radius, double overlap) {
   return cache.emplace(std::pair{radius, overlap}, std::move(doc)).first->second;
 }
 
+namespace {
+// theory('packing2d/SPEC/key...'): the 2D lattice packing SPEC = "LATTICE:n,p:walls|periodic"
+// (theory::packing_document_of) for the document's radius and overlap, exact, cached per spec and document.
+const nlohmann::json& packing2d_for(const nlohmann::json& doc, const std::string& spec, const std::string& path) {
+  static std::map<std::pair<const nlohmann::json*, std::string>, nlohmann::json> cache;
+  const auto key = std::pair{&doc, spec};
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  if (spec.find(':') == std::string::npos)
+    throw std::invalid_argument("theory('" + path + "'): packing2d/ takes a 2D packing LATTICE:n,p:walls|periodic, not '" + spec + "'");
+  const nlohmann::json* a = theory::resolve_path(doc, "hex2d/parameters/radius/exact");
+  const nlohmann::json* d = theory::resolve_path(doc, "hex2d/parameters/overlap/exact");
+  if (!a || !d || !a->is_string() || !d->is_string())
+    throw std::invalid_argument("theory('" + path + "'): the theory document has no 2D parameters (use theory_for)");
+  theory::ThesisParameters p = theory::thesis_parameters();
+  p.radius = exact::Q23::parse(a->get<std::string>()).coeff(exact::Q23::one);
+  p.overlap = exact::Q23::parse(d->get<std::string>()).coeff(exact::Q23::one);
+  try {
+    return cache.emplace(key, theory::packing_document_of(spec, p)).first->second;
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("theory('" + path + "'): " + e.what());
+  }
+}
+}  // namespace
+
 std::string theory_decimal(const nlohmann::json& doc, const std::string& path) {
   if (path.rfind("thesis_parameters", 0) == 0)
     throw std::invalid_argument(
         "theory('" + path + "'): thesis_parameters/ holds the thesis' SI values; write the formula with the run variables k, delta, a, l");
-  const nlohmann::json* node = theory::resolve_path(doc, path);
+  const nlohmann::json* node = nullptr;
+  if (path.rfind("packing2d/", 0) == 0) {  // a 2D packing of a given size: theory('packing2d/hex2d:6,4:walls/N')
+    const std::size_t start = std::string("packing2d/").size(), slash = path.find('/', start);
+    if (slash == std::string::npos) throw std::invalid_argument("theory('" + path + "'): packing2d/SPEC/quantity needs a quantity");
+    node = theory::resolve_path(packing2d_for(doc, path.substr(start, slash - start), path), path.substr(slash + 1));
+  } else {
+    node = theory::resolve_path(doc, path);
+  }
   if (!node) throw std::invalid_argument("theory('" + path + "'): no such quantity in the theory document (theory/CONVENTIONS.md)");
   if (node->is_number()) return nlohmann::json(*node).dump();
   if (!node->is_object() || !node->contains("exact") || !(*node)["exact"].is_string())

@@ -32,3 +32,24 @@ TEST(TheoryLookup2d, HexAndSquarePathsResolveExactly) {
   EXPECT_THROW(theory_decimal(doc, "hex2d/contact_labels"), std::invalid_argument);  // not a number
   EXPECT_EQ(&theory_for(a, delta), &doc) << "cached per radius and overlap";
 }
+
+TEST(TheoryLookup2d, PackingsOfAGivenSize) {
+  const double a = 0.5, delta = 1e-6;
+  const auto& doc = theory_for(a, delta);
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,4:walls/N"), "24");
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,4:walls/pair_contacts"), "53");  // 4 x 5 + 3 x 11
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,4:walls/wall_contacts/x+"), "2");
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,6:periodic/pair_contacts"), "108");
+  // the periodic packing's energy density is the lattice's: sqrt3 / l^2 per k delta^2
+  const mpq_class l = 2 * mpq_class(a) - mpq_class(delta);
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,6:periodic/energy_density_coefficient"),
+            (Q23::sqrt3() / Q23(mpq_class(l * l))).decimal(60));
+  // walls: (53 + 2 + 2 + 6 + 6) / 2 contacts' worth over L_x L_y, L_x = 5.5 l + 2 (a - delta), L_y = 3 (sqrt3/2) l + 2 (a - delta)
+  const Q23 gap(mpq_class(2 * mpq_class(a) - 2 * mpq_class(delta))), lq(l);
+  const Q23 area = (lq * Q23::rational(11, 2) + gap) * (lq * Q23(3) * Q23::sqrt3() / Q23(2) + gap);
+  EXPECT_EQ(theory_decimal(doc, "packing2d/hex2d:6,4:walls/energy_density_coefficient"), (Q23::rational(69, 2) / area).decimal(60));
+  EXPECT_THROW(theory_decimal(doc, "packing2d/hex2d:6,5:periodic/N"), std::invalid_argument);  // odd p
+  EXPECT_THROW(theory_decimal(doc, "packing2d/6,4,2/N"), std::invalid_argument);               // not 2D
+  EXPECT_THROW(theory_decimal(doc, "packing2d/hex2d:6,4:walls"), std::invalid_argument);       // no quantity
+  EXPECT_THROW(theory_decimal(doc, "packing2d/hex2d:6,4:walls/nope"), std::invalid_argument);
+}

@@ -1,6 +1,9 @@
 #include "theory/output/packing_document.hpp"
 
 #include <charconv>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -75,17 +78,20 @@ json packing_document(PackingSize s, const ThesisParameters& p) {
 json packing2d_document(lattice2d::Lattice lattice, lattice2d::PackingSize s, bool periodic, const ThesisParameters& p) {
   const auto v =
       periodic ? lattice2d::periodic_packing(lattice, s, p.radius, p.overlap) : lattice2d::wall_packing(lattice, s, p.radius, p.overlap);
-  json doc{{"lattice", std::string(lattice2d::name(lattice))},
-           {"n", s.n},
-           {"p", s.p},
-           {"boundary", periodic ? "periodic" : "walls"},
-           {"N", v.disks},
-           {"pair_contacts", v.pair_contacts},
-           {"box", json::array({to_json_number(v.box[0]), to_json_number(v.box[1])})},
-           {"area", to_json_number(v.area)},
-           {"area_fraction", to_json_number(v.area_fraction)},
-           {"energy_density_coefficient", to_json_number(v.energy_density_coefficient)},
-           {"units", "box m, area m^2 (Table 15's a and delta); energy density u = energy_density_coefficient * k delta^2 (1/m^2)"}};
+  json doc{
+      {"lattice", std::string(lattice2d::name(lattice))},
+      {"n", s.n},
+      {"p", s.p},
+      {"boundary", periodic ? "periodic" : "walls"},
+      {"N", v.disks},
+      {"pair_contacts", v.pair_contacts},
+      {"box", json::array({to_json_number(v.box[0]), to_json_number(v.box[1])})},
+      {"area", to_json_number(v.area)},
+      {"area_fraction", to_json_number(v.area_fraction)},
+      {"energy_density_coefficient", to_json_number(v.energy_density_coefficient)},
+      {"radius", to_json_number(Q23(p.radius))},
+      {"overlap", to_json_number(Q23(p.overlap))},
+      {"units", "box m, area m^2 (for the radius and overlap above); energy density u = energy_density_coefficient * k delta^2 (1/m^2)"}};
   if (!periodic) {
     const char* walls[] = {"x-", "x+", "y-", "y+"};
     json contacts;
@@ -93,6 +99,50 @@ json packing2d_document(lattice2d::Lattice lattice, lattice2d::PackingSize s, bo
     doc["wall_contacts"] = contacts;
   }
   return doc;
+}
+
+namespace {
+// A comma-separated list of `count` positive integers (the sizes of a packing spec); throws std::invalid_argument
+// naming the spec and the rule.
+std::vector<int> parse_sizes(std::string_view text, std::size_t count, const std::string& what, const std::string& spec) {
+  std::vector<int> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view part = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    int v = 0;
+    const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (part.empty() || ec != std::errc() || ptr != part.data() + part.size() || v < 1)
+      throw std::invalid_argument("packing '" + spec + "': '" + std::string(part) + "' is not a positive integer (" + what + ")");
+    out.push_back(v);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() != count)
+    throw std::invalid_argument("packing '" + spec + "': " + std::to_string(out.size()) + " numbers, expected " + std::to_string(count) +
+                                " (" + what + ")");
+  return out;
+}
+}  // namespace
+
+json packing_document_of(const std::string& spec, const ThesisParameters& params) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string::npos) {
+    const auto v = parse_sizes(spec, 3, "n,p,q of the HCP wall packing, or LATTICE:n,p for a 2D lattice", spec);
+    return packing_document(PackingSize{v[0], v[1], v[2]}, params);
+  }
+  const auto lattice = lattice2d::parse_lattice(std::string_view(spec).substr(0, colon));
+  std::string rest = spec.substr(colon + 1);
+  bool periodic = false;
+  if (const std::size_t c2 = rest.find(':'); c2 != std::string::npos) {
+    const std::string boundary = rest.substr(c2 + 1);
+    if (boundary != "walls" && boundary != "periodic")
+      throw std::invalid_argument("packing '" + spec + "': boundary '" + boundary + "' is not walls or periodic");
+    periodic = boundary == "periodic";
+    rest.erase(c2);
+  }
+  const auto v = parse_sizes(rest, 2, "n,p of the 2D lattice: n disks a row, p rows", spec);
+  return packing2d_document(lattice, lattice2d::PackingSize{v[0], v[1]}, periodic, params);
 }
 
 }  // namespace grainproof::theory

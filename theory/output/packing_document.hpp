@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include <gmpxx.h>
 #include <nlohmann/json.hpp>
@@ -33,9 +34,14 @@ double contact_time_of(const ThesisParameters& p);
 nlohmann::json packing_document(PackingSize s, const ThesisParameters& p);
 
 // A 2D lattice packing of the scene keys `[packing] dimension = 2, lattice, n, p` (theory/lattice2d/counts2d.hpp),
-// for the thesis' radius and overlap (Table 15): {"lattice","n","p","boundary","N","pair_contacts","wall_contacts":
-// {"x-",...} (walls only),"box","area","area_fraction","energy_density_coefficient"}; u = coefficient k delta^2.
+// for the radius and overlap of p: {"lattice","n","p","boundary","N","pair_contacts","wall_contacts": {"x-",...}
+// (walls only),"box","area","area_fraction","energy_density_coefficient","radius","overlap"}; u = coefficient k delta^2.
 // No contact time: the 2D mass convention (density per area) has no value in Table 15.
 nlohmann::json packing2d_document(lattice2d::Lattice lattice, lattice2d::PackingSize s, bool periodic, const ThesisParameters& p);
+
+// The packing a spec names (`grainproof theory --packing SPEC`, the validation cases' theory('packing2d/SPEC/...')):
+// "n,p,q" the HCP wall packing (packing_document), "LATTICE:n,p[:walls|:periodic]" a 2D lattice packing (walls by
+// default). Throws std::invalid_argument naming the spec and the rule.
+nlohmann::json packing_document_of(const std::string& spec, const ThesisParameters& p);
 
 }  // namespace grainproof::theory
