@@ -21,6 +21,7 @@ How each key is derived (a different route from theory/lattice2d wherever one ex
   delaunay            triangles of a patch whose circumcircle holds no site (square: the cocircular squares split
                       by the chosen diagonal); b^k from the edge's outward normal, a^k = -b^k/2, d = sum(a^1 - a^j)/3;
   dual_branch         the Voronoi cell of disk 1 as the intersection of half-planes (not the circumcentres);
+  kruyt_rothenburg    the smallest cycles of contacts beside each contact, searched among the sites (not walked);
   packings            the disk centres of the scene keys generated and their contacts counted pair by pair.
 Every derivation ends in exact self-checks; a failed one raises OracleError.
 """
@@ -295,6 +296,52 @@ def cells(lattice, diagonal):
     }
 
 
+def kruyt_rothenburg(lattice):
+    """Eqs. 22-23: for each contact 0 -> x the smallest cycle of contacts through it on its left and on its right
+    (searched among the sites, not walked), their vertex means, g = c_right - c_left, h = -e g = (-g2, g1)."""
+    ns = neighbours(lattice)
+    sites = [s for s in patch(lattice, 2) if float(s.dot(s)) < 4.5]
+    o = sp.Matrix([0, 0])
+
+    def touch(a, b):
+        return canon((a - b).dot(a - b)) == 1
+
+    def side(x, y):
+        return canon(x[0] * y[1] - x[1] * y[0])
+
+    def cycle(x, sign):
+        for k in (3, 4, 5, 6):
+            found = []
+            for rest in itertools.permutations([s for s in sites if sign * side(x, s) > 0], k - 2):
+                path = [o, x, *rest]
+                if all(touch(path[i], path[i + 1]) for i in range(k - 1)) and touch(path[-1], o):
+                    found.append(path)
+            if found:
+                check(len(found) == 1, f"{lattice}: {len(found)} smallest polygons beside {list(x)}")
+                return found[0]
+        raise OracleError(f"{lattice}: no contact polygon beside {list(x)}")
+
+    g, h, left, right = {}, {}, {}, {}
+    total = sp.zeros(2, 2)
+    a1, a2 = LATTICES[lattice]
+    area = abs(canon(a1[0] * a2[1] - a1[1] * a2[0]))
+    for j, x in enumerate(ns):
+        label = f"1-{j + 2}"
+        L = cycle(x, +1)  # counter-clockwise from disk 1
+        R = cycle(x, -1)
+        R = [R[0]] + R[1:][::-1]  # clockwise found, listed counter-clockwise from disk 1
+        cl = sum(L, sp.zeros(2, 1)) / len(L)
+        cr = sum(R, sp.zeros(2, 1)) / len(R)
+        gv = (cr - cl).applyfunc(canon)
+        hv = sp.Matrix([-gv[1], gv[0]])
+        g[label], h[label], left[label], right[label] = gv, hv, L, R
+        if own(x):
+            total += x * hv.T
+    total = total.applyfunc(canon)
+    check(total == area * sp.eye(2), f"{lattice}: Kruyt-Rothenburg sum l h = {total} != A I")
+    return {"g": g, "h": h, "polygon_left": left, "polygon_right": right, "sum_l_outer_h": total}
+
+
 def packing(lattice, n, p, periodic, a=A_RADIUS, delta=DELTA):
     """Centres of the scene keys in metres: n a row at spacing l, p rows h l apart, hex2d odd rows + l/2."""
     l = 2 * a - delta
@@ -375,12 +422,16 @@ def derive(lattice):
                          "c66_minus_half_c11_minus_c12": canon(C[2, 2] - (C[0, 0] - C[0, 1]) / 2),
                          "c16": C[0, 2], "c26": C[1, 2]},
         "delaunay": cells(lattice, "ne"),
+        "kruyt_rothenburg": kruyt_rothenburg(lattice),
     }
     if C[0, 1] != 0:
         keys["emt_isotropy"]["c11_over_c12"] = canon(C[0, 0] / C[0, 1])
         keys["emt_isotropy"]["c66_over_c12"] = canon(C[2, 2] / C[0, 1])
     if lattice == "square2d":
         keys["delaunay_nw"] = cells(lattice, "nw")
+    else:  # all polygons triangles: Kruyt-Rothenburg equals Bagi (sec. 2.2.2), h^{1j} = -d^{1j}
+        for label, hv in keys["kruyt_rothenburg"]["h"].items():
+            check(hv == -keys["delaunay"]["complementary_area"][label], f"hex2d {label}: Kruyt-Rothenburg h != -Bagi d")
     # cross-checks of the energy route against the nnnn formula of eq. 74 (each contact once = half the sum)
     check(C == (F4 / (2 * area)).applyfunc(canon), f"{lattice}: energy Hessian != fabric / 2A")
     return keys

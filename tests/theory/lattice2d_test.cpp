@@ -328,3 +328,27 @@ TEST(Lattice2d, Documents) {
   EXPECT_FALSE(q.contains("wall_contacts"));
   EXPECT_EQ(q.at("pair_contacts"), 60);
 }
+
+TEST(Lattice2d, KruytRothenburgVectors) {
+  for (const Lattice L : all_lattices) {
+    EXPECT_EQ(kruyt_rothenburg_sum_l_outer_h(L), identity_times(cell_area(L))) << name(L);  // eq. (22) exact for affine fields
+    for (const PolygonVectors& pv : kruyt_rothenburg_vectors(L)) {
+      const std::size_t sides = L == Lattice::hex2d ? 3 : 4;  // triangles and squares of touching disks
+      EXPECT_EQ(pv.left.size(), sides);
+      EXPECT_EQ(pv.right.size(), sides);
+      EXPECT_EQ(pv.left[0], (V2{Q23(0), Q23(0)}));
+      EXPECT_EQ(pv.left[1], pv.branch);
+      EXPECT_EQ(pv.right.back(), pv.branch);
+      EXPECT_EQ(cross(pv.branch, pv.h), Q23(0)) << "h is along l on a lattice";
+      EXPECT_TRUE(dot(pv.branch, pv.h) > Q23(0));
+    }
+  }
+  // all polygons triangles (hex2d): Kruyt-Rothenburg is Bagi (sec. 2.2.2): h^{1j} = -d^{1j} (Bagi pairs u_1 - u_j)
+  const auto kr = kruyt_rothenburg_vectors(Lattice::hex2d);
+  const auto bagi = edge_vectors(Lattice::hex2d);
+  for (std::size_t c = 0; c < kr.size(); ++c) EXPECT_EQ(kr[c].h, -bagi[c].complementary) << kr[c].label;
+  // square2d: squares, not triangles: h = n (the whole side), Bagi's d of either subdivision differs
+  const auto sq = kruyt_rothenburg_vectors(Lattice::square2d);
+  EXPECT_EQ(sq[0].h, (V2{Q23(1), Q23(0)}));
+  EXPECT_NE(sq[0].h, -edge_vectors(Lattice::square2d, Diagonal::ne)[0].complementary);
+}

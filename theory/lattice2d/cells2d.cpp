@@ -123,4 +123,56 @@ CellIdentities cell_identities(Lattice lattice, Diagonal diagonal) {
   return id;
 }
 
+namespace {
+// The polygon of the contact graph on the left of the directed edge u -> v: at each vertex the next edge is the
+// contact immediately clockwise of the way back (the contacts sorted counter-clockwise, contact_neighbours).
+std::vector<V2> left_polygon(const std::vector<V2>& contacts, const V2& u0, const V2& v0) {
+  std::vector<V2> poly{u0};
+  V2 u = u0, v = v0;
+  while (v != u0) {
+    poly.push_back(v);
+    if (poly.size() > 12) throw std::logic_error("left_polygon: the contact polygon does not close");
+    const V2 back = u - v;
+    const auto it = std::find(contacts.begin(), contacts.end(), back);
+    if (it == contacts.end()) throw std::logic_error("left_polygon: an edge that is not a contact");
+    const std::size_t i = static_cast<std::size_t>(it - contacts.begin());
+    const V2 next = v + contacts[(i + contacts.size() - 1) % contacts.size()];
+    u = v, v = next;
+  }
+  return poly;
+}
+
+V2 vertex_mean(const std::vector<V2>& poly) {
+  V2 c;
+  for (const V2& p : poly) c += p;
+  return c / Q23(static_cast<long>(poly.size()));
+}
+}  // namespace
+
+std::vector<PolygonVectors> kruyt_rothenburg_vectors(Lattice lattice) {  // eqs. (22)-(23)
+  const auto contacts = contact_neighbours(lattice);
+  std::vector<PolygonVectors> out;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    PolygonVectors pv;
+    pv.label = "1-" + std::to_string(c + 2);
+    pv.branch = contacts[c];
+    pv.left = left_polygon(contacts, origin, contacts[c]);
+    // the polygon on the right of 1 -> j is the one on the left of j -> 1, listed from disk 1
+    auto right = left_polygon(contacts, contacts[c], origin);
+    std::rotate(right.begin(), right.begin() + 1, right.end());
+    pv.right = right;
+    pv.g = vertex_mean(pv.right) - vertex_mean(pv.left);
+    pv.h = {-pv.g.y, pv.g.x};  // eq. (23): h_i = -e_ij g_j, e_12 = 1
+    out.push_back(pv);
+  }
+  return out;
+}
+
+M2 kruyt_rothenburg_sum_l_outer_h(Lattice lattice) {
+  M2 sum;
+  for (const PolygonVectors& pv : kruyt_rothenburg_vectors(lattice))
+    if (is_own_contact(pv.branch)) sum += outer(pv.branch, pv.h);
+  return sum;
+}
+
 }  // namespace grainproof::theory::lattice2d

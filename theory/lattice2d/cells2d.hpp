@@ -61,6 +61,21 @@ struct CellIdentities {
 };
 CellIdentities cell_identities(Lattice lattice, Diagonal diagonal = Diagonal::ne);
 
+// Kruyt & Rothenburg (eqs. 22-23): the polygons of the contact graph (only touching disks joined: hex2d triangles,
+// square2d squares), and for each contact 1-j (branch l = x_j - x_1, relative translation u_j - u_1) the vector g
+// joining the centres (vertex means) of the two polygons beside it, from the one on the left of l to the one on the
+// right, and h_i = -e_ij g_j (h = g turned by +90 degrees, parallel to l), so that eq. (22)
+// e_ij = (1/A) sum_c (u_j - u_1)_j h_i holds for affine fields: sum over a cell's contacts of l (x) h = A I.
+struct PolygonVectors {
+  std::string label;  // "1-j", the contact order of contact_neighbours
+  V2 branch;
+  std::vector<V2> left, right;  // the polygons' vertices, counter-clockwise from disk 1
+  V2 g, h;
+};
+std::vector<PolygonVectors> kruyt_rothenburg_vectors(Lattice lattice);
+// sum over a cell's contacts (each once) of l (x) h: A I for eq. (22) to be exact for affine fields.
+M2 kruyt_rothenburg_sum_l_outer_h(Lattice lattice);
+
 // The circumcentre of a triangle (eqs. 44-47 for equal radii: the Voronoi vertex).
 V2 circumcentre(const Triangle& t);
 

@@ -57,6 +57,23 @@ json delaunay_section(Lattice lattice, Diagonal diagonal) {
             {"satake_sum_contact_areas", to_json_number(id.satake_sum_contact_areas)},
             {"triangle_area_sum", to_json_number(id.triangle_area_sum)}}}};
 }
+json kruyt_rothenburg_section(Lattice lattice) {
+  json g, h, left, right, sides;
+  for (const PolygonVectors& pv : kruyt_rothenburg_vectors(lattice)) {
+    g[pv.label] = number(pv.g);
+    h[pv.label] = number(pv.h);
+    left[pv.label] = vectors(pv.left);
+    right[pv.label] = vectors(pv.right);
+  }
+  return {{"g", g},
+          {"h", h},
+          {"polygon_left", left},
+          {"polygon_right", right},
+          {"sum_l_outer_h", to_json_number(kruyt_rothenburg_sum_l_outer_h(lattice))},
+          {"note",
+           "eqs. 22-23: polygons of the contact graph; g from the centre (vertex mean) of the polygon left of l = x_j - x_1 to the "
+           "one on its right, h = -e g (g turned by +90 degrees); e_ij = (1/A) sum (u_j - u_1)_j h_i"}};
+}
 }  // namespace
 
 json lattice2d_document(Lattice lattice, const ThesisParameters& params) {
@@ -118,6 +135,7 @@ json lattice2d_document(Lattice lattice, const ThesisParameters& params) {
                        {"overlap", to_json_number(Q23(params.overlap))},
                        {"branch_length", to_json_number(Q23(l))},
                        {"energy_density_per_k", to_json_number(e.coefficient * Q23(mpq_class(params.overlap * params.overlap / (l * l))))}};
+  doc["kruyt_rothenburg"] = kruyt_rothenburg_section(lattice);
   if (lattice == Lattice::hex2d) {
     doc["delaunay"] = delaunay_section(lattice, Diagonal::ne);
   } else {
