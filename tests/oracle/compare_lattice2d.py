@@ -99,6 +99,8 @@ def self_test(keys):
         "complementary vector with the opposite sign": lambda d: d["hex2d"]["delaunay"]["complementary_area"]["1-2"][0].update(
             exact="sqrt(3)/3"),
         "nw subdivision missing": lambda d: d["square2d"].pop("delaunay_nw"),
+        "Kruyt-Rothenburg h turned the wrong way": lambda d: d["square2d"]["kruyt_rothenburg"]["h"]["1-2"][0].update(
+            exact="-1", value=-1.0, decimal="-1"),
         "impossible periodic size accepted": lambda d: d.update({"hex2d:5,4:periodic": d["hex2d:6,6:periodic"]}) or d.update(
             {"hex2d:4,5:periodic": {"exit": 0, "stderr": ""}}),
     }
