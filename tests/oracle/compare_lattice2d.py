@@ -49,6 +49,26 @@ def cpp_documents(binary):
     return docs
 
 
+# Bad input: exit 2 and one line on stderr that names the offending value.
+BAD_INPUT = [(["--packing", "hex2d:5,x"], "'x'"), (["--packing", "hex2d:5,4:open"], "'open'"),
+             (["--packing", "tri:3,3"], "'tri'"), (["--packing", "hex2d:5"], "1 numbers"),
+             (["--packing", "square2d:0,3"], "'0'"), (["--lattice", "hex"], "'hex'")]
+
+
+def check_bad_input(binary, rep):
+    for args, named in BAD_INPUT:
+        code, out, err = run(binary, args)
+        if code == 2 and named in err and not out.strip():
+            rep.ok()
+        else:
+            rep.fail(" ".join(args), f"expected exit 2 naming {named}", f"exit {code}: {err.strip()}", "exit 2")
+    proc = subprocess.run([binary, "theory", "--lattice", "hex2d", "--md", os.devnull], capture_output=True, text=True)
+    if proc.returncode == 2 and "--json alone" in proc.stderr:
+        rep.ok()
+    else:
+        rep.fail("--lattice hex2d --md", "expected exit 2: --lattice goes with --json alone", proc.stderr, "exit 2")
+
+
 def oracle_documents():
     keys = {}
     for lattice in oracle.LATTICES:
@@ -123,6 +143,7 @@ def main(argv=None):
     if args.self_test:
         return self_test(keys)
     rep = compare_all(cpp, keys)
+    check_bad_input(args.grainproof, rep)
     print(f"{rep.passed} passed, {rep.failed} failed")
     return 1 if rep.failed else 0
 
