@@ -46,7 +46,7 @@ void register_theory(CLI::App& app) {
                   "area fraction, energy density)");
   cmd->add_option("--lattice", opts->lattice,
                   "with --json: the exact theory of a 2D lattice of equal disks, hex2d or square2d (normals, fabric, EMT, "
-                  "energy density, area fraction, Bagi and Satake vectors)");
+                  "energy density, area fraction, Bagi, Satake and Kruyt-Rothenburg vectors)");
   cmd->callback([opts] {
     if (!opts->packing.empty() || !opts->lattice.empty()) {
       const char* what = !opts->packing.empty() ? "--packing" : "--lattice";
