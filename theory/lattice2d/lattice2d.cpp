@@ -51,8 +51,8 @@ bool ccw_less(const V2& a, const V2& b) {
 bool is_own_contact(const V2& v) { return v.y.sign() > 0 || (v.y.sign() == 0 && v.x.sign() > 0); }
 
 std::vector<V2> contact_neighbours(Lattice lattice) {
-  // Extent 2 holds every site within distance sqrt3 of the origin for both lattices (|i a1 + j a2| >= ... for
-  // |i| or |j| = 3 exceeds 1), so the nearest shell is complete.
+  // Extent 2 holds every site within distance sqrt3 of the origin for both lattices (a site with |j| >= 3 lies at
+  // least 3 row spacings away, one with |i| >= 3 and |j| <= 2 at least 2), so the nearest shell is complete.
   std::vector<V2> near;
   Q23 nearest(-1);
   for (const V2& s : patch(lattice, 2)) {
