@@ -12,6 +12,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base"
 git -C "$root" archive "$base" lib theory bench | tar -x -C "$work/base"
+# double only: the quad benchmarks (and with them the quad engine) left out of the copy
+sed -i '/BENCHMARK_TEMPLATE(BM_PeriodicHcp, math::quad)/,/;/d' "$work/base/bench/dem_bench.cpp"
 srcs="lib/dem/engine_double.cpp lib/packing/hcp.cpp lib/packing/close_packed.cpp lib/packing/lattice_frame.cpp lib/packing/cubic.cpp
       theory/hcp/counts.cpp theory/hcp/lattice.cpp theory/exact/q23.cpp"
 build() {  # $1 source tree, $2 output
