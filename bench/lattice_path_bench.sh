@@ -23,6 +23,15 @@ build() {  # $1 source tree, $2 output
 build "$work/base" "$work/dem_bench_base" &
 build "$root" "$work/dem_bench_work" &
 wait
+# bit-identical trajectories: the same hash of four lattice scenes from both engines
+bitcheck() {  # $1 source tree, $2 output
+  (cd "$1" && nice g++ -O3 -DNDEBUG -std=c++20 -I. -isystem /usr/include/eigen3 "$root/bench/lattice_path_bitcheck.cpp" $srcs \
+     -o "$2" -lmpfr -lgmpxx -lgmp -lquadmath)
+}
+bitcheck "$work/base" "$work/bitcheck_base" &
+bitcheck "$root" "$work/bitcheck_work" &
+wait
+if diff <("$work/bitcheck_base") <("$work/bitcheck_work"); then echo "lattice trajectories: bit-identical"; else echo "lattice trajectories DIFFER"; fi
 filter=${FILTER:-'BM_PeriodicHcp<double>/10/'}  # FILTER='BM_PeriodicHcp<double>' adds N = 64000
 for r in $(seq 1 "$rounds"); do
   for which in base work; do
