@@ -4,6 +4,7 @@
 // compares the hashes (bit-identical trajectories). Not a CMake target.
 #include <cstring>
 #include <cstdint>
+#include <cstdio>
 #include "lib/dem/engine.hpp"
 #include "lib/packing/hcp.hpp"
 #include "lib/packing/cubic.hpp"
