@@ -519,7 +519,7 @@ template <class T, class Law>
 std::array<T, 3> Engine<T, Law>::box_high() const {
   std::array<T, 3> hi{T(0), T(0), T(0)};
   if (bd_.periodic)
-    for (std::size_t k = 0; k < 3; ++k) hi[k] = particles_ ? bd_.low[k] + (bd_.L0[k] + bd_.dL[k]) : bd_.L0[k] + bd_.dL[k];
+    for (std::size_t k = 0; k < 3; ++k) hi[k] = particles_ ? T(bd_.low[k] + (bd_.L0[k] + bd_.dL[k])) : T(bd_.L0[k] + bd_.dL[k]);
   if (bd_.walls)
     for (std::size_t k = 0; k < 3; ++k) hi[k] = bd_.wall_reference(spec_.packing, emb_, 2 * k + 1) + bd_.wall_u[2 * k + 1];
   if (bd_.kind == packing::BoundaryKind::open)
