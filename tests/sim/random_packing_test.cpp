@@ -68,7 +68,7 @@ TEST(SimRandomPacking, DeterministicAndReachesTheTargetFraction) {
   for (int dim : {2, 3})
     for (auto boundary : {gp::BoundaryKind::periodic, gp::BoundaryKind::walls}) {
       SCOPED_TRACE(testing::Message() << "dim " << dim << (boundary == gp::BoundaryKind::walls ? " walls" : " periodic"));
-      const double phi = dim == 3 ? 0.6 : 0.8;
+      const double phi = dim == 3 ? 0.5 : 0.8;  // below jamming (with the walls' excluded layer): nearly free of overlaps
       const auto spec = random_spec(dim, boundary, dim == 3 ? 150 : 120, phi);
       const auto a = sim::make_random_packing(spec), b = sim::make_random_packing(spec);
       EXPECT_EQ(bytes(a, dim), bytes(b, dim));
@@ -89,7 +89,7 @@ TEST(SimRandomPacking, DeterministicAndReachesTheTargetFraction) {
           EXPECT_LE(a.position[i][u], a.box_high[u]);
         }
       }
-      // relaxed: an engine built on it is nearly at rest, and its contacts overlap little (below 5% of r_min)
+      // relaxed below jamming: its contacts overlap little (below 5% of r_min)
       auto s = spec;
       s.random.reset();
       s.particles = a;
