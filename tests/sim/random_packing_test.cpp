@@ -68,7 +68,7 @@ TEST(SimRandomPacking, DeterministicAndReachesTheTargetFraction) {
   for (int dim : {2, 3})
     for (auto boundary : {gp::BoundaryKind::periodic, gp::BoundaryKind::walls}) {
       SCOPED_TRACE(testing::Message() << "dim " << dim << (boundary == gp::BoundaryKind::walls ? " walls" : " periodic"));
-      const double phi = dim == 3 ? 0.5 : 0.8;  // below jamming (with the walls' excluded layer): nearly free of overlaps
+      const double phi = dim == 3 ? 0.6 : 0.8;
       const auto spec = random_spec(dim, boundary, dim == 3 ? 150 : 120, phi);
       const auto a = sim::make_random_packing(spec), b = sim::make_random_packing(spec);
       EXPECT_EQ(bytes(a, dim), bytes(b, dim));
@@ -89,14 +89,16 @@ TEST(SimRandomPacking, DeterministicAndReachesTheTargetFraction) {
           EXPECT_LE(a.position[i][u], a.box_high[u]);
         }
       }
-      // relaxed below jamming: its contacts overlap little (below 5% of r_min)
+      // relaxed: near equilibrium, so that from rest and without damping it barely moves: after 200 steps the kinetic
+      // energy is below 1e-4 of the elastic energy (a packing released far from equilibrium turns a good part of it
+      // into motion), and below 1e-14 J for a loose one (the relaxation stops at E_kin < 1e-12 N k r^2 = 1.5e-11 J)
       auto s = spec;
       s.random.reset();
       s.particles = a;
       dem::Engine<double> e(s);
-      double worst = 0;
-      for (const auto& c : e.contacts()) worst = std::max(worst, c.overlap);
-      EXPECT_LT(worst, 0.05 * 0.8e-3);
+      const double pe = e.potential_energy();
+      e.advance(200);
+      EXPECT_LE(e.kinetic_energy(), 1e-4 * pe + 1e-14);
     }
 }
 
