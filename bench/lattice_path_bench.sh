@@ -12,6 +12,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base"
 git -C "$root" archive "$base" lib theory bench | tar -x -C "$work/base"
+# double only: the quad benchmarks (and with them the quad engine) left out of the copy
+sed -i '/BENCHMARK_TEMPLATE(BM_PeriodicHcp, math::quad)/,/;/d' "$work/base/bench/dem_bench.cpp"
 srcs="lib/dem/engine_double.cpp lib/packing/hcp.cpp lib/packing/close_packed.cpp lib/packing/lattice_frame.cpp lib/packing/cubic.cpp
       theory/hcp/counts.cpp theory/hcp/lattice.cpp theory/exact/q23.cpp"
 build() {  # $1 source tree, $2 output
@@ -21,6 +23,15 @@ build() {  # $1 source tree, $2 output
 build "$work/base" "$work/dem_bench_base" &
 build "$root" "$work/dem_bench_work" &
 wait
+# bit-identical trajectories: the same hash of four lattice scenes from both engines
+bitcheck() {  # $1 source tree, $2 output
+  (cd "$1" && nice g++ -O3 -DNDEBUG -std=c++20 -I. -isystem /usr/include/eigen3 "$root/bench/lattice_path_bitcheck.cpp" $srcs \
+     -o "$2" -lmpfr -lgmpxx -lgmp -lquadmath)
+}
+bitcheck "$work/base" "$work/bitcheck_base" &
+bitcheck "$root" "$work/bitcheck_work" &
+wait
+if diff <("$work/bitcheck_base") <("$work/bitcheck_work"); then echo "lattice trajectories: bit-identical"; else echo "lattice trajectories DIFFER"; fi
 filter=${FILTER:-'BM_PeriodicHcp<double>/10/'}  # FILTER='BM_PeriodicHcp<double>' adds N = 64000
 for r in $(seq 1 "$rounds"); do
   for which in base work; do
