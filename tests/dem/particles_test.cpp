@@ -318,3 +318,29 @@ TEST(DemParticles, RefusesBadParticles) {
   p.position[0][1] = std::numeric_limits<double>::infinity();
   refuses(p, gp::BoundaryKind::periodic, 3, "id 7 y = inf: must be finite");
 }
+
+// The particle path in the other precisions: the exact hand-computed contact of the first test in quad and
+// mpfr50, and a short run agreeing with double to double round-off (positions of 1e-3 m: 1e-15 m after 200 steps).
+TEST(DemParticles, QuadAndMpfrRunTheSameParticlePath) {
+  using grainproof::math::mpfr50;
+  using grainproof::math::quad;
+  dem::Particles p;
+  p.position = {{1.0, 1.0, 1.0}, {1.375, 1.5, 1.0}};
+  p.radius = {0.5, 0.25};
+  p.box_low = {0, 0, 0};
+  p.box_high = {4, 4, 4};
+  const auto spec = particle_spec(p, gp::BoundaryKind::periodic);
+  dem::Engine<quad> q(spec);
+  dem::Engine<mpfr50> m(spec);
+  ASSERT_EQ(q.contacts().size(), 1u);
+  ASSERT_EQ(m.contacts().size(), 1u);
+  EXPECT_TRUE(q.contacts()[0].overlap == quad(0.125));
+  EXPECT_TRUE(m.contacts()[0].overlap == mpfr50(0.125));
+  auto s = relaxed_polydisperse(2, gp::BoundaryKind::walls, 4, 1e-3);
+  dem::Engine<double> d2(s);
+  dem::Engine<quad> q2(s);
+  d2.advance(200);
+  q2.advance(200);
+  for (std::size_t i = 0; i < d2.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(d2.position(i)[k], grainproof::math::to_double(q2.position(i)[k]), 1e-15);
+}
