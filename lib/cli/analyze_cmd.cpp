@@ -22,7 +22,7 @@ using analysis::ExplainKind;
 
 struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary;
-  std::string moving_average, density_correction, vtk, walls;
+  std::string moving_average, density_correction, vtk, walls, satake_hull = "closed";
   long sphere = 0;
   int dimension = 0;  // 0: the snapshots' own
   bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false;
@@ -132,6 +132,7 @@ sim::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
   q.stiffness = o.stiffness;
   q.subtract_lenses = o.subtract_lenses;
   q.dimension = o.dimension;
+  q.satake_hull = o.satake_hull == "dropped" ? analysis::SatakeHull::dropped : analysis::SatakeHull::closed;
   if (!o.volume_fraction.empty()) {
     const auto b = parse_box(o.volume_fraction, "--volume-fraction");
     analysis::AlignedBox<double> box;
@@ -212,6 +213,10 @@ void register_analyze(CLI::App& app) {
                   "2 | 3: analyse the snapshots as 2D disks in the x-y plane (z ignored; 2x2 strains and stress, areas) or 3D "
                   "spheres, whatever the files say (a LAMMPS dump or data file does not say; a MercuryDPM 2D .data file is 2D)")
       ->check(CLI::IsMember({2, 3}));
+  cmd->add_option("--satake-hull", o->satake_hull,
+                  "satake on an open or walled packing with everything selected: closed (the convex hull's boundary term, "
+                  "exact for affine fields; the default) or dropped (the open faces left out, eq. 56 as the thesis' Table 23)")
+      ->check(CLI::IsMember({"closed", "dropped"}));
   cmd->add_option("--radius", o->radius, "sphere radius for a LAMMPS dump without a radius column");
   cmd->add_option("--walls", o->walls,
                   "wall file of a LAMMPS wall dump (default: grainproof.walls beside the dump, if present): each snapshot's "

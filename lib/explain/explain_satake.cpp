@@ -120,7 +120,7 @@ std::string explain_satake_edge(const SatakeSystem<double>& sys, const core::Poi
   std::string out = fmt::format("## Satake: contact {}-{} (thesis sec. 2.4, eqs. 44-56)\n\n", id_m, id_n);
   out +=
       fmt::format("Reference snapshot: {} spheres, {} contacts used, volume V = sum V_c = {}.\n", ps.size(), sys.contacts_used(), num(V));
-  out += edges.on_hull[e] ? "The face is open (convex hull): the contact is not used.\n" : "";
+  out += edges.on_hull[e] && !sys.contact_used()[e] ? "The face is open (convex hull): the contact is not used.\n" : "";
   out += "\n### The power (Dirichlet) face: Dirichlet centers of the cells around the contact (eq. 47)\n\n";
   Face pf = power_face(sys, ps, e, forward, lat);
   auto& face = pf.vertex;
