@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -398,19 +399,52 @@ void parse_packing(const Ctx& cx, const toml::table& pk, Scene& sc) {
   }
 }
 
-void parse_material(const Ctx& cx, const toml::table& m, Scene& sc) {
+// The mass of a sphere (disk) of radius r from [material] density. Mass convention: 3D m = rho 4/3 pi r^3, 2D
+// m = rho pi r^2 (rho per unit area: a disk of unit thickness).
+double mass_of_radius(const Scene& sc, double r) {
+  const double rho = sc.system.material.density;
+  return sc.system.dimension == 2 ? rho * math::pi<double>() * r * r : physics::sphere_mass(rho, r);
+}
+
+// Radii whose mass is not a finite normal number (a radius of 1e308 or 1e-150 with any density) make every
+// later number meaningless (t_c, the box, the energies): an error naming the radius key, the value and the rule.
+void check_masses(const Ctx& cx, const toml::table& pk, const Scene& sc) {
+  std::vector<double> radii;
+  std::string key = "packing.radius";
+  if (sc.system.particles) {
+    if (!sc.system.particles->mass.empty()) return;  // the file's masses, checked with the file
+    const auto& r = sc.system.particles->radius;
+    radii = {*std::min_element(r.begin(), r.end()), *std::max_element(r.begin(), r.end())};
+    key = "packing.file";
+  } else if (sc.system.random) {
+    radii = {sc.system.random->radius_min, sc.system.random->radius_max};
+    if (!sc.system.random->radii.empty()) key = "packing.radii";
+  } else {
+    radii = {sc.system.radius};
+  }
+  for (double r : radii) {
+    const double m = mass_of_radius(sc, r);
+    if (!std::isfinite(m) || !(m >= std::numeric_limits<double>::min()))
+      cx.fail(key, pk.get(key.substr(8)) ? show(*pk.get(key.substr(8))) : "",
+              fmt::format("a radius of {:.17g} m with material.density = {:.17g} gives the mass {} = {:.6g} kg: the radius and the density "
+                          "must give a finite, normal mass",
+                          r, sc.system.material.density, sc.system.dimension == 2 ? "rho pi r^2" : "rho 4/3 pi r^3", m));
+  }
+}
+
+void parse_material(const Ctx& cx, const toml::table& m, const toml::table& pk, Scene& sc) {
   sc.system.material.density = positive(cx, m, "material", "density", true, 0, false);
   sc.system.material.stiffness = positive(cx, m, "material", "stiffness", true, 0, false);
   sc.system.material.dashpot = positive(cx, m, "material", "dashpot", false, 0.0, true);
   sc.system.material.background_damping = positive(cx, m, "material", "background_damping", false, 0.0, true);
+  check_masses(cx, pk, sc);
 }
 
 // The smallest sphere mass of the scene (kg), for the "auto" time step's estimate: a lattice's one mass, a file's
 // smallest, the random generator's smallest radius. Mass convention: 3D m = rho 4/3 pi r^3, 2D m = rho pi r^2
 // (rho per unit area: a disk of unit thickness).
 double smallest_mass(const Scene& sc) {
-  const double rho = sc.system.material.density;
-  auto mass_of = [&](double r) { return sc.system.dimension == 2 ? rho * math::pi<double>() * r * r : physics::sphere_mass(rho, r); };
+  auto mass_of = [&](double r) { return mass_of_radius(sc, r); };
   if (sc.system.particles) {
     const auto& p = *sc.system.particles;
     if (!p.mass.empty()) return *std::min_element(p.mass.begin(), p.mass.end());
@@ -595,8 +629,9 @@ Scene parse_scene(std::string_view text, const std::string& name) {
     if (!d->as_string()) cx.fail("description", *d, "must be a string");
     sc.description = d->as_string()->get();
   }
-  parse_packing(cx, *sub(cx, root, "packing", true), sc);
-  if (const toml::table* m = sub(cx, root, "material", true)) parse_material(cx, *m, sc);
+  const toml::table* pk = sub(cx, root, "packing", true);
+  parse_packing(cx, *pk, sc);
+  if (const toml::table* m = sub(cx, root, "material", true)) parse_material(cx, *m, *pk, sc);
   parse_run(cx, *sub(cx, root, "run", true), sc);
   if (const toml::table* in = sub(cx, root, "initial", false)) parse_initial(cx, *in, sc);
   if (const toml::table* rx = sub(cx, root, "relax", false)) parse_relax(cx, *rx, sc);

@@ -542,3 +542,19 @@ TEST(PackingFile, ReadsWhatLammpsWriteDataWrites) {
         "t\n\n1 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n1 1 2.0 3.0 5 5 0\n");
   EXPECT_EQ(parse("file = \"lmp_mass.data\"\ndimension = 2").system.particles->mass[0], 12.566370614359172);
 }
+
+// A radius whose mass is not a finite normal number (1e308 used to be accepted, then reported as an
+// "overdamped" dashpot of 0) is an error naming the radius, the density and the rule.
+TEST(PackingFile, RadiusMustGiveAFiniteMass) {
+  EXPECT_HAS(
+      error_of("lattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e308\noverlap = 0.0"),
+      "scene.toml: packing.radius = 1e+308: a radius of 1e+308 m with material.density = 2000 gives the mass rho 4/3 pi r^3 = inf kg");
+  EXPECT_HAS(error_of("lattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e-150\noverlap = 0.0"), "gives the mass rho 4/3 pi r^3 = 0 kg");
+  EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e200\noverlap = 0.0"),
+             "gives the mass rho pi r^2 = inf kg");
+  EXPECT_HAS(error_of("lattice = \"random\"\ncount = 5\nradius = [1e-3, 1e200]\nvolume_fraction = 0.5"),
+             "gives the mass rho 4/3 pi r^3 = inf kg");
+  write("sub/tiny.data", "1 0 0 0 0 1e-300 1e-300 1e-300\n5e-301 5e-301 5e-301 0 0 0 1e-302 0 0 0 0 0 0 0\n");
+  EXPECT_HAS(error_of("file = \"tiny.data\""), "packing.file = \"tiny.data\": a radius of 9.9999999999999996e-303 m");
+  EXPECT_EQ(error_of("lattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e-9\noverlap = 0.0"), "no error");  // a nanometre sphere is fine
+}
