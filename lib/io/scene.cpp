@@ -13,11 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "lib/io/lattice_2d.hpp"
 #include "lib/io/packing_file.hpp"
 #include "lib/io/vtk_strain_names.hpp"
 #include "lib/packing/cubic.hpp"
 #include "lib/packing/hcp.hpp"
+#include "lib/packing/lattice2d.hpp"
 #include "lib/physics/contact_time.hpp"
 #include "lib/physics/sphere.hpp"
 
@@ -376,18 +376,18 @@ void parse_packing(const Ctx& cx, const toml::table& pk, Scene& sc) {
   sc.system.overlap = positive(cx, pk, "packing", "overlap", true, 0, true);
   if (!(sc.system.overlap < sc.system.radius)) cx.fail("packing.overlap", *pk.get("overlap"), "must be smaller than packing.radius");
   try {
-    if (two_d && sc.boundary == "walls")
-      cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
-    else if (sc.lattice == "hex2d")
-      sc.system.packing = hex2d_periodic(int(n), int(p));
+    const bool walls = sc.boundary == "walls";
+    if (sc.lattice == "hex2d")
+      sc.system.packing = walls ? packing::hex2d_walls(int(n), int(p)) : packing::hex2d_periodic(int(n), int(p));
     else if (sc.lattice == "square2d")
-      sc.system.packing = square2d_periodic(int(n), int(p));
+      sc.system.packing = walls ? packing::square2d_walls(int(n), int(p)) : packing::square2d_periodic(int(n), int(p));
     else if (sc.lattice == "hcp" && sc.boundary == "periodic")
       sc.system.packing = packing::hcp_periodic(int(n), int(p), int(q));
     else if (sc.lattice == "hcp")
       sc.system.packing = packing::hcp_walls(int(n), int(p), int(q));
     else if (sc.boundary == "walls")
-      cx.fail("packing.boundary", *pk.get("boundary"), "walls are implemented for lattice = \"hcp\" only (eqs. 131-141)");
+      cx.fail("packing.boundary", *pk.get("boundary"),
+              "walls are implemented for lattice = \"hcp\", \"hex2d\" and \"square2d\" only (eqs. 131-141)");
     else if (sc.lattice == "fcc")
       sc.system.packing = packing::fcc_periodic(int(n), int(p), int(q));
     else
@@ -403,7 +403,7 @@ void parse_packing(const Ctx& cx, const toml::table& pk, Scene& sc) {
 // m = rho pi r^2 (rho per unit area: a disk of unit thickness).
 double mass_of_radius(const Scene& sc, double r) {
   const double rho = sc.system.material.density;
-  return sc.system.dimension == 2 ? rho * math::pi<double>() * r * r : physics::sphere_mass(rho, r);
+  return sc.system.dimension == 2 ? physics::disk_mass(rho, r) : physics::sphere_mass(rho, r);
 }
 
 // Radii whose mass is not a finite normal number (a radius of 1e308 or 1e-150 with any density) make every

@@ -18,7 +18,7 @@ if(GRAINPROOF_FUZZ)
   add_library(grainproof_fuzz_io STATIC
     ${PROJECT_SOURCE_DIR}/lib/io/scene.cpp ${PROJECT_SOURCE_DIR}/lib/io/mercury.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_dump.cpp
     ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_data.cpp
-    ${PROJECT_SOURCE_DIR}/lib/io/packing_file.cpp ${PROJECT_SOURCE_DIR}/lib/io/lattice_2d.cpp
+    ${PROJECT_SOURCE_DIR}/lib/io/packing_file.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice2d.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/close_packed.cpp ${PROJECT_SOURCE_DIR}/lib/packing/cubic.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/hcp.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice_frame.cpp)
   target_include_directories(grainproof_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -375,14 +375,14 @@ TEST(PackingFile, RandomKeys) {
 }
 
 TEST(PackingFile, Lattices2D) {
-  const io::Scene hex = parse("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e-3\noverlap = 1e-9");
+  const io::Scene hex = parse("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 4\nradius = 1e-3\noverlap = 1e-9");
   EXPECT_EQ(hex.system.dimension, 2);
   const auto& pk = hex.system.packing;
-  ASSERT_EQ(pk.size(), 8u);
+  ASSERT_EQ(pk.size(), 16u);
   EXPECT_EQ(pk.lattice, "hex2d");
-  // row 1 is shifted by l/2 (one X unit) and lies l sqrt3/2 (three Y units of sqrt3/6) above row 0
-  EXPECT_EQ(pk.sites[4], (grainproof::packing::Int3{1, 3, 0}));
-  EXPECT_EQ(pk.box_units, (grainproof::packing::Int3{8, 6, 1}));
+  // row 1 is shifted by l/2 (one X unit of l/2) and lies l sqrt3/2 (one Y unit) above row 0 (lib/packing/lattice2d.hpp)
+  EXPECT_EQ(pk.sites[4], (grainproof::packing::Int3{1, 1, 0}));
+  EXPECT_EQ(pk.box_units, (grainproof::packing::Int3{8, 4, 0}));
   // every disk has six neighbours at distance l exactly (squared site distance 1, through the periodic box)
   for (std::size_t i = 0; i < pk.size(); ++i) {
     int at_l = 0;
@@ -396,23 +396,26 @@ TEST(PackingFile, Lattices2D) {
   }
   const io::Scene sq = parse("dimension = 2\nlattice = \"square2d\"\nn = 3\np = 4\nradius = 1e-3\noverlap = 0.0");
   EXPECT_EQ(sq.system.packing.size(), 12u);
-  EXPECT_EQ(sq.system.packing.box_units, (grainproof::packing::Int3{3, 4, 1}));
+  EXPECT_EQ(sq.system.packing.box_units, (grainproof::packing::Int3{3, 4, 0}));
+  const io::Scene hw = parse("dimension = 2\nlattice = \"hex2d\"\nboundary = \"walls\"\nn = 4\np = 3\nradius = 1e-3\noverlap = 0.0");
+  EXPECT_EQ(hw.system.packing.boundary, grainproof::packing::BoundaryKind::walls);
+  EXPECT_EQ(hw.system.packing.size(), 12u);
   EXPECT_HAS(error_of("lattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e-3\noverlap = 0.0"),
              "packing.lattice = \"hex2d\": a 2D lattice: needs packing.dimension = 2");
   EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nq = 1\nradius = 1e-3\noverlap = 0.0"),
              "packing.q = 1: a 2D lattice has n disks");
   EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 3\nradius = 1e-3\noverlap = 0.0"),
-             "packing.p = 3: a periodic hex2d lattice needs an even number of rows");
+             "packing.p = 3: a periodic hex2d needs an even number of rows");
   EXPECT_HAS(error_of("dimension = 2\nlattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e-3\noverlap = 0.0"),
              "packing.dimension = 2: 2 needs a 2D packing");
   EXPECT_HAS(error_of("dimension = 4\nlattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e-3\noverlap = 0.0"),
              "packing.dimension = 4: must be 3 (spheres) or 2");
-  EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nboundary = \"walls\"\nn = 4\np = 2\nradius = 1e-3\noverlap = 0.0"),
-             "walls are implemented for lattice = \"hcp\" only");
+  EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e-3\noverlap = 0.0"),
+             "packing.p = 2: a periodic hex2d needs an even number of rows, at least 4");
 }
 
 TEST(PackingFile, TwoDimensionalSceneRules) {
-  const std::string hex = "dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e-3\noverlap = 0.0\n";
+  const std::string hex = "dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 4\nradius = 1e-3\noverlap = 0.0\n";
   auto with = [&](const std::string& extra) {
     try {
       io::parse_scene("[packing]\n" + hex + kMaterialRun + extra, "s.toml");
@@ -550,7 +553,7 @@ TEST(PackingFile, RadiusMustGiveAFiniteMass) {
       error_of("lattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e308\noverlap = 0.0"),
       "scene.toml: packing.radius = 1e+308: a radius of 1e+308 m with material.density = 2000 gives the mass rho 4/3 pi r^3 = inf kg");
   EXPECT_HAS(error_of("lattice = \"hcp\"\nn = 3\np = 2\nq = 2\nradius = 1e-150\noverlap = 0.0"), "gives the mass rho 4/3 pi r^3 = 0 kg");
-  EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 2\nradius = 1e200\noverlap = 0.0"),
+  EXPECT_HAS(error_of("dimension = 2\nlattice = \"hex2d\"\nn = 4\np = 4\nradius = 1e200\noverlap = 0.0"),
              "gives the mass rho pi r^2 = inf kg");
   EXPECT_HAS(error_of("lattice = \"random\"\ncount = 5\nradius = [1e-3, 1e200]\nvolume_fraction = 0.5"),
              "gives the mass rho 4/3 pi r^3 = inf kg");

@@ -50,7 +50,7 @@ TEST(SceneRules, PackingRules) {
       {"radius = 1.07e-3\n", "", "bad.toml: packing.radius: missing (required)"},
       {"lattice = \"hcp\"", "lattice = \"fcc\"\nboundary2 = 1", "packing.boundary2 = 1: unknown key; did you mean packing.boundary?"},
       {"lattice = \"hcp\"\nboundary = \"periodic\"", "lattice = \"sc\"\nboundary = \"walls\"",
-       "bad.toml: packing.boundary = \"walls\": walls are implemented for lattice = \"hcp\" only"},
+       "bad.toml: packing.boundary = \"walls\": walls are implemented for lattice = \"hcp\", \"hex2d\" and \"square2d\" only"},
       {"boundary = \"periodic\"\nn = 3", "boundary = \"walls\"\nn = 1", "bad.toml: packing.n = 1"},
   };
   for (const auto& c : cases) {
