@@ -2,10 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace grainproof::sim {
 
-std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
+// The parser refuses phases beyond 2^53 steps (lib/io/scene.cpp); this guards the library callers the same way, so
+// that an overflowing count can never become 0 or negative steps.
+std::int64_t steps_for(double seconds, double dt) {
+  const double steps = seconds / dt;
+  if (!(std::fabs(steps) <= 9007199254740992.0))  // 2^53, also false for NaN
+    throw std::invalid_argument(
+        fmt::format("{:.17g} s / dt = {:.17g} s = {:.6g} steps: a phase must be at most 2^53 steps", seconds, dt, steps));
+  return std::llround(steps);
+}
 
 std::int64_t interval_steps(double seconds, double dt) { return seconds > 0 ? std::max<std::int64_t>(1, steps_for(seconds, dt)) : 0; }
 
