@@ -174,7 +174,8 @@ void add_stress_strain_figures(json& data, const std::vector<const json*>& cases
 
 }  // namespace
 
-json page_data(const json& results, const std::string& page, const json& theory) {
+json page_data(const json& results_in, const std::string& page, const json& theory) {
+  const json results = with_engines(results_in);  // the figures draw grainproof's runs
   json data{{"page", page}, {"figures", json::array()}};
   const auto cases = cases_of(results, page);
   add_volume_fraction_figure(data, cases, page, theory);

@@ -40,6 +40,25 @@ inline double num(const json& j, const char* key, double fallback = std::nan("")
   return fallback;
 }
 
+// The results of `grainproof verify --engine lammps --json` (each entry the LAMMPS result with grainproof's under
+// "grainproof", engine_compare.hpp) as grainproof's entries with the LAMMPS result under "lammps"; entries of a
+// plain `grainproof verify --json` unchanged. The pages read grainproof's results and put LAMMPS' beside them.
+inline json with_engines(const json& results) {
+  if (!results.is_array()) return results;
+  json out = json::array();
+  for (const auto& c : results) {
+    if (!c.is_object() || !c.contains("engine") || !c.contains("grainproof") || !c["grainproof"].is_object()) {
+      out.push_back(c);
+      continue;
+    }
+    json ours = c["grainproof"], other = c;
+    other.erase("grainproof");
+    ours[other.value("engine", std::string("other"))] = other;
+    out.push_back(ours);
+  }
+  return out;
+}
+
 inline std::vector<const json*> cases_of(const json& results, const std::string& page) {
   std::vector<const json*> out;
   for (const auto& c : results)

@@ -12,6 +12,7 @@
 
 #include "lib/report/builder.hpp"
 #include "lib/report/results_json.hpp"
+#include "lib/validation/lammps_adapter.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::report {
@@ -252,28 +253,47 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
     std::string key;
     std::vector<std::string> refs;
     std::map<std::string, std::pair<const json*, const json*>> by_precision;  // precision -> (case, check)
+    std::string lammps, lammps_status;                                        // the same check on LAMMPS
   };
+  bool has_lammps = false;
+  for (const json* c : cases) has_lammps = has_lammps || field(*c, "lammps").is_object();
   std::vector<Row> rows;
   Numbering number{std::vector<std::vector<std::string>>(cases.size())};
   bool has_quad = false, has_mpfr = false;
-  for (std::size_t ci = 0; ci < cases.size(); ++ci)
-    for (const auto& ck : field(*cases[ci], "checks")) {
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const json& checks = field(*cases[ci], "checks");
+    for (std::size_t k = 0; k < checks.size(); ++k) {
+      const json& ck = checks[k];
       const json& run = run_of(*cases[ci], ck);
       const std::string prec = precision_of(*cases[ci], ck);
       has_quad = has_quad || prec == "quad", has_mpfr = has_mpfr || prec == "mpfr50";
       const std::string key =
           str(ck, "observable") + "\x1f" + str(ck, "reference") + "\x1f" + str(ck, "run") + "\x1f" + g(num(run, "N"), 12);
       auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& w) { return w.key == key && !w.by_precision.count(prec); });
-      if (it == rows.end()) rows.push_back({key, {}, {}}), it = rows.end() - 1;
+      if (it == rows.end()) rows.push_back({key, {}, {}, {}, {}}), it = rows.end() - 1;
       it->refs.push_back(number(ci, ck));
       it->by_precision[prec] = {cases[ci], &ck};
+      const json& other = field(*cases[ci], "lammps");
+      if (!other.is_object()) continue;
+      const json& oc = field(other, "checks");
+      if (!str(other, "not_run").empty()) {
+        it->lammps_status = "not run";
+      } else if (oc.is_array() && k < oc.size()) {
+        it->lammps = round_significant(str(oc[k], "simulated"), table_digits);
+        it->lammps_status = field(oc[k], "pass").is_boolean() && oc[k]["pass"].get<bool>() ? "pass" : "FAIL";
+      } else {
+        it->lammps_status = "FAIL (no result)";
+      }
     }
+  }
   if (!rows.empty()) {
     r.heading(1, "Results");
     std::vector<std::string> header{"#", "run", "N", "observable", "thesis (printed)", "grainproof (double)"};
     if (has_quad) header.push_back("grainproof (quad)");
     if (has_mpfr) header.push_back("grainproof (mpfr50)");
+    if (has_lammps) header.push_back("LAMMPS (double)");
     for (const char* h : {"exact theory", "deviation from theory", "tolerance", "status"}) header.push_back(h);
+    if (has_lammps) header.push_back("LAMMPS status");
     std::vector<std::vector<std::string>> table;
     const std::vector<std::string> precisions{"double", "quad", "mpfr50"};
     for (const Row& w : rows) {
@@ -312,12 +332,14 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
         auto it = w.by_precision.find(p);
         row.push_back(it == w.by_precision.end() ? "" : round_significant(str(*it->second.second, "simulated"), table_digits));
       }
+      if (has_lammps) row.push_back(w.lammps_status == "not run" ? "not run" : w.lammps);
       row.push_back(round_significant(str(*first, "exact_theory"), table_digits));
       row.push_back(dev + (str(*first, "tolerance_kind") == "absolute" ? " abs" : " rel"));
       row.push_back(tolerances.size() > 1 ? std::string(str(*first, "expect") == "differ" ? "> " : "<= ") + tol +
                                                 (str(*first, "tolerance_kind") == "absolute" ? " abs" : " rel")
                                           : tolerance_text(*first));
       row.push_back(all_pass ? "pass" : status);
+      if (has_lammps) row.push_back(w.lammps_status);
       table.push_back(row);
     }
     r.table(header, table);
@@ -335,6 +357,24 @@ void case_section(ReportBuilder& r, const std::vector<const json*>& cases, std::
       "case `" + str(c, "name") + "` (labels: " + labels + "): " + (pass ? "PASS" : "FAIL") + " in " + g(num(c, "seconds"), 3) + " s",
       "thesis: " + str(c, "where")};
   if (!str(c, "failure").empty()) items.push_back("failure: " + str(c, "failure"));
+  if (const json& other = field(c, "lammps"); other.is_object()) {
+    const bool opass = field(other, "pass").is_boolean() && other["pass"].get<bool>();
+    std::string s = "LAMMPS: ";
+    if (!str(other, "not_run").empty())
+      s += "not run: " + str(other, "not_run");
+    else
+      s += std::string(opass ? "PASS" : "FAIL") + " in " + g(num(other, "seconds"), 3) + " s" +
+           (str(other, "failure").empty() ? "" : "; failure: " + str(other, "failure"));
+    const json& pt = field(other, "parting");
+    if (field(pt, "parts").is_boolean() && pt["parts"].get<bool>())
+      s += "; " + str(pt, "text");
+    else if (str(other, "not_run").empty() && std::isfinite(num(pt, "largest_difference")) && !str(pt, "largest_at").empty())
+      s += "; largest difference from grainproof " + g(num(pt, "largest_difference"), 3) + " (`" + str(pt, "largest_at") + "`)";
+    items.push_back(s);
+    if (str(other, "not_run").empty())
+      for (const auto& cause : field(other, "known_differences"))
+        items.push_back("known difference from grainproof: " + cause.get<std::string>());
+  }
   r.bullets(items);
   std::vector<std::vector<std::string>> runs;
   std::vector<std::string> stages;  // as a list: too long for a table cell of the LaTeX rendering
@@ -379,7 +419,8 @@ void case_section(ReportBuilder& r, const std::vector<const json*>& cases, std::
 
 }  // namespace
 
-Page results_page(const json& results, const std::string& page, const json& theory, const json& figures) {
+Page results_page(const json& results_in, const std::string& page, const json& theory, const json& figures) {
+  const json results = with_engines(results_in);
   Page out;
   out.title = page_title(page);
   ReportBuilder r(out.title);
@@ -396,6 +437,22 @@ Page results_page(const json& results, const std::string& page, const json& theo
       "(theory/thesis-errata.json). Deviations are (grainproof - theory)/|theory| (rel) or grainproof - theory (abs), "
       "evaluated in the run's precision.");
 
+  bool has_lammps = false;
+  for (const json* c : cases) has_lammps = has_lammps || field(*c, "lammps").is_object();
+  if (has_lammps) {
+    r.paragraph(
+        "Engines: the LAMMPS column is the same case run on LAMMPS (`grainproof verify --engine lammps`: the scene exported with "
+        "`grainproof export lammps`, run with `mpirun -np N lmp`, its dumps imported) and judged by the same observables, exact "
+        "references and tolerances as grainproof's own run. A case LAMMPS cannot run says why; where LAMMPS fails a case grainproof "
+        "passes, the case says where they part and the known causes.");
+  } else {
+    const std::string missing = validation::lammps_missing(validation::LammpsAdapterOptions{});
+    r.paragraph("Engines: grainproof only. " +
+                (missing.empty()
+                     ? std::string("LAMMPS is installed here, but these results have none of its runs: `grainproof verify "
+                                   "--engine lammps --json` gives them, side by side with grainproof's.")
+                     : "LAMMPS is not installed on the machine that wrote this page (" + missing + "), so there is no LAMMPS column."));
+  }
   figures_section(r, page_data(results, page, theory), figures);
   results_table(r, cases, theory);
   for (std::size_t ci = 0; ci < cases.size(); ++ci) case_section(r, cases, ci, theory);

@@ -1,14 +1,20 @@
 #include "lib/sim/lammps_export.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "lib/dem/engine.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/math/scalar.hpp"
+#include "lib/physics/contact_time.hpp"
+#include "lib/physics/sphere.hpp"
 #include "lib/sim/schedule.hpp"
 
 namespace grainproof::sim {
@@ -42,16 +48,130 @@ Eq119 eq119(const dem::Load& ld, const std::string& t0) {
           fmt::format("({0}/2*{1}*sin({1}*{2})*{3})", exact_decimal(ld.amplitude), omega, tau, in)};
 }
 
+// The initial state the deck starts from: the engine's for a lattice packing (sites + initial displacement, as
+// `grainproof run` builds it), SystemSpec::particles for a packing read from a file or generated.
+struct Initial {
+  std::vector<long long> id;
+  std::vector<std::array<double, 3>> x, v;  // v empty: at rest
+  std::vector<double> radius, mass;
+  std::array<double, 6> box{};   // xlo xhi ylo yhi zlo zhi of the data file (2D: the z slab)
+  std::array<double, 6> wall{};  // the walls x-, x+, y-, y+, z-, z+ (wall scenes)
+  double dt = 0, skin = 0, mass_min = 0;
+  bool equal_masses = true;
+};
+
+// 2D (INTERFACES.md): a disk of unit thickness, m = rho pi r^2 with rho per unit area
+double disk_mass(double density, double r) { return density * math::pi<double>() * r * r; }
+
+// The engine's state: the lattice packings (what `grainproof run` builds: positions, dt, walls exactly).
+Initial initial_of_engine(const Scene& sc) {
+  const auto& spec = sc.system;
+  dem::SystemSpec s0 = spec;
+  s0.loads.clear();
+  const dem::Engine<double> e(s0);
+  Initial in;
+  const auto kind = spec.packing.boundary;
+  const bool periodic = kind == packing::BoundaryKind::periodic, walls = kind == packing::BoundaryKind::walls;
+  const double a = e.radius();
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    const auto x = periodic ? e.wrapped_position(i) : e.position(i);
+    in.id.push_back(static_cast<long long>(i + 1));
+    in.x.push_back({x[0], x[1], x[2]});
+    if (!spec.initial_velocity.empty()) {
+      const auto v = e.velocity(i);
+      in.v.push_back({v[0], v[1], v[2]});
+    }
+  }
+  in.radius.assign(e.size(), a);
+  in.mass.assign(e.size(), e.mass());
+  in.mass_min = e.mass();
+  in.dt = e.dt();
+  in.skin = spec.skin < 0 ? 0.2 * a : spec.skin;
+  // the box: periodic: the engine's; walls: the walls (boundary f: the sphere centers lie inside; `grainproof import
+  // lammps` reads the box of a non-periodic dump as the walls); open: the spheres' extent plus 2a
+  if (walls) in.wall = e.wall_positions();
+  if (periodic) {
+    const auto hi = e.box_high();
+    for (std::size_t k = 0; k < 3; ++k) in.box[2 * k + 1] = hi[k];
+    return in;
+  }
+  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const auto& x : in.x)
+    for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+  for (std::size_t k = 0; k < 3; ++k) {
+    in.box[2 * k] = walls ? in.wall[2 * k] : lo[k] - 2 * a;
+    in.box[2 * k + 1] = walls ? in.wall[2 * k + 1] : hi[k] + 2 * a;
+  }
+  return in;
+}
+
+// SystemSpec::particles: positions, radii, masses (given, or from [material] density: 3D rho 4/3 pi r^3, 2D rho pi r^2),
+// the box or the walls at its faces; dt "auto" is t_c / 50 of eq. 117 for the lightest pair (m12 = m_min / 2: the
+// shortest contact), the skin 0.2 r_max by default.
+Initial initial_of_particles(const Scene& sc) {
+  const auto& spec = sc.system;
+  const auto& P = *spec.particles;
+  const std::size_t n = P.position.size();
+  const bool d2 = spec.dimension == 2;
+  if (n == 0) throw std::invalid_argument(sc.path + ": packing: no particles to export");
+  if (P.radius.size() != n)
+    throw std::invalid_argument(fmt::format("{}: packing: {} radii for {} particles (one per particle)", sc.path, P.radius.size(), n));
+  if (!P.mass.empty() && P.mass.size() != n)
+    throw std::invalid_argument(
+        fmt::format("{}: packing: {} masses for {} particles (one per particle, or none)", sc.path, P.mass.size(), n));
+  if (!P.id.empty() && P.id.size() != n)
+    throw std::invalid_argument(fmt::format("{}: packing: {} ids for {} particles", sc.path, P.id.size(), n));
+  if (!spec.initial_velocity.empty() && spec.initial_velocity.size() != n)
+    throw std::invalid_argument(
+        fmt::format("{}: initial.velocity: {} velocities for {} particles", sc.path, spec.initial_velocity.size(), n));
+  Initial in;
+  double r_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = P.radius[i];
+    if (!(r > 0)) throw std::invalid_argument(fmt::format("{}: packing: radius of particle {} = {}: must be > 0", sc.path, i + 1, r));
+    const double m =
+        P.mass.empty() ? (d2 ? disk_mass(spec.material.density, r) : physics::sphere_mass(spec.material.density, r)) : P.mass[i];
+    if (!(m > 0)) throw std::invalid_argument(fmt::format("{}: packing: mass of particle {} = {}: must be > 0", sc.path, i + 1, m));
+    in.id.push_back(P.id.empty() ? static_cast<long long>(i + 1) : static_cast<long long>(P.id[i]));
+    in.x.push_back({P.position[i][0], P.position[i][1], d2 ? 0.0 : P.position[i][2]});
+    if (!spec.initial_velocity.empty())
+      in.v.push_back({spec.initial_velocity[i][0], spec.initial_velocity[i][1], d2 ? 0.0 : spec.initial_velocity[i][2]});
+    in.radius.push_back(r);
+    in.mass.push_back(m);
+    r_max = std::max(r_max, r);
+  }
+  in.mass_min = *std::min_element(in.mass.begin(), in.mass.end());
+  for (const double m : in.mass) in.equal_masses = in.equal_masses && m == in.mass.front();
+  const auto kind = spec.packing.boundary;
+  if (kind == packing::BoundaryKind::open)
+    throw std::invalid_argument(sc.path + ": packing.boundary: a particle packing needs \"periodic\" or \"walls\"");
+  for (std::size_t k = 0; k < 3; ++k) in.box[2 * k] = P.box_low[k], in.box[2 * k + 1] = P.box_high[k];
+  if (d2) in.box[4] = -r_max, in.box[5] = r_max;  // LAMMPS 2D: a periodic z slab about z = 0
+  for (std::size_t k = 0; k < (d2 ? 2u : 3u); ++k)
+    if (!(in.box[2 * k + 1] > in.box[2 * k]))
+      throw std::invalid_argument(
+          fmt::format("{}: packing: box {} from {} to {}: must have high > low", sc.path, "xyz"[k], in.box[2 * k], in.box[2 * k + 1]));
+  if (kind == packing::BoundaryKind::walls) in.wall = in.box;
+  in.dt = spec.dt > 0 ? spec.dt : physics::contact_time(spec.material.stiffness, spec.material.dashpot, in.mass_min / 2) / 50;
+  in.skin = spec.skin < 0 ? 0.2 * r_max : spec.skin;
+  return in;
+}
+
 // The numbers of the deck; the step counts are the protocol's schedule (schedule.hpp), as `grainproof run` has them.
-LammpsMapping mapping_of(const Scene& sc, const dem::Engine<double>& e) {
+LammpsMapping mapping_of(const Scene& sc, const Initial& st) {
   const auto& mat = sc.system.material;
   LammpsMapping m;
-  m.mass = e.mass();
-  m.dt = e.dt();
+  if (!st.equal_masses && mat.dashpot != 0)
+    throw std::invalid_argument(fmt::format(
+        "{}: material.dashpot = {}: unequal masses are not mapped with a dashpot (gran/hooke damps with m_eff gamma_n, one gamma_n for "
+        "every pair: gamma0 = m_eff gamma_n holds for one m_eff only); use equal masses or dashpot = 0",
+        sc.path, mat.dashpot));
+  m.mass = st.mass_min;
+  m.dt = st.dt;
   m.kn = mat.stiffness;
   m.gamma_n_pair = mat.dashpot / (m.mass / 2);  // LAMMPS: m_eff gamma_n v_n, m_eff = m/2 for equal spheres
   m.gamma_n_wall = mat.dashpot / m.mass;        // sphere-wall: m_eff = m
-  m.skin = sc.system.skin < 0 ? 0.2 * e.radius() : sc.system.skin;
+  m.skin = st.skin;
   const Schedule s = schedule(sc, m.dt);
   m.dump_every = static_cast<long>(s.output_every);
   m.run_steps = static_cast<long>(s.run_steps);
@@ -62,58 +182,30 @@ LammpsMapping mapping_of(const Scene& sc, const dem::Engine<double>& e) {
   return m;
 }
 
-// The box (xlo xhi ylo yhi zlo zhi): periodic: the engine's; walls: the walls (boundary f: the sphere centers
-// lie inside; `grainproof import lammps` reads the box of a non-periodic dump as the walls); open: the spheres'
-// extent plus 2a.
-std::array<double, 6> data_box(const dem::Engine<double>& e) {
-  const auto kind = e.spec().packing.boundary;
-  const double a = e.radius();
-  std::array<double, 6> box{};
-  if (kind == packing::BoundaryKind::periodic) {
-    const auto hi = e.box_high();
-    for (std::size_t k = 0; k < 3; ++k) box[2 * k + 1] = hi[k];
-    return box;
-  }
-  const bool walls = kind == packing::BoundaryKind::walls;
-  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (std::size_t i = 0; i < e.size(); ++i) {
-    const auto x = e.position(i);
-    for (std::size_t k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], x[k]);
-      hi[k] = std::max(hi[k], x[k]);
-    }
-  }
-  const std::array<double, 6> wall = walls ? e.wall_positions() : std::array<double, 6>{};
-  for (std::size_t k = 0; k < 3; ++k) {
-    box[2 * k] = walls ? wall[2 * k] : lo[k] - 2 * a;
-    box[2 * k + 1] = walls ? wall[2 * k + 1] : hi[k] + 2 * a;
-  }
-  return box;
-}
+// The density column of atom_style sphere: LAMMPS sets m = 4/3 pi r^3 density from it in 3D and in 2D alike
+// (AtomVecSphere::data_atom_post, LAMMPS 2022: no dimension test), so the column is m / (4/3 pi r^3): the given
+// density in 3D; 3 rho / (4 r) for grainproof's 2D disk m = rho pi r^2.
+double density_column(double m, double r) { return m / physics::sphere_mass(1.0, r); }
 
-// The data file: the engine's initial state, 17 significant digits.
-std::string data_file(const Scene& sc, const dem::Engine<double>& e) {
+// The data file: the initial state, 17 significant digits.
+std::string data_file(const Scene& sc, const Initial& st) {
   const auto& spec = sc.system;
-  const bool periodic = spec.packing.boundary == packing::BoundaryKind::periodic;
-  const double a = e.radius();
-  const std::size_t n = e.size();
-  const auto box = data_box(e);
+  const std::size_t n = st.x.size();
   std::string data = fmt::format("LAMMPS data file written by grainproof export lammps from {} ({})\n\n{} atoms\n1 atom types\n\n", sc.path,
                                  sc.description, n);
   for (std::size_t k = 0; k < 3; ++k)
-    data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(box[2 * k]), exact_decimal(box[2 * k + 1]));
+    data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(st.box[2 * k]), exact_decimal(st.box[2 * k + 1]));
   data += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < n; ++i) {
-    const auto x = periodic ? e.wrapped_position(i) : e.position(i);
-    data += fmt::format("{} 1 {} {} {} {} {}\n", i + 1, exact_decimal(2 * a), exact_decimal(spec.material.density), exact_decimal(x[0]),
-                        exact_decimal(x[1]), exact_decimal(x[2]));
+    // a lattice's one density is written as given (the mass LAMMPS makes of it is the engine's to the last bits)
+    const double rho = spec.particles ? density_column(st.mass[i], st.radius[i]) : spec.material.density;
+    data += fmt::format("{} 1 {} {} {} {} {}\n", st.id[i], exact_decimal(2 * st.radius[i]), exact_decimal(rho), exact_decimal(st.x[i][0]),
+                        exact_decimal(st.x[i][1]), exact_decimal(st.x[i][2]));
   }
-  if (!spec.initial_velocity.empty()) {
+  if (!st.v.empty()) {
     data += "\nVelocities\n\n";
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto v = e.velocity(i);
-      data += fmt::format("{} {} {} {} 0 0 0\n", i + 1, exact_decimal(v[0]), exact_decimal(v[1]), exact_decimal(v[2]));
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      data += fmt::format("{} {} {} {} 0 0 0\n", st.id[i], exact_decimal(st.v[i][0]), exact_decimal(st.v[i][1]), exact_decimal(st.v[i][2]));
   }
   return data;
 }
@@ -127,9 +219,12 @@ std::string deck_setup(const Scene& sc, const LammpsMapping& m, const LammpsExpo
   in += fmt::format("# scene: {}\n# {}\n", sc.path, sc.description);
   if (sc.precision != math::Precision::double_)
     in += fmt::format("# note: the scene asks for precision {}; LAMMPS runs in double\n", math::precision_name(sc.precision));
-  in += "units si\natom_style sphere\natom_modify map array\n";
+  const bool d2 = spec.dimension == 2;
+  in += "units si\n";
+  if (d2) in += "# 2D: disks in the x-y plane; LAMMPS needs a periodic z (a slab about z = 0) and fix enforce2d\ndimension 2\n";
+  in += "atom_style sphere\natom_modify map array\n";
   in += pk.boundary == packing::BoundaryKind::periodic ? "boundary p p p\n"
-        : pk.boundary == packing::BoundaryKind::walls  ? "boundary f f f\n"
+        : pk.boundary == packing::BoundaryKind::walls  ? (d2 ? "boundary f f p\n" : "boundary f f f\n")
                                                        : "boundary s s s\n";
   in += "comm_modify vel yes\n";
   in += fmt::format("read_data {}\n", opt.data_name);
@@ -140,7 +235,7 @@ std::string deck_setup(const Scene& sc, const LammpsMapping& m, const LammpsExpo
   in += fmt::format("pair_style gran/hooke {} NULL {} NULL 0.0 0\npair_coeff * *\n", exact_decimal(m.kn), exact_decimal(m.gamma_n_pair));
   in += fmt::format("neighbor {} bin\nneigh_modify delay 0 every 1 check yes\n", exact_decimal(m.skin));
   in += fmt::format("timestep {}\n", exact_decimal(m.dt));
-  in += "fix integrate all nve/sphere\n";
+  in += d2 ? "fix integrate all nve/sphere disc\nfix plane all enforce2d\n" : "fix integrate all nve/sphere\n";
   if (spec.material.background_damping != 0)
     in += fmt::format("fix background all viscous {}\n", exact_decimal(spec.material.background_damping));
   const auto& g = spec.gravity;
@@ -162,9 +257,11 @@ std::string deck_walls(const Scene& sc, const LammpsMapping& m, const std::array
   std::array<bool, 6> moved{};
   for (const auto& ld : spec.loads) moved[static_cast<std::size_t>(2 * ld.axis + (ld.side > 0 ? 1 : 0))] = true;
   const std::string wall_law = fmt::format("hooke {} 0.0 {} 0.0 0.0 0", exact_decimal(m.kn), exact_decimal(m.gamma_n_wall));
-  std::array<std::string, 6> wall_fix;  // fix id
+  std::array<std::string, 6> wall_fix;                 // fix id
+  const std::size_t nw = spec.dimension == 2 ? 4 : 6;  // 2D: no z walls (the z slab is periodic)
   for (std::size_t w = 0; w < 6; ++w) {
-    if (moved[w]) continue;
+    if (w >= nw) wall_at[w] = exact_decimal(wall[w]);  // the slab, for the wall file
+    if (moved[w] || w >= nw) continue;
     const std::size_t k = w / 2;
     wall_fix[w] = fmt::format("wall_{}{}", "xyz"[k], w % 2 ? "hi" : "lo");
     wall_at[w] = exact_decimal(wall[w]);
@@ -195,19 +292,19 @@ std::string deck_walls(const Scene& sc, const LammpsMapping& m, const std::array
   }
   // the force the spheres exert on each wall, along its axis: minus the sum of the wall's contact forces on
   // the spheres (columns 2-4 of the fix's per-atom `contacts` array)
-  for (std::size_t w = 0; w < 6; ++w) in += fmt::format("compute wf_{} all reduce sum f_{}[{}]\n", wall_names[w], wall_fix[w], 2 + w / 2);
+  for (std::size_t w = 0; w < nw; ++w) in += fmt::format("compute wf_{} all reduce sum f_{}[{}]\n", wall_names[w], wall_fix[w], 2 + w / 2);
   return in;
 }
 
 // The outputs: thermo, dump custom at the output steps and (walls) the wall file's fix print; returns the wall
 // file's line (empty without walls).
-std::string deck_outputs(bool walls, const LammpsMapping& m, const LammpsExportOptions& opt, const std::array<std::string, 6>& wall_at,
-                         const std::string& cols, std::string& in) {
+std::string deck_outputs(bool walls, std::size_t nw, const LammpsMapping& m, const LammpsExportOptions& opt,
+                         const std::array<std::string, 6>& wall_at, const std::string& cols, std::string& in) {
   in += "compute ke all ke\nthermo_style custom step time c_ke pe press lx ly lz";
   // walls: the wall forces in the thermo output too, so that LAMMPS has them current at the last step of a run,
   // where the final line of the wall file is printed
   if (walls)
-    for (std::size_t w = 0; w < 6; ++w) in += " c_wf_" + std::string(wall_names[w]);
+    for (std::size_t w = 0; w < nw; ++w) in += " c_wf_" + std::string(wall_names[w]);
   in += "\n";
   in += fmt::format("thermo {}\n", m.dump_every > 0 ? m.dump_every : std::max<long>(1, m.run_steps / 10));
   if (m.dump_every > 0) {
@@ -220,7 +317,8 @@ std::string deck_outputs(bool walls, const LammpsMapping& m, const LammpsExportO
   if (walls) {
     wall_line = "$(step) $(time:%.17g)";
     for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $({}:%.17g)", wall_at[w]);
-    for (std::size_t w = 0; w < 6; ++w) wall_line += fmt::format(" $(-c_wf_{}:%.17g)", wall_names[w]);
+    for (std::size_t w = 0; w < 6; ++w)
+      wall_line += w < nw ? fmt::format(" $(-c_wf_{}:%.17g)", wall_names[w]) : std::string(" 0");  // 2D: no z wall
     if (m.dump_every > 0)
       in += fmt::format("fix walls all print {} \"{}\" file {} screen no title \"{}\"\n", m.dump_every, wall_line, opt.walls_name,
                         kWallsHeader);
@@ -231,14 +329,18 @@ std::string deck_outputs(bool walls, const LammpsMapping& m, const LammpsExportO
 }
 
 // The protocol (protocol.hpp) in LAMMPS: [relax] as a first run with fix halt, then the loads from its end.
-std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m, const LammpsExportOptions& opt,
+std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m, const LammpsExportOptions& opt, const std::string& cols,
                             const std::string& wall_line) {
   std::string in;
   if (sc.relax.enabled) {
     in += "# [relax]: ends at a check when E_kin < kinetic_energy_below, or after time_limit\n";
     in += "variable ke equal c_ke\n";
     in += fmt::format("fix relax all halt {} v_ke < {} error continue\n", m.relax_check, exact_decimal(sc.relax.kinetic_energy_below));
+    if (opt.samples > 0)  // the validation: the state at every check (the protocol checks at multiples of relax_check)
+      in += fmt::format("dump relax all custom {} {} {}\ndump_modify relax sort id format float %.17g\n", m.relax_check,
+                        opt.relax_dump_name, cols);
     in += fmt::format("run {}\nunfix relax\n", m.relax_steps);
+    if (opt.samples > 0) in += "undump relax\n";
   }
   if (!walls) {
     in += "variable t0 equal $(time:%.17g)\n";  // the end of the relaxation (0 without one), frozen now
@@ -254,6 +356,21 @@ std::string deck_relaxation(const Scene& sc, bool walls, const LammpsMapping& m,
           m.dump_every, wall_line, opt.walls_name);
   }
   return in;
+}
+
+// The validation's sample dump of the run phase (LammpsExportOptions::samples): the recorder's sample steps
+// rs + floor(R i / M), R = run_steps, M = samples - 1, rs = the step the run phase starts at. The next one after
+// step s is rs + floor(R ceil((s - rs + 1) M / R) / M): i = ceil((s' + 1) M / R) is the least i with
+// floor(R i / M) > s'. Exact in double: the quotients are of integers below 2^53, and a non-integer one lies at
+// least 1/R from an integer, far above its rounding.
+std::string sample_dump(const LammpsMapping& m, const LammpsExportOptions& opt, const std::string& cols) {
+  const long R = m.run_steps, M = opt.samples - 1;
+  std::string in = "variable rs equal $(step)\n";  // immediate: the step the run phase starts at, frozen
+  if (R > 0 && M == 0) in += fmt::format("variable samples_next equal v_rs+{}\n", R);
+  if (R > 0 && M > 0) in += fmt::format("variable samples_next equal v_rs+floor({0}*ceil((step-v_rs+1)*{1}/{0})/{1})\n", R, M);
+  in += fmt::format("dump samples all custom 1 {} {}\ndump_modify samples sort id format float %.17g first yes", opt.samples_name, cols);
+  if (R == 0) return in + "\n";  // run 0: the state at rs only (written by `first yes`)
+  return in + " every v_samples_next\n";
 }
 
 // The run phase: periodic loads as fix deform (the walls' are in deck_walls), the run, the final state.
@@ -280,6 +397,7 @@ std::string deck_run(const Scene& sc, bool walls, const LammpsMapping& m, const 
     in += fmt::format("# eq. 119: the box edge shortens by A sin^2(omega t/2) (LAMMPS: symmetric about the center)\n");
     in += fmt::format("fix load all deform 1{} remap {}\n", args, spec.remap ? "x" : "none");
   }
+  if (opt.samples > 0) in += sample_dump(m, opt, cols);
   in += fmt::format("run {}\n", m.run_steps);
   if (m.dump_every > 0)
     in += fmt::format("if \"$(step%{}) != 0\" then \"write_dump all custom {} {} modify sort id format float %.17g append yes\"\n",
@@ -301,20 +419,26 @@ LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
   const auto& spec = sc.system;
   if (spec.packing.boundary == packing::BoundaryKind::open && !spec.loads.empty())
     throw std::invalid_argument(sc.path + ": load: an open packing has no boundary to move");
-  dem::SystemSpec s0 = spec;
-  s0.loads.clear();
-  const dem::Engine<double> e(s0);  // the initial state and dt exactly as `grainproof run` builds them
+  if (spec.dimension != 2 && spec.dimension != 3)
+    throw std::invalid_argument(fmt::format("{}: packing.dimension = {}: must be 3 or 2", sc.path, spec.dimension));
+  if (spec.dimension == 2 && !spec.particles)
+    throw std::invalid_argument(sc.path +
+                                ": packing.dimension = 2: the 2D lattices are exported through SystemSpec::particles (not built here)");
+  if (spec.random && !spec.particles)
+    throw std::invalid_argument(sc.path + ": packing.lattice = \"random\": export the generated packing (SystemSpec::particles)");
+  // the initial state and dt exactly as `grainproof run` builds them
+  const Initial st = spec.particles ? initial_of_particles(sc) : initial_of_engine(sc);
   LammpsDeck d;
-  d.mapping = mapping_of(sc, e);
-  d.data = data_file(sc, e);
+  d.mapping = mapping_of(sc, st);
+  d.data = data_file(sc, st);
   const bool walls = spec.packing.boundary == packing::BoundaryKind::walls;
   std::string in = deck_setup(sc, d.mapping, opt);
   std::array<std::string, 6> wall_at;
-  if (walls) in += deck_walls(sc, d.mapping, e.wall_positions(), wall_at);
+  if (walls) in += deck_walls(sc, d.mapping, st.wall, wall_at);
   std::string cols = "id type radius x y z vx vy vz";
   if (opt.forces) cols += " fx fy fz";
-  const std::string wall_line = deck_outputs(walls, d.mapping, opt, wall_at, cols, in);
-  in += deck_relaxation(sc, walls, d.mapping, opt, wall_line);
+  const std::string wall_line = deck_outputs(walls, spec.dimension == 2 ? 4 : 6, d.mapping, opt, wall_at, cols, in);
+  in += deck_relaxation(sc, walls, d.mapping, opt, cols, wall_line);
   in += deck_run(sc, walls, d.mapping, opt, cols, wall_line);
   d.input = std::move(in);
   return d;

@@ -53,6 +53,16 @@
 //   Output: dump custom every round(every/dt) steps (LAMMPS writes on multiples of N from step 0, as ours),
 //     columns id type radius x y z vx vy vz (+ fx fy fz with forces), and the final state with write_dump
 //     when the last step is not a multiple of N (ours writes the final state too).
+//   Packings from a file or generated (SystemSpec::particles): per-atom diameter 2 r_i and density column
+//     m_i / (4/3 pi r_i^3) -- LAMMPS' atom_style sphere sets m = 4/3 pi r^3 density in 3D and in 2D alike
+//     (AtomVecSphere::data_atom_post, LAMMPS 2022), so the column is the given density in 3D and 3 rho / (4 r) for
+//     grainproof's 2D disk m = rho pi r^2 (rho per unit area); masses given by the file are kept. The ids are the
+//     file's. dt "auto" = t_c / 50 of eq. 117 for the lightest pair (m12 = m_min / 2), skin 0.2 r_max; the box
+//     or the walls at its faces. Unequal masses with a dashpot are refused (gran/hooke has one gamma_n for all
+//     pairs, gamma0 = m_eff gamma_n holds for one m_eff only).
+//   dimension = 2: `dimension 2`, `fix nve/sphere disc` + `fix enforce2d`, z a periodic slab -r_max..r_max about
+//     z = 0 (LAMMPS 2D needs a periodic z), boundary p p p or f f p (no z walls: four wall fixes; the wall file's
+//     z columns are the slab and force 0).
 //   Not mapped: precision quad/mpfr50 (LAMMPS runs in double; the deck says so in a comment).
 #pragma once
 
@@ -70,6 +80,15 @@ struct LammpsExportOptions {
   std::string data_name = "grainproof.data";
   std::string dump_name = "grainproof.dump";
   std::string walls_name = "grainproof.walls";  // wall scenes: the wall file (format above)
+  // The validation's sample dumps (lib/validation/lammps_adapter.cpp), when samples > 0: during [relax] a dump
+  // `relax_dump_name` at every relaxation check (multiples of relax_check from step 0, as the protocol checks);
+  // from the end of the relaxation (step rs) a dump `samples_name` at the recorder's sample steps
+  // rs + floor(run_steps i / (samples - 1)), i = 0..samples-1 (run_recorder.hpp; one write per distinct step),
+  // by `dump_modify every v_samples_next` with `first yes` (the state at rs), and at rs + run_steps when
+  // samples = 1. Both in the dump's columns and digits.
+  int samples = 0;
+  std::string relax_dump_name = "grainproof.relax.dump";
+  std::string samples_name = "grainproof.samples.dump";
 };
 
 // The numbers the deck is made of, for tests and for the README's table.

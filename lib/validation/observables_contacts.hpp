@@ -19,6 +19,7 @@
 #include "lib/validation/case.hpp"
 #include "lib/validation/run_util.hpp"
 #include "lib/validation/runner.hpp"
+#include "lib/validation/state_points.hpp"
 #include "lib/validation/theory_lookup.hpp"
 
 namespace grainproof::validation {
@@ -66,8 +67,8 @@ inline double normal_set_error(const std::vector<std::array<double, 3>>& measure
   return worst;
 }
 
-template <class T>
-void contact_observables(const Case& c, const dem::Engine<T>& engine, std::map<std::string, T>& vars, RunRecord& rec) {
+template <class T, class E>  // E: dem::Engine<T> or ImportedState (state_points.hpp)
+void contact_observables(const Case& c, const E& engine, std::map<std::string, T>& vars, RunRecord& rec) {
   using std::abs;
   using std::sqrt;
   auto t = Clock::now();

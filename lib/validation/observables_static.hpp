@@ -47,8 +47,8 @@
 #include "lib/analysis/volume_fraction.hpp"
 #include "lib/dem/engine.hpp"
 #include "lib/validation/case.hpp"
-#include "lib/sim/engine_points.hpp"
 #include "lib/validation/runner.hpp"
+#include "lib/validation/state_points.hpp"
 #include "theory/hcp/contacts.hpp"
 
 namespace grainproof::validation {
@@ -263,15 +263,15 @@ void sphere_row_observables(const Case& c, const core::PointSet<T>& ps, const an
 }  // namespace static_detail
 
 // The static-snapshot observables of the final state (see the header comment); records one stage per family.
-template <class T>
-void static_observables(const Case& c, const dem::Engine<T>& engine, std::map<std::string, T>& vars, RunRecord& rec) {
+template <class T, class E>  // E: dem::Engine<T> or ImportedState (state_points.hpp)
+void static_observables(const Case& c, const E& engine, std::map<std::string, T>& vars, RunRecord& rec) {
   namespace sd = static_detail;
   const bool want_ma = sd::names(c, {"moving_average_"});
   const bool want_emt = sd::names(c, {"emt_", "cell_", "phi_lattice"});
   const bool want_rows = sd::names(c, {"sphere_row_"});
   if (!want_ma && !want_emt && !want_rows) return;
   vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
-  const core::PointSet<T> ps = sim::engine_points(engine);
+  const core::PointSet<T> ps = points_of(engine);
   const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
   const T ball = T(4) / T(3) * math::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);

@@ -40,6 +40,7 @@
 #include "lib/dem/engine.hpp"
 #include "lib/validation/case.hpp"
 #include "lib/validation/runner.hpp"
+#include "lib/validation/state_points.hpp"
 
 namespace grainproof::validation {
 
@@ -55,9 +56,8 @@ inline bool wants_wall_observables(const Case& c) {
 }
 
 // ref: the sphere centers and walls of the reference state (before the load); engine: the final state.
-template <class T>
-void wall_observables(const Case& c, const core::PointSet<T>* ref, const dem::Engine<T>& engine, std::map<std::string, T>& vars,
-                      RunRecord& rec) {
+template <class T, class E>  // E: dem::Engine<T> or ImportedState (state_points.hpp)
+void wall_observables(const Case& c, const core::PointSet<T>* ref, const E& engine, std::map<std::string, T>& vars, RunRecord& rec) {
   if (!wants_wall_observables(c)) return;
   using std::abs;
   const auto t0 = std::chrono::steady_clock::now();

@@ -42,6 +42,7 @@ std::string summary_table(const std::vector<CaseResult>& results) {
          << (c.has_thesis ? g(c.thesis_vs_simulated, 3) + (ck.thesis_is_percent_deviation ? " pp" : "") : "") << " | " << g(r.seconds, 3)
          << " |\n";
     }
+    if (!r.not_run.empty()) os << "| " << r.name << " | | not run on " << r.engine << ": " << r.not_run << " | | | | | NOT RUN | | | |\n";
     if (!r.failure.empty()) os << "| " << r.name << " | | " << r.failure << " | | | | | FAIL | | | " << g(r.seconds, 3) << " |\n";
   }
   os << "\n" << passed << " of " << results.size() << " cases passed in " << g(total, 4) << " s\n";
@@ -52,6 +53,9 @@ nlohmann::json to_json(const CaseResult& r) {
   nlohmann::json j;
   j["name"] = r.name, j["title"] = r.title, j["where"] = r.where, j["report"] = r.report, j["labels"] = r.labels;
   j["pass"] = r.pass, j["seconds"] = r.seconds;
+  if (r.engine != "grainproof") j["engine"] = r.engine;  // grainproof's own JSON stays as it was
+  if (!r.not_run.empty()) j["not_run"] = r.not_run;
+  if (!r.known_differences.empty()) j["known_differences"] = r.known_differences;
   if (!r.failure.empty()) j["failure"] = r.failure;
   for (const auto& run : r.runs) {
     nlohmann::json rj{{"label", run.label}, {"scene", run.scene}, {"precision", run.precision}, {"N", run.N},

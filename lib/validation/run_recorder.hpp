@@ -6,6 +6,9 @@
 //     "samples" (t, E_kin, E_pot), the largest E_kin/E_pot and, with one load, the imposed strain and the stress
 //     diagonal during the loading half period ("stress_strain", the slopes); the reference state of the strain
 //     and wall observables (the start of the run phase).
+//   The recording is StateRecorder<T, E>, on any state E with the engine's read interface (dem::Engine<T>, or another
+//   engine's imported states replayed in the protocol's order: engine_adapter.hpp); RunRecorder<T> is it as the
+//   protocol's Observer<T> of grainproof's own engine.
 #pragma once
 
 #include <array>
@@ -17,34 +20,35 @@
 
 #include "lib/core/point_set.hpp"
 #include "lib/dem/engine.hpp"
-#include "lib/sim/engine_points.hpp"
 #include "lib/sim/protocol.hpp"
 #include "lib/validation/run_util.hpp"
 #include "lib/validation/runner.hpp"
+#include "lib/validation/state_points.hpp"
 
 namespace grainproof::validation {
 
-template <class T>
-class RunRecorder final : public sim::Observer<T> {
+template <class T, class E = dem::Engine<T>>
+class StateRecorder {
  public:
   // samples: setup.samples; want_reference: keep the state at the start of the run phase (strain, walls)
-  RunRecorder(const io::Scene& sc, int samples, bool want_reference, std::int64_t run_steps, RunRecord& rec, std::map<std::string, T>& vars)
+  StateRecorder(const io::Scene& sc, int samples, bool want_reference, std::int64_t run_steps, RunRecord& rec,
+                std::map<std::string, T>& vars)
       : sc_(sc), ns_(samples), want_reference_(want_reference), run_steps_(run_steps), rec_(rec), vars_(vars) {
     load_axis_ = sc.system.loads.size() == 1 ? sc.system.loads[0].axis : -1;
   }
 
-  void on_start(const dem::Engine<T>& e) override {
+  void on_start(const E& e) {
     if (!sc_.relax.enabled) return;
     tr_ = Clock::now();
     vars_["potential_energy_initial"] = e.potential_energy();
     ke_max_ = e.kinetic_energy();
     relax_row(e);
   }
-  void on_relax_check(const dem::Engine<T>& e, const T& ke) override {
+  void on_relax_check(const E& e, const T& ke) {
     if (ke > ke_max_) ke_max_ = ke;
     relax_row(e);
   }
-  void on_relaxed(const dem::Engine<T>& e, bool calm) override {
+  void on_relaxed(const E& e, bool calm) {
     vars_["relaxed"] = T(calm ? 1.0 : 0.0);
     vars_["relax_time"] = e.time();
     vars_["relax_kinetic_energy_below"] = T(sc_.relax.kinetic_energy_below);
@@ -52,7 +56,7 @@ class RunRecorder final : public sim::Observer<T> {
     rec_.stages.push_back({"relaxation", since(tr_), static_cast<long long>(e.steps())});
     rec_.series.emplace_back("relaxation", thinned(std::move(relaxation_)));
   }
-  void on_run_start(const dem::Engine<T>& e, const sim::Phase& ph) override {
+  void on_run_start(const E& e, const sim::Phase& ph) {
     running_ = true;
     relax_end_ = ph.relax_end;
     t_run0_ = math::to_double(e.time());  // 0 without [relax]
@@ -61,18 +65,18 @@ class RunRecorder final : public sim::Observer<T> {
       L0_ = T(e.box_high()[load_axis_] - e.box_low()[load_axis_]);
       load_end_ = t_run0_ + ld.start + ld.period / 2;
     }
-    if (want_reference_) reference_ = sim::engine_points(e);
+    if (want_reference_) reference_ = points_of(e);
     t1_ = Clock::now();
     sample(e);
     next_ = 1;
     samples_due(e, 0);
   }
-  std::int64_t next_step(std::int64_t) const override { return running_ && next_ < ns_ ? relax_end_ + target(next_) : sim::no_step; }
-  bool on_step(const dem::Engine<T>& e, const sim::Phase&) override {
+  std::int64_t next_step(std::int64_t) const { return running_ && next_ < ns_ ? relax_end_ + target(next_) : sim::no_step; }
+  bool on_step(const E& e, const sim::Phase&) {
     if (running_) samples_due(e, e.steps() - relax_end_);
     return true;
   }
-  void on_end(const dem::Engine<T>&, const sim::Phase&) override {
+  void on_end(const E&, const sim::Phase&) {
     rec_.stages.push_back({"dynamics", since(t1_), static_cast<long long>(run_steps_)});
     if (ns_ > 1) rec_.series.emplace_back("samples", thinned(std::move(energies_)));
     if (!eps_.empty()) {
@@ -83,6 +87,8 @@ class RunRecorder final : public sim::Observer<T> {
     }
   }
 
+  // The run-phase step of sample i = 1..samples-1 (the steps the protocol asks for through next_step).
+  std::int64_t sample_step(int i) const { return target(i); }
   // After the run:
   const T& kinetic_over_potential() const { return ke_over_pe_; }
   int load_axis() const { return load_axis_; }
@@ -96,13 +102,13 @@ class RunRecorder final : public sim::Observer<T> {
  private:
   // the run-phase step of sample i
   std::int64_t target(int i) const { return run_steps_ * i / (ns_ - 1); }
-  void samples_due(const dem::Engine<T>& e, std::int64_t run_step) {
+  void samples_due(const E& e, std::int64_t run_step) {
     for (; next_ < ns_ && target(next_) == run_step; ++next_) sample(e);
   }
-  void relax_row(const dem::Engine<T>& e) {
+  void relax_row(const E& e) {
     relaxation_.rows.push_back({math::to_double(e.time()), math::to_double(e.kinetic_energy()), math::to_double(e.potential_energy())});
   }
-  void sample(const dem::Engine<T>& e) {
+  void sample(const E& e) {
     const T ep = e.potential_energy(), ek = e.kinetic_energy();
     if (ns_ > 1) energies_.rows.push_back({math::to_double(e.time()), math::to_double(ek), math::to_double(ep)});
     if (ep > T(0) && ek / ep > ke_over_pe_) ke_over_pe_ = ek / ep;
@@ -129,6 +135,20 @@ class RunRecorder final : public sim::Observer<T> {
   Series relaxation_{{"t", "E_kin", "E_pot"}, {}}, energies_{{"t", "E_kin", "E_pot"}, {}};
   std::vector<T> eps_, sxx_, syy_, szz_;
   std::optional<core::PointSet<T>> reference_;
+};
+
+template <class T>
+class RunRecorder final : public sim::Observer<T>, public StateRecorder<T> {
+ public:
+  using StateRecorder<T>::StateRecorder;
+  using Base = StateRecorder<T>;
+  void on_start(const dem::Engine<T>& e) override { Base::on_start(e); }
+  void on_relax_check(const dem::Engine<T>& e, const T& ke) override { Base::on_relax_check(e, ke); }
+  void on_relaxed(const dem::Engine<T>& e, bool calm) override { Base::on_relaxed(e, calm); }
+  void on_run_start(const dem::Engine<T>& e, const sim::Phase& ph) override { Base::on_run_start(e, ph); }
+  std::int64_t next_step(std::int64_t s) const override { return Base::next_step(s); }
+  bool on_step(const dem::Engine<T>& e, const sim::Phase& ph) override { return Base::on_step(e, ph); }
+  void on_end(const dem::Engine<T>& e, const sim::Phase& ph) override { Base::on_end(e, ph); }
 };
 
 }  // namespace grainproof::validation

@@ -1,5 +1,6 @@
 #include "lib/validation/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,16 +17,10 @@
 #include "lib/math/line_fit.hpp"
 #include "lib/physics/contact_time.hpp"
 #include "lib/physics/sphere.hpp"
-#include "lib/sim/engine_points.hpp"
 #include "lib/sim/probe.hpp"
 #include "lib/sim/protocol.hpp"
+#include "lib/validation/engine_adapter.hpp"
 #include "lib/validation/expression.hpp"
-#include "lib/validation/observables_contacts.hpp"
-#include "lib/validation/observables_extreme.hpp"
-#include "lib/validation/observables_static.hpp"
-#include "lib/validation/observables_strain.hpp"
-#include "lib/validation/observables_walls.hpp"
-#include "lib/validation/run_recorder.hpp"
 #include "lib/validation/run_util.hpp"
 #include "lib/validation/theory_lookup.hpp"
 
@@ -68,107 +63,6 @@ std::string scene_text(const std::string& file, const nlohmann::json& overrides)
   std::ostringstream os;
   os << root;
   return os.str();
-}
-
-// The run variables every formula may use (verify/cases/README.md), from the engine before its first step.
-template <class T>
-void run_variables(const dem::Engine<T>& engine, std::map<std::string, T>& vars) {
-  const T a = engine.radius(), V0 = engine.volume();
-  vars["k"] = T(engine.spec().material.stiffness), vars["delta"] = T(engine.spec().overlap), vars["a"] = a, vars["l"] = engine.branch();
-  vars["m"] = engine.mass();
-  vars["N"] = T(static_cast<double>(engine.size())), vars["V0"] = V0, vars["dt"] = engine.dt();
-  // sphere volume over box volume, as summary.json and the thesis' ene files (overlaps not subtracted)
-  vars["volume_fraction"] = physics::solid_fraction_of_equal_spheres(engine.size(), a, V0);  // eqs. 131/142
-}
-
-// setup.dynamics = false: the observables of the initial state; measure_saving: the run phase timed only.
-template <class T>
-void static_run(const Case& c, sim::Protocol<T>& protocol, RunRecord& rec, std::map<std::string, T>& vars) {
-  auto& engine = protocol.engine();
-  static_observables(c, engine, vars, rec);  // the initial state (volume fraction, static EMT)
-  if (!c.measure_saving) return;
-  const long long steps = protocol.schedule().run_steps;
-  auto t1 = Clock::now();
-  engine.advance(steps);
-  rec.saving_seconds = since(t1);
-  rec.saving_steps = steps;
-  rec.stages.push_back({"dynamics (timed for the saving only; no observable uses it)", rec.saving_seconds, steps});
-}
-
-// The strain observables (Table 23) between the start of the run phase and the final state.
-template <class T>
-void strain_measurements(const Case& c, const io::Scene& sc, const dem::Engine<T>& engine, const RunRecorder<T>& r, const StrainWants& sw,
-                         RunRecord& rec, std::map<std::string, T>& vars) {
-  const int axis = r.load_axis();
-  if (axis < 0) throw std::invalid_argument(c.path + ": strain observables need a scene with exactly one [[load]] (the imposed strain)");
-  // the imposed strain of eq. 119 after its half period, from the boundary's actual final position (the last
-  // step may fall up to dt/2 short of the half period: -amplitude/L0 would then be off by (pi dt/period)^2)
-  vars["strain_imposed"] = (T(engine.box_high()[axis] - engine.box_low()[axis]) - r.L0()) / r.L0();
-  if (r.run_start_time() + sc.duration < r.load_end() * (1 - 1e-12))
-    throw std::invalid_argument(c.path + ": strain observables: run.duration = " + digits_of(sc.duration) +
-                                " ends before the load's half period (" + digits_of(r.load_end() - r.run_start_time()) +
-                                " s): the imposed strain is not reached");
-  const core::PointSet<T> cur = sim::engine_points(engine);
-  const T l = engine.branch();
-  strain_observables(sw, *r.reference(), cur, core::Selection{}, "", l, vars, rec);
-  const auto center = vars.find("center");  // run variable center = N: also the N spheres nearest the box center
-  if (center == vars.end()) return;
-  core::Selection sel;
-  sel.kind = core::Selection::Kind::center;
-  const double n = static_cast<double>(center->second);
-  if (!(n >= 4) || n != std::floor(n))
-    throw std::invalid_argument(c.path + ": run variable center = " + digits_of(n) +
-                                ": must be an integer >= 4 (spheres of the center selection)");
-  sel.center_count = static_cast<std::size_t>(n);
-  strain_observables(sw, *r.reference(), cur, sel, "_center", l, vars, rec);
-}
-
-// The observables of the final state, each family in its own file (lib/validation/observables_*.hpp), one call each.
-template <class T>
-void final_observables(const Case& c, const io::Scene& sc, const dem::Engine<T>& engine, const RunRecorder<T>& r, const StrainWants& sw,
-                       RunRecord& rec, std::map<std::string, T>& vars) {
-  const T V = engine.volume();
-  vars["potential_energy"] = engine.potential_energy();
-  vars["kinetic_energy"] = engine.kinetic_energy();
-  vars["energy_density"] = engine.potential_energy() / V;
-  vars["kinetic_over_potential"] = r.kinetic_over_potential();
-  if (wants_contacts(c)) contact_observables(c, engine, vars, rec);
-  wall_observables(c, r.reference(), engine, vars, rec);
-  static_observables(c, engine, vars, rec);  // Table 7, Table 14, eqs. 148-151, 156-158, Tables 9-12 rows
-  if (r.load_axis() >= 0) {
-    if (r.strains().size() < 3)
-      throw std::invalid_argument(c.path + ": setup.samples: fewer than 3 samples during the loading half period");
-    vars["L0"] = r.L0();
-    const auto s = r.stresses();
-    for (std::size_t k = 0; k < 3; ++k)
-      vars["slope_" + std::string(k == 0 ? "11" : k == 1 ? "22" : "33")] = math::fit_line(r.strains(), *s[k]).slope;
-  }
-  if (sw.any) strain_measurements(c, sc, engine, r, sw, rec, vars);
-  // last (peak RSS after every measurement; tessellation saving): observables_extreme.hpp
-  extreme_observables(
-      c, r.reference(), [&] { return sim::engine_points(engine); }, vars, rec);
-}
-
-// One run of a case: the protocol (lib/sim/protocol.hpp, as `grainproof run`) with the recorder, then the
-// observables of the final state.
-template <class T>
-void run_in(const Case& c, const io::Scene& sc, const sim::Probe& probe, RunRecord& rec, std::map<std::string, T>& vars) {
-  auto t0 = Clock::now();
-  sim::Protocol<T> protocol(sc);  // a [relax] phase runs without the loads; they start after it
-  const auto& engine = protocol.engine();
-  rec.stages.push_back({"engine setup (packing, neighbour list, initial forces)", since(t0), 0});
-  rec.N = static_cast<long long>(engine.size());
-  rec.dt = math::to_double(engine.dt());
-  run_variables(engine, vars);
-  if (!c.dynamics) return static_run(c, protocol, rec, vars);
-  const StrainWants sw = strain_wants(c);
-  RunRecorder<T> recorder(sc, c.samples, sw.any || wants_wall_observables(c), protocol.schedule().run_steps, rec, vars);
-  sim::ProbeObserver<T> probe_observer(probe);
-  std::vector<sim::Observer<T>*> observers{&recorder};
-  if (probe) observers.push_back(&probe_observer);
-  protocol.run(observers);
-  rec.steps = static_cast<long long>(engine.steps());  // the relaxation included
-  final_observables(c, sc, engine, recorder, sw, rec, vars);
 }
 
 template <class T>
@@ -259,12 +153,13 @@ io::Scene case_scene(const Case& c, const CaseRun& run, double sweep_value, cons
 // One run in the scene's precision, judged unless the case expects it to be refused.
 void run_and_judge(const Case& c, const io::Scene& sc, const CaseRun& run, const RunnerOptions& opt, RunRecord& rec, CaseResult& res,
                    std::map<std::size_t, std::vector<double>>& spread) {
+  const EngineAdapter& adapter = opt.engine ? *opt.engine : grainproof_adapter();
   auto go = [&](auto tag) {
     using T = decltype(tag);
     std::map<std::string, T> vars;
     for (const auto& [k, v] : run.vars) vars[k] = T(static_cast<double>(v));
     try {
-      run_in<T>(c, sc, opt.probe, rec, vars);
+      adapter.measure(c, sc, opt, rec, vars);
     } catch (const std::exception& e) {
       if (c.expect_error.empty()) throw;
       rec.error = e.what();
@@ -307,9 +202,21 @@ void judge_spread(const Case& c, const std::map<std::size_t, std::vector<double>
 
 }  // namespace
 
+io::Scene run_scene(const Case& c, std::size_t run, std::size_t sweep, const RunnerOptions& opt) {
+  if (run >= c.runs.size())
+    throw std::invalid_argument(c.path + ": run " + std::to_string(run + 1) + ": the case has " + std::to_string(c.runs.size()) + " runs");
+  if (!c.sweep_values.empty() && sweep >= c.sweep_values.size())
+    throw std::invalid_argument(c.path + ": sweep value " + std::to_string(sweep + 1) + ": the case has " +
+                                std::to_string(c.sweep_values.size()));
+  RunRecord rec;
+  return case_scene(c, c.runs[run], c.sweep_values.empty() ? std::nan("") : c.sweep_values[sweep], opt, rec);
+}
+
 CaseResult run_case(const Case& c, const RunnerOptions& opt) {
   CaseResult res;
   res.name = c.name, res.title = c.title, res.where = c.where, res.report = c.report, res.labels = c.labels;
+  const EngineAdapter& adapter = opt.engine ? *opt.engine : grainproof_adapter();
+  res.engine = adapter.name();
   const auto t0 = Clock::now();
   std::map<std::size_t, std::vector<double>> spread;
   try {
@@ -320,6 +227,17 @@ CaseResult run_case(const Case& c, const RunnerOptions& opt) {
         const auto ts = Clock::now();
         const io::Scene sc = case_scene(c, run, sv, opt, rec);
         rec.stages.push_back({"scene", since(ts), 0});
+        for (const auto& d : adapter.known_differences(sc))
+          if (std::find(res.known_differences.begin(), res.known_differences.end(), d) == res.known_differences.end())
+            res.known_differences.push_back(d);
+        if (const std::string why = adapter.cannot_run(c, sc); !why.empty()) {
+          res.not_run = rec.label + ": " + why;  // listed with the reason, no check judged
+          res.checks.clear();
+          res.runs.clear();
+          res.seconds = since(t0);
+          res.pass = false;
+          return res;
+        }
         run_and_judge(c, sc, run, opt, rec, res, spread);
         rec.seconds = since(ts);
         res.runs.push_back(std::move(rec));

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lib/io/scene.hpp"
 #include "lib/sim/probe.hpp"
 #include "lib/validation/case.hpp"
 
@@ -53,6 +54,9 @@ struct RunRecord {
 
 struct CaseResult {
   std::string name, title, where, report;
+  std::string engine = "grainproof";           // the adapter's name (engine_adapter.hpp)
+  std::string not_run;                         // non-empty: the engine cannot run the case, and why (no check was judged)
+  std::vector<std::string> known_differences;  // the adapter's known causes of differences from grainproof's engine
   std::vector<std::string> labels;
   bool pass = false;
   double seconds = 0;
@@ -61,12 +65,19 @@ struct CaseResult {
   std::string failure;  // why the case failed outside a check (unexpected error, sweep spread)
 };
 
+class EngineAdapter;  // engine_adapter.hpp
+
 struct RunnerOptions {
-  std::string root;  // repository root: scene paths in cases are relative to it
-  sim::Probe probe;  // testing: sees every event and step of each run's protocol (lib/sim/probe.hpp); empty = none
+  std::string root;                       // repository root: scene paths in cases are relative to it
+  sim::Probe probe;                       // testing: sees every event and step of each run's protocol (lib/sim/probe.hpp); empty = none
+  const EngineAdapter* engine = nullptr;  // the engine the case runs on (engine_adapter.hpp); nullptr: grainproof's own
 };
 
 CaseResult run_case(const Case& c, const RunnerOptions& options);
+
+// The scene of one run of a case as run_case builds it (overrides, sweep value `sweep` when the case sweeps, dt):
+// what another engine must run for the file-only adapters (engine_adapter.hpp).
+io::Scene run_scene(const Case& c, std::size_t run, std::size_t sweep, const RunnerOptions& options);
 
 // The Markdown summary table of a verify session and its JSON form.
 std::string summary_table(const std::vector<CaseResult>& results);
