@@ -46,3 +46,33 @@ add_test(NAME lammps.walls
           --scene ${PROJECT_SOURCE_DIR}/scenes/table23/W_900_x.toml --np 2 --set material.background_damping=0.4
           --work ${CMAKE_CURRENT_BINARY_DIR}/walls_work --report ${CMAKE_CURRENT_BINARY_DIR}/walls.json)
 set_tests_properties(lammps.walls PROPERTIES LABELS full TIMEOUT 1800 SKIP_RETURN_CODE 77)
+# grainproof verify --engine lammps (lib/validation/lammps_adapter.hpp; tests/lammps/check_verify_engine.py): cases run on
+# LAMMPS and on grainproof, judged by the same checks. Without lmp both exit 77 (skipped) after checking that verify
+# itself says what to install and exits 77.
+#   lammps.verify_engine_quick  one case of each kind: a static snapshot passed exactly (the exported state after run 0),
+#       a periodic strain case and a relaxed wall case through the sample dumps, a quad case listed as not run with
+#       the reason, and extreme_overlap_quick, which LAMMPS fails where grainproof passes (an overlap of 1e-15 a from
+#       absolute positions), with where they part (label quick, ~1 min on a quiet machine)
+#   lammps.verify_engine_full   every quick case, with -np 2, and the outcome measured on LAMMPS 20220106 (label full)
+add_test(NAME lammps.verify_engine_quick
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_verify_engine.py --grainproof $<TARGET_FILE:grainproof>
+          --cases ${PROJECT_SOURCE_DIR}/verify/cases --work ${CMAKE_CURRENT_BINARY_DIR}/verify_engine_quick --np 1
+          --case emt_static_P1000=pass --case table23_quick_x=pass --case table23_W_quick_x=pass
+          --case fig32_energy_density_quad_n48=notrun:precision\ quad --case extreme_overlap_quick=fail)
+set_tests_properties(lammps.verify_engine_quick PROPERTIES LABELS quick TIMEOUT 900 SKIP_RETURN_CODE 77)
+add_test(NAME lammps.verify_engine_full
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_verify_engine.py --grainproof $<TARGET_FILE:grainproof>
+          --cases ${PROJECT_SOURCE_DIR}/verify/cases --work ${CMAKE_CURRENT_BINARY_DIR}/verify_engine_full --np 2
+          --case dt_above_stability_limit=notrun:stability\ guard --case dt_below_lattice_limit=pass
+          --case dt_two_body_limit_crystal=notrun:stability\ guard --case emt_slopes_quick_x=pass --case emt_slopes_quick_y=pass
+          --case emt_slopes_quick_z=pass --case emt_static_P1000=pass --case extreme_overlap_quick=fail
+          --case fig29_30_table10_relax_quick=pass --case fig32_energy_density_n216=pass --case fig32_energy_density_n48=pass
+          --case fig32_energy_density_quad_n48=notrun:precision\ quad --case leave_out_bestfit=pass --case leave_out_volume_fraction=pass
+          --case stiffness_scaling_emt=pass --case stiffness_scaling_static=fail --case table14_static_emt_quick=pass
+          --case table23_W_quick_x=pass --case table23_W_quick_y=pass --case table23_W_quick_z=pass --case table23_quick_x=pass
+          --case table23_quick_y=pass --case table23_quick_z=pass --case table6_wall_volume_fraction=pass
+          --case table7_moving_average_quick=pass --case table8_volume_fraction=pass --case table9_contact_network_quick=pass
+          --case tables11_12_contact_network_P1000=pass)
+set_tests_properties(lammps.verify_engine_full PROPERTIES LABELS full TIMEOUT 3600 SKIP_RETURN_CODE 77)

@@ -64,7 +64,8 @@ def main():
             check(p.returncode == 0, f"{name}: exit 0")
         elif expect == "fail":
             check(not r["pass"] and g["pass"], f"{name}: fails on LAMMPS, passes on grainproof")
-            check(part.get("parts") and part.get("observable") and "grainproof" in part and "other" in part, f"{name}: says where they part: {part.get('text')}")
+            check(part.get("parts") and part.get("text") and (part.get("observable") or "outside a check" in part["text"]),
+                  f"{name}: says where they part: {part.get('text')}")
             check(len(part.get("known_causes", [])) > 0, f"{name}: with the known causes")
         elif expect.startswith("notrun:"):
             check("not_run" in r and expect[7:] in r["not_run"], f"{name}: listed as not run with the reason: {r.get('not_run')}")

@@ -4,6 +4,7 @@
 // taken from the fixture and from the theory document, never typed in.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -165,6 +166,62 @@ TEST(ResultsReport, IndexListsEveryPage) {
   EXPECT_NE(idx.markdown.find("| [error-vs-runtime](error-vs-runtime.md) | Error against run time |  |"), std::string::npos);
   EXPECT_NE(idx.latex.find("error-vs-runtime.tex"), std::string::npos);
   EXPECT_EQ(markdown_title("text\n# The title\n\n# second\n"), "The title");
+}
+
+// `grainproof verify --engine lammps --json` (each entry LAMMPS' result, grainproof's under "grainproof"): the pages show
+// grainproof's results as before with a LAMMPS column beside them, the LAMMPS verdict per check and per case, where the
+// engines part, and a case LAMMPS cannot run with its reason. Built from the fixture: LAMMPS' entry is grainproof's with
+// one simulated value changed (so the numbers are the fixture's, never typed in).
+json lammps_results() {
+  json out = json::array();
+  for (const auto& c : fixture()) {
+    json other = c;
+    other["engine"] = "lammps";
+    if (c["name"] == "fig32_energy_density_quad_n48") {
+      other["not_run"] = "fig31_static_periodic: precision quad: LAMMPS computes in double only";
+      other["checks"] = json::array();
+      other["pass"] = false;
+    }
+    if (c["name"] == "emt_slopes_quick_x") {
+      other["checks"][0]["simulated"] = "123.5";
+      other["checks"][0]["pass"] = false;
+      other["pass"] = false;
+      other["parting"] = {{"parts", true}, {"text", "they part at check 1 (emt_slopes_x)"}, {"known_causes", json::array()}};
+    }
+    other["grainproof"] = c;
+    out.push_back(other);
+  }
+  return out;
+}
+
+TEST(ResultsReport, LammpsColumnSitsBesideGrainproof) {
+  const json results = lammps_results();
+  EXPECT_EQ(result_pages(results), result_pages(fixture()));
+  const auto slopes = results_page(results, "emt-slopes", theory(), json::object());
+  EXPECT_NE(slopes.markdown.find("LAMMPS (double)"), std::string::npos);
+  EXPECT_NE(slopes.markdown.find("LAMMPS status"), std::string::npos);
+  // the changed check: LAMMPS' value beside grainproof's, LAMMPS' verdict FAIL while grainproof's stays pass
+  const json& first = fixture()[4]["checks"][0];
+  const std::string row = row_with(slopes.markdown, "`" + first["observable"].get<std::string>() + "`");
+  EXPECT_NE(row.find("123.5"), std::string::npos) << row;
+  EXPECT_NE(row.find(round_significant(first["simulated"].get<std::string>(), 21)), std::string::npos) << row;
+  EXPECT_EQ(row.substr(row.rfind("| ", row.size() - 3)), "| FAIL |") << row;
+  EXPECT_NE(slopes.markdown.find("LAMMPS: FAIL"), std::string::npos);
+  EXPECT_NE(slopes.markdown.find("they part at check 1 (emt_slopes_x)"), std::string::npos);
+  // a case LAMMPS cannot run: listed with the reason, grainproof's result unchanged
+  const auto energy = results_page(results, "energy-density", theory(), json::object());
+  EXPECT_NE(energy.markdown.find("LAMMPS: not run: fig31_static_periodic: precision quad"), std::string::npos);
+  EXPECT_NE(energy.markdown.find("| not run |"), std::string::npos);
+  // the figures are grainproof's either way
+  EXPECT_EQ(page_data(results, "emt-slopes", theory()), page_data(fixture(), "emt-slopes", theory()));
+}
+
+TEST(ResultsReport, PageWithoutLammpsResultsSaysWhy) {
+  const auto page = results_page(fixture(), "table8", theory(), json::object());
+  EXPECT_NE(page.markdown.find("Engines: grainproof only."), std::string::npos);
+  EXPECT_EQ(page.markdown.find("LAMMPS (double)"), std::string::npos);
+  const bool installed = std::system("command -v lmp >/dev/null 2>&1") == 0;
+  EXPECT_NE(page.markdown.find(installed ? "LAMMPS is installed here" : "LAMMPS is not installed"), std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <limits>
 #include <string>
 
@@ -24,6 +27,16 @@ namespace {
 
 const std::string root = GRAINPROOF_SOURCE_DIR;
 
+// A scene file with its packing size replaced (the text must be there: the test fails otherwise).
+io::Scene small_scene(const std::string& file, const std::string& from, const std::string& to) {
+  std::ifstream in(root + file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error(file + ": no \"" + from + "\"");
+  text.replace(at, from.size(), to);
+  return io::parse_scene(text, file);
+}
+
 // The engine's state as another engine would write it: wrapped positions, velocities, the box.
 gv::ImportedState imported_from(const dem::Engine<double>& e, const dem::SystemSpec& spec) {
   std::vector<grainproof::math::Vec3<double>> x, v;
@@ -36,39 +49,40 @@ gv::ImportedState imported_from(const dem::Engine<double>& e, const dem::SystemS
   return gv::ImportedState(spec, k, e.steps(), e.time(), {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]}, x, v);
 }
 
-// An overlap formed from absolute positions (as another engine's file gives them) carries about eps l of absolute
-// error; the engine's site + displacement form keeps delta's digits: 16 eps l / delta bounds the relative
-// difference of an overlap, an energy (2x) and a stress sum (the terms have one sign in a compressed crystal).
-double overlap_tolerance(const dem::Engine<double>& e) {
-  return 16 * std::numeric_limits<double>::epsilon() * e.branch() / e.spec().overlap;
-}
-
+// An overlap formed from absolute positions (as another engine's file gives them) carries an absolute error of a few
+// eps l (|x_j - x_i| of numbers of size l); the engine's site + displacement form keeps the overlap's digits. So each
+// overlap agrees to 16 eps l, the elastic energy to sum_c k delta_c 16 eps l, a stress diagonal to
+// (sum_c k l 16 eps l + the same for the arm) / V; the kinetic energy (the same velocities) to the summation's
+// 64 eps (the engine sums compensated).
 void expect_same_state(const dem::Engine<double>& e, const gv::ImportedState& s) {
-  const double tol = overlap_tolerance(e);
+  const double eps = std::numeric_limits<double>::epsilon(), l = e.branch(), k = e.spec().material.stiffness;
+  const double dx = 16 * eps * l;
   ASSERT_EQ(s.size(), e.size());
   EXPECT_EQ(s.volume(), e.volume());
-  EXPECT_EQ(s.kinetic_energy(), e.kinetic_energy()) << "the same velocities, the same sum";
+  EXPECT_NEAR(s.kinetic_energy(), e.kinetic_energy(), 64 * eps * e.kinetic_energy());
   const auto ce = e.contacts();
   const auto& cs = s.contacts();
   ASSERT_EQ(cs.size(), ce.size());
-  // contacts in the engine's order: pairs by neighbour list, then walls; match them by (i, j)
+  double sum_overlap = 0;
   for (const auto& a : ce) {
+    sum_overlap += a.overlap;
     bool found = false;
     for (const auto& b : cs) {
       const bool same =
           (a.i == b.i && a.j == b.j) || (a.j >= 0 && b.j >= 0 && a.i == static_cast<std::size_t>(b.j) && a.j == static_cast<long>(b.i));
       if (!same) continue;
       found = true;
-      EXPECT_NEAR(b.overlap, a.overlap, tol * a.overlap) << "contact " << a.i + 1 << "-" << a.j + 1;
+      EXPECT_NEAR(b.overlap, a.overlap, dx) << "contact " << a.i + 1 << "-" << a.j + 1;
     }
     EXPECT_TRUE(found) << "contact " << a.i + 1 << "-" << a.j + 1 << " of the engine is missing";
   }
-  EXPECT_NEAR(s.potential_energy(), e.potential_energy(), 2 * tol * e.potential_energy());
+  EXPECT_NEAR(s.potential_energy(), e.potential_energy(), k * dx * sum_overlap);
   const auto se = e.stress(), ss = s.stress();
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(ss(k, k), se(k, k), 2 * tol * std::abs(se(k, k))) << "sigma_" << k + 1 << k + 1;
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(s.box_low()[k], e.box_low()[k]);
-    EXPECT_EQ(s.box_high()[k], e.box_high()[k]);
+  const double dsigma = 2 * k * l * dx * static_cast<double>(ce.size()) / e.volume();
+  for (std::size_t q = 0; q < 3; ++q) EXPECT_NEAR(ss(q, q), se(q, q), dsigma) << "sigma_" << q + 1 << q + 1;
+  for (std::size_t q = 0; q < 3; ++q) {
+    EXPECT_EQ(s.box_low()[q], e.box_low()[q]);
+    EXPECT_EQ(s.box_high()[q], e.box_high()[q]);
   }
 }
 
@@ -76,8 +90,7 @@ void expect_same_state(const dem::Engine<double>& e, const gv::ImportedState& s)
 
 TEST(ImportedState, ReadsAsTheEngineOfAPeriodicCrystal) {
   // undamped: the dashpot would see the engine's predicted velocity, the import the file's v(t)
-  auto sc = io::parse_scene_file(root + "/scenes/fig31_static_periodic.toml");
-  sc.system.packing.n = 3, sc.system.packing.p = 2, sc.system.packing.q = 2;
+  auto sc = small_scene("/scenes/fig31_static_periodic.toml", "n = 6\np = 3\nq = 3", "n = 3\np = 2\nq = 2");
   sc.system.material.dashpot = 0;
   for (std::size_t i = 0; i < 48; ++i)
     sc.system.initial_velocity.push_back({1e-7 * std::sin(i + 1.0), 1e-7 * std::cos(3.0 * i), 1e-7 * std::sin(7.0 * i)});
@@ -87,8 +100,7 @@ TEST(ImportedState, ReadsAsTheEngineOfAPeriodicCrystal) {
 }
 
 TEST(ImportedState, ReadsAsTheEngineBetweenMovingWalls) {
-  auto sc = io::parse_scene_file(root + "/scenes/table23/W_900_x.toml");
-  sc.system.packing.n = 4, sc.system.packing.p = 2, sc.system.packing.q = 2;
+  auto sc = small_scene("/scenes/table23/W_900_x.toml", "n = 10\np = 5\nq = 5", "n = 4\np = 2\nq = 2");
   sc.system.material.dashpot = 0, sc.system.material.background_damping = 0;
   for (auto& ld : sc.system.loads) ld.period = 0.004;
   dem::Engine<double> e(sc.system);
@@ -106,7 +118,7 @@ TEST(ImportedState, ReadsAsTheEngineBetweenMovingWalls) {
 }
 
 TEST(EngineAdapter, GrainproofIsTheRunnersDefaultPath) {
-  const auto c = gv::load_case(root + "/verify/cases/extreme_overlap_quick.toml");
+  const auto c = gv::load_case(root + "/verify/cases/fig32_energy_density_n48.toml");
   const auto a = gv::run_case(c, {root, {}});
   gv::RunnerOptions o{root, {}};
   o.engine = &gv::grainproof_adapter();
