@@ -54,6 +54,7 @@ struct Initial {
   std::vector<long long> id;
   std::vector<std::array<double, 3>> x, v;  // v empty: at rest
   std::vector<double> radius, mass;
+  std::vector<double> density;   // the data file's density column (LAMMPS: m = 4/3 pi r^3 density)
   std::array<double, 6> box{};   // xlo xhi ylo yhi zlo zhi of the data file (2D: the z slab)
   std::array<double, 6> wall{};  // the walls x-, x+, y-, y+, z-, z+ (wall scenes)
   double dt = 0, skin = 0, mass_min = 0;
@@ -84,6 +85,7 @@ Initial initial_of_engine(const Scene& sc) {
   }
   in.radius.assign(e.size(), a);
   in.mass.assign(e.size(), e.mass());
+  in.density.assign(e.size(), spec.material.density);  // as given: LAMMPS forms 4/3 pi a^3 rho, the engine's mass
   in.mass_min = e.mass();
   in.dt = e.dt();
   in.skin = spec.skin < 0 ? 0.2 * a : spec.skin;
@@ -104,6 +106,11 @@ Initial initial_of_engine(const Scene& sc) {
   }
   return in;
 }
+
+// The density column of atom_style sphere: LAMMPS sets m = 4/3 pi r^3 density from it in 3D and in 2D alike
+// (AtomVecSphere::data_atom_post, LAMMPS 2022: no dimension test), so the column is m / (4/3 pi r^3): the given
+// density in 3D; 3 rho / (4 r) for grainproof's 2D disk m = rho pi r^2.
+double density_column(double m, double r) { return m / physics::sphere_mass(1.0, r); }
 
 // SystemSpec::particles: positions, radii, masses (given, or from [material] density: 3D rho 4/3 pi r^3, 2D rho pi r^2),
 // the box or the walls at its faces; dt "auto" is t_c / 50 of eq. 117 for the lightest pair (m12 = m_min / 2: the
@@ -138,6 +145,8 @@ Initial initial_of_particles(const Scene& sc) {
       in.v.push_back({spec.initial_velocity[i][0], spec.initial_velocity[i][1], d2 ? 0.0 : spec.initial_velocity[i][2]});
     in.radius.push_back(r);
     in.mass.push_back(m);
+    // 3D from [material] density: the density as given (LAMMPS forms grainproof's 4/3 pi r^3 rho); else m / (4/3 pi r^3)
+    in.density.push_back(P.mass.empty() && !d2 ? spec.material.density : density_column(m, r));
     r_max = std::max(r_max, r);
   }
   in.mass_min = *std::min_element(in.mass.begin(), in.mass.end());
@@ -182,14 +191,8 @@ LammpsMapping mapping_of(const Scene& sc, const Initial& st) {
   return m;
 }
 
-// The density column of atom_style sphere: LAMMPS sets m = 4/3 pi r^3 density from it in 3D and in 2D alike
-// (AtomVecSphere::data_atom_post, LAMMPS 2022: no dimension test), so the column is m / (4/3 pi r^3): the given
-// density in 3D; 3 rho / (4 r) for grainproof's 2D disk m = rho pi r^2.
-double density_column(double m, double r) { return m / physics::sphere_mass(1.0, r); }
-
 // The data file: the initial state, 17 significant digits.
 std::string data_file(const Scene& sc, const Initial& st) {
-  const auto& spec = sc.system;
   const std::size_t n = st.x.size();
   std::string data = fmt::format("LAMMPS data file written by grainproof export lammps from {} ({})\n\n{} atoms\n1 atom types\n\n", sc.path,
                                  sc.description, n);
@@ -197,8 +200,7 @@ std::string data_file(const Scene& sc, const Initial& st) {
     data += fmt::format("{1} {2} {0}lo {0}hi\n", "xyz"[k], exact_decimal(st.box[2 * k]), exact_decimal(st.box[2 * k + 1]));
   data += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < n; ++i) {
-    // a lattice's one density is written as given (the mass LAMMPS makes of it is the engine's to the last bits)
-    const double rho = spec.particles ? density_column(st.mass[i], st.radius[i]) : spec.material.density;
+    const double rho = st.density[i];
     data += fmt::format("{} 1 {} {} {} {} {}\n", st.id[i], exact_decimal(2 * st.radius[i]), exact_decimal(rho), exact_decimal(st.x[i][0]),
                         exact_decimal(st.x[i][1]), exact_decimal(st.x[i][2]));
   }

@@ -26,7 +26,7 @@ const double pi = 3.14159265358979323846;
 io::Scene particle_scene(int dimension, const std::string& boundary) {
   std::string text =
       "description = \"particles\"\n[packing]\nlattice = \"hcp\"\nboundary = \"" + boundary +
-      "\"\nn = 2\np = 2\nq = 2\nradius = 1e-3\noverlap = 1e-6\n[material]\ndensity = 2000.0\nstiffness = 1e5\ndashpot = 0.0\n"
+      "\"\nn = 4\np = 2\nq = 2\nradius = 1e-3\noverlap = 1e-6\n[material]\ndensity = 2000.0\nstiffness = 1e5\ndashpot = 0.0\n"
       "[run]\nduration = 1e-4\ndt = 1e-6\n[output]\nevery = 5e-5\n";
   io::Scene sc = io::parse_scene(text, "particles.toml");
   grainproof::dem::Particles p;
@@ -113,7 +113,10 @@ TEST(LammpsExportParticles, RefusesWhatItCannotMap) {
   auto bad = particle_scene(3, "periodic");
   bad.system.particles->radius.pop_back();
   EXPECT_THROW(sim::lammps_deck(bad), std::invalid_argument);
-  auto lattice2d = io::parse_scene("[packing]\nlattice = \"hcp\"\nn = 2\np = 2\nq = 2\nradius = 1e-3\noverlap = 1e-6\n", "l.toml");
+  auto lattice2d = io::parse_scene(
+      "[packing]\nlattice = \"hcp\"\nn = 4\np = 2\nq = 2\nradius = 1e-3\noverlap = 1e-6\n[material]\ndensity = 2000.0\nstiffness = "
+      "1e5\ndashpot = 0.0\n[run]\nduration = 1e-4\n",
+      "l.toml");
   lattice2d.system.dimension = 2;
   EXPECT_THROW(sim::lammps_deck(lattice2d), std::invalid_argument);
 }

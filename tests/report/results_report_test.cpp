@@ -172,6 +172,11 @@ TEST(ResultsReport, IndexListsEveryPage) {
 // grainproof's results as before with a LAMMPS column beside them, the LAMMPS verdict per check and per case, where the
 // engines part, and a case LAMMPS cannot run with its reason. Built from the fixture: LAMMPS' entry is grainproof's with
 // one simulated value changed (so the numbers are the fixture's, never typed in).
+const json& case_named_const(const json& results, const std::string& name) {
+  for (const auto& c : results)
+    if (c["name"] == name) return c;
+  throw std::runtime_error("fixture has no case " + name);
+}
 json lammps_results() {
   json out = json::array();
   for (const auto& c : fixture()) {
@@ -183,8 +188,8 @@ json lammps_results() {
       other["pass"] = false;
     }
     if (c["name"] == "emt_slopes_quick_x") {
-      other["checks"][0]["simulated"] = "123.5";
-      other["checks"][0]["pass"] = false;
+      other["checks"][std::size_t{0}]["simulated"] = "123.5";
+      other["checks"][std::size_t{0}]["pass"] = false;
       other["pass"] = false;
       other["parting"] = {{"parts", true}, {"text", "they part at check 1 (emt_slopes_x)"}, {"known_causes", json::array()}};
     }
@@ -201,7 +206,8 @@ TEST(ResultsReport, LammpsColumnSitsBesideGrainproof) {
   EXPECT_NE(slopes.markdown.find("LAMMPS (double)"), std::string::npos);
   EXPECT_NE(slopes.markdown.find("LAMMPS status"), std::string::npos);
   // the changed check: LAMMPS' value beside grainproof's, LAMMPS' verdict FAIL while grainproof's stays pass
-  const json& first = fixture()[4]["checks"][0];
+  const json fx = fixture();
+  const json& first = case_named_const(fx, "emt_slopes_quick_x")["checks"][std::size_t{0}];
   const std::string row = row_with(slopes.markdown, "`" + first["observable"].get<std::string>() + "`");
   EXPECT_NE(row.find("123.5"), std::string::npos) << row;
   EXPECT_NE(row.find(round_significant(first["simulated"].get<std::string>(), 21)), std::string::npos) << row;
