@@ -95,7 +95,7 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--engine", o->engine, "the engine the cases run on (default grainproof); lammps: also grainproof, side by side")
       ->check(CLI::IsMember({"grainproof", "lammps", "mercurydpm-files"}));
   cmd->add_option("--np", o->np, "--engine lammps: MPI ranks, mpirun -np N lmp (default 1: lmp without mpirun)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--work", o->work,
                   "--engine lammps: work directory of the LAMMPS runs (default: build/verify-lammps under the root); "
                   "--engine mercurydpm-files: the directory of the MercuryDPM runs (lib/validation/mercury_adapter.hpp)");
