@@ -211,6 +211,8 @@ constexpr std::size_t table_digits = 21;
 
 }  // namespace
 
+json grainproof_results(const json& results) { return with_engines(results); }
+
 std::vector<std::string> result_pages(const json& results) {
   if (!results.is_array())
     throw std::invalid_argument("results: expected the JSON array of `grainproof verify --json`, got a " +

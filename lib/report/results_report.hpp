@@ -12,6 +12,12 @@
 
 namespace grainproof::report {
 
+// The results of `grainproof verify --engine lammps --json` (each entry the other engine's result with grainproof's under
+// "grainproof") as grainproof's entries with the other engine's under its name ("lammps"); a plain `verify --json`
+// document unchanged. The functions below take either; a caller that reads the entries itself (the index's pass
+// counts) should read them through this.
+nlohmann::json grainproof_results(const nlohmann::json& results);
+
 // The report pages named by the cases of a results document (an array of case results), sorted.
 // Throws std::invalid_argument naming the entry when the document is not such an array.
 std::vector<std::string> result_pages(const nlohmann::json& results);

@@ -218,8 +218,15 @@ TEST(ResultsReport, LammpsColumnSitsBesideGrainproof) {
   const auto energy = results_page(results, "energy-density", theory(), json::object());
   EXPECT_NE(energy.markdown.find("LAMMPS: not run: fig31_static_periodic: precision quad"), std::string::npos);
   EXPECT_NE(energy.markdown.find("| not run |"), std::string::npos);
-  // the figures are grainproof's either way
+  // the figures are grainproof's either way, and so is every entry read through grainproof_results (the index's counts)
   EXPECT_EQ(page_data(results, "emt-slopes", theory()), page_data(fixture(), "emt-slopes", theory()));
+  const json ours = grainproof_results(results);
+  ASSERT_EQ(ours.size(), fixture().size());
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    EXPECT_EQ(ours[i]["pass"], fixture()[i]["pass"]) << ours[i]["name"];
+    EXPECT_EQ(ours[i]["lammps"]["engine"], "lammps");
+  }
+  EXPECT_EQ(grainproof_results(fixture()), fixture());
 }
 
 TEST(ResultsReport, PageWithoutLammpsResultsSaysWhy) {
