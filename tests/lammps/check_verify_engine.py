@@ -69,7 +69,7 @@ def main():
             check(len(part.get("known_causes", [])) > 0, f"{name}: with the known causes")
         elif expect.startswith("notrun:"):
             check("not_run" in r and expect[7:] in r["not_run"], f"{name}: listed as not run with the reason: {r.get('not_run')}")
-            check(not r.get("checks") and g.get("checks"), f"{name}: no LAMMPS check judged, grainproof's are there")
+            check(not r.get("checks") and g.get("pass") is True, f"{name}: no LAMMPS check judged, grainproof's result (passed) is there")
             check(p.returncode == 0, f"{name}: a case LAMMPS cannot run does not fail the session")
         if r.get("checks") and g.get("checks"):
             same = [(x["observable"], x["reference"], x["tolerance"]) for x in r["checks"]] == [
