@@ -97,7 +97,7 @@ void register_report(CLI::App& app) {
   cmd->add_option("--studies", o->studies, "the studies' data (default <out>/data): a page for each study found there");
   cmd->callback([o] {
     try {
-      const nlohmann::json results = read_json(o->results, "--results");
+      const nlohmann::json results = report::grainproof_results(read_json(o->results, "--results"));  // a --engine file: grainproof's
       const auto pages = report::result_pages(results);
       const nlohmann::json theory = o->theory.empty() ? theory::theory_document() : read_json(o->theory, "--theory");
       fs::create_directories(fs::path(o->out) / "data");

@@ -15,6 +15,7 @@
 #include "lib/math/scalar.hpp"
 #include "lib/physics/contact_time.hpp"
 #include "lib/physics/sphere.hpp"
+#include "lib/sim/protocol.hpp"
 #include "lib/sim/schedule.hpp"
 
 namespace grainproof::sim {
@@ -60,9 +61,6 @@ struct Initial {
   double dt = 0, skin = 0, mass_min = 0;
   bool equal_masses = true;
 };
-
-// 2D (INTERFACES.md): a disk of unit thickness, m = rho pi r^2 with rho per unit area
-double disk_mass(double density, double r) { return density * math::pi<double>() * r * r; }
 
 // The engine's state: the lattice packings (what `grainproof run` builds: positions, dt, walls exactly).
 Initial initial_of_engine(const Scene& sc) {
@@ -137,7 +135,7 @@ Initial initial_of_particles(const Scene& sc) {
     const double r = P.radius[i];
     if (!(r > 0)) throw std::invalid_argument(fmt::format("{}: packing: radius of particle {} = {}: must be > 0", sc.path, i + 1, r));
     const double m =
-        P.mass.empty() ? (d2 ? disk_mass(spec.material.density, r) : physics::sphere_mass(spec.material.density, r)) : P.mass[i];
+        P.mass.empty() ? (d2 ? physics::disk_mass(spec.material.density, r) : physics::sphere_mass(spec.material.density, r)) : P.mass[i];
     if (!(m > 0)) throw std::invalid_argument(fmt::format("{}: packing: mass of particle {} = {}: must be > 0", sc.path, i + 1, m));
     in.id.push_back(P.id.empty() ? static_cast<long long>(i + 1) : static_cast<long long>(P.id[i]));
     in.x.push_back({P.position[i][0], P.position[i][1], d2 ? 0.0 : P.position[i][2]});
@@ -417,7 +415,9 @@ std::string deck_run(const Scene& sc, bool walls, const LammpsMapping& m, const 
 
 }  // namespace
 
-LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
+LammpsDeck lammps_deck(const Scene& scene, const LammpsExportOptions& opt) {
+  Scene sc = scene;
+  sc.system = resolved_system(scene.system);  // lattice = "random": the packing `grainproof run` generates
   const auto& spec = sc.system;
   if (spec.packing.boundary == packing::BoundaryKind::open && !spec.loads.empty())
     throw std::invalid_argument(sc.path + ": load: an open packing has no boundary to move");
@@ -426,8 +426,6 @@ LammpsDeck lammps_deck(const Scene& sc, const LammpsExportOptions& opt) {
   if (spec.dimension == 2 && !spec.particles)
     throw std::invalid_argument(sc.path +
                                 ": packing.dimension = 2: the 2D lattices are exported through SystemSpec::particles (not built here)");
-  if (spec.random && !spec.particles)
-    throw std::invalid_argument(sc.path + ": packing.lattice = \"random\": export the generated packing (SystemSpec::particles)");
   // the initial state and dt exactly as `grainproof run` builds them
   const Initial st = spec.particles ? initial_of_particles(sc) : initial_of_engine(sc);
   LammpsDeck d;

@@ -143,8 +143,8 @@ io::Scene case_scene(const Case& c, const CaseRun& run, double sweep_value, cons
     spec.material.background_damping /= s;
   }
   if (c.dt_factor > 0) {
-    spec.dt = c.dt_factor *
-              (c.dt_limit == "two_body" ? two_body_stability_limit(spec) : math::to_double(dem::Engine<double>::stability_limit(spec)));
+    spec.dt = c.dt_factor * (c.dt_limit == "two_body" ? two_body_stability_limit(spec)
+                                                      : math::to_double(dem::Engine<double>::stability_limit(sim::resolved_system(spec))));
   }
   rec.precision = math::precision_name(sc.precision);
   return sc;
