@@ -164,7 +164,8 @@ class MercuryFilesAdapter final : public EngineAdapter {
         const double thr = 1e-9 * k.radius;
         long file_pairs = 0, state_pairs = 0;
         for (const auto& ct : f.contacts) file_pairs += ct.j >= 0 && ct.i < ct.j && ct.delta > thr;
-        for (const auto& ct : state(at.at(s)).contacts()) state_pairs += ct.j >= 0 && ct.overlap > thr;
+        const auto st = state(at.at(s));  // named: contacts() refers into it
+        for (const auto& ct : st.contacts()) state_pairs += ct.j >= 0 && ct.overlap > thr;
         if (file_pairs != state_pairs)
           throw std::runtime_error(fmt::format("{}: time {}: {} touching sphere pairs, the .data state has {}", fstat.string(), f.time,
                                                file_pairs, state_pairs));
