@@ -46,6 +46,22 @@ add_test(NAME lammps.walls
           --scene ${PROJECT_SOURCE_DIR}/scenes/table23/W_900_x.toml --np 2 --set material.background_damping=0.4
           --work ${CMAKE_CURRENT_BINARY_DIR}/walls_work --report ${CMAKE_CURRENT_BINARY_DIR}/walls.json)
 set_tests_properties(lammps.walls PROPERTIES LABELS full TIMEOUT 1800 SKIP_RETURN_CODE 77)
+#   lammps.random_particles  a random polydisperse periodic packing (400 spheres, r in [0.8, 1.2] mm, phi 0.62), no
+#                       damping, random initial velocities, 1000 steps of an explicit dt, run by grainproof and (the
+#                       same scene exported) by mpirun -np 2 lmp: every position to 1e-9 r, E_kin and E_pot to 1e-9
+#                       relative; a negative control (grainproof at dt (1 + 1e-6)) must part by more (seconds; quick)
+#   lammps.random_particles_walls  the same packing generated between walls (boundary f f f, fix wall/gran)
+add_test(NAME lammps.random_particles
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps.py particles --grainproof $<TARGET_FILE:grainproof>
+          --np 2 --work ${CMAKE_CURRENT_BINARY_DIR}/particles_work --report ${CMAKE_CURRENT_BINARY_DIR}/random_particles.json)
+set_tests_properties(lammps.random_particles PROPERTIES LABELS "quick;full" TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME lammps.random_particles_walls
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps.py particles --grainproof $<TARGET_FILE:grainproof>
+          --np 2 --boundary walls --work ${CMAKE_CURRENT_BINARY_DIR}/particles_walls_work
+          --report ${CMAKE_CURRENT_BINARY_DIR}/random_particles_walls.json)
+set_tests_properties(lammps.random_particles_walls PROPERTIES LABELS "quick;full" TIMEOUT 300 SKIP_RETURN_CODE 77)
 # grainproof verify --engine lammps (lib/validation/lammps_adapter.hpp; tests/lammps/check_verify_engine.py): cases run on
 # LAMMPS and on grainproof, judged by the same checks. Without lmp both exit 77 (skipped) after checking that verify
 # itself says what to install and exits 77.

@@ -6,6 +6,8 @@ Standard library only. Exit 77 (ctest: skipped) with the reason when lmp or mpir
   check_lammps.py round --grainproof G --work W --scene S --theory reports/theory.json [--np 2] [--report JSON]
   check_lammps.py walls --grainproof G --work W --scene S [--set section.key=value ...] [--np 2] [--report JSON]
                                                                # a wall compression: walls, stress, strains
+  check_lammps.py particles --grainproof G --work W [--count 400] [--boundary periodic|walls] [--np 2] [--report JSON]
+                                                               # a random polydisperse packing, undamped, 1000 steps
 """
 import argparse
 import json
@@ -505,6 +507,163 @@ def cmd_walls(a):
     return 0
 
 
+# ---------------------------------------------------------------------------------------------------- particles
+PARTICLES_SCENE = """description = "lammps.random_particles: a random polydisperse periodic packing, undamped, with random velocities"
+
+[packing]
+lattice = "random"
+count = {count}
+radius = [0.8e-3, 1.2e-3]
+volume_fraction = 0.62
+seed = 7
+boundary = "{boundary}"
+
+[material]
+density = 2000.0
+stiffness = 1e5
+dashpot = 0.0
+background_damping = 0.0
+
+[run]
+duration = {duration!r}
+dt = {dt!r}
+
+[initial]
+random_velocity = 0.05
+seed = 3
+
+[output]
+observables = ["energy", "positions"]
+files = ["data"]
+digits = 17
+name = "grainproof"
+"""
+
+
+def sphere_energies(x, v, r, rho, k, box, periodic):
+    """(E_kin, E_pot) of spheres: sum m v^2 / 2 with m = rho 4/3 pi r^3, and sum k delta^2 / 2 over pairs with
+    delta = r_i + r_j - |x_j - x_i| > 0 (periodic: the nearest image; walls: the box faces at overlap r - distance)."""
+    n = len(x)
+    L = [box[2 * i + 1] - box[2 * i] for i in range(3)]
+    ek = sum(rho * 4.0 / 3.0 * math.pi * r[i] ** 3 * (v[i][0] ** 2 + v[i][1] ** 2 + v[i][2] ** 2) / 2 for i in range(n))
+    ep = 0.0
+    for i in range(n):
+        for j in range(i + 1, n):
+            d = [x[j][c] - x[i][c] for c in range(3)]
+            if periodic:
+                d = [d[c] - L[c] * round(d[c] / L[c]) for c in range(3)]
+            delta = r[i] + r[j] - math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+            if delta > 0:
+                ep += k * delta * delta / 2
+        if not periodic:
+            for c in range(3):
+                for face in (x[i][c] - box[2 * c], box[2 * c + 1] - x[i][c]):
+                    if r[i] - face > 0:
+                        ep += k * (r[i] - face) ** 2 / 2
+    return ek, ep
+
+
+def data_last(path):
+    """The last snapshot of a 3D MercuryDPM .data file: (box [xlo xhi ylo yhi zlo zhi], x, v, r) in file order."""
+    lines = [l for l in Path(path).read_text().split("\n") if l.strip()]
+    k, last = 0, None
+    while k < len(lines):
+        h = lines[k].split()
+        n = int(h[0])
+        last = (k, n, [float(q) for q in h[2:8]])
+        k += n + 1
+    k, n, b = last
+    rows = [list(map(float, l.split())) for l in lines[k + 1:k + 1 + n]]
+    box = [b[0], b[3], b[1], b[4], b[2], b[5]]
+    return box, [q[0:3] for q in rows], [q[3:6] for q in rows], [q[6] for q in rows]
+
+
+def cmd_particles(a):
+    lmp = need_lammps(a.np)
+    g = a.grainproof
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    # dt explicit: t_c / 50 of eq. 117 for the lightest pair (r = 0.8e-3 m: m = 4.3e-6 kg, m12 = m/2, t_c = pi
+    # sqrt(m12/k) = 1.45e-5 s) is 2.9e-7 s; 2.5e-7 s, 1000 steps
+    dt, steps = 2.5e-7, 1000
+    scene = work / "scene.toml"
+    scene.write_text(PARTICLES_SCENE.format(count=a.count, boundary=a.boundary, duration=steps * dt, dt=dt))
+    run([g, "run", scene, "--out", work / "own", "-q"])
+    own = json.loads((work / "own" / "summary.json").read_text())
+    check(own["steps"] == steps and own["dt"] == dt, f"grainproof ran {own['steps']} steps of dt = {own['dt']!r} s (asked {steps} of {dt!r})")
+    run([g, "export", "lammps", scene, "--out", work / "lmp", "-q"])
+    deck = (work / "lmp" / "in.grainproof").read_text()
+    check(f"run {steps}\n" in deck and f"timestep {dt!r}\n" in deck, f"the deck runs {steps} steps of timestep {dt!r}")
+    cmd, env = mpi_cmd(lmp, a.np, "in.grainproof")
+    run(cmd, cwd=work / "lmp", env=env)
+    d = read_dump(work / "lmp" / "grainproof.dump")
+    # the same spheres: the exported data file is the packing grainproof generated (its .packing.data, the ids 1..N)
+    box, xo, vo, ro = data_last(work / "own" / "grainproof.data")
+    n = len(xo)
+    check(len(d["id"]) == n and [int(i) for i in d["id"]] == list(range(1, n + 1)), f"LAMMPS dump has the {n} ids 1..{n}")
+    xl = [[d["x"][i], d["y"][i], d["z"][i]] for i in range(n)]
+    vl = [[d["vx"][i], d["vy"][i], d["vz"][i]] for i in range(n)]
+    rl = d["radius"]
+    check(all(rl[i] == ro[i] for i in range(n)), "radii: the dump's = grainproof's, bit for bit")
+    periodic = a.boundary == "periodic"
+    L = [box[2 * c + 1] - box[2 * c] for c in range(3)]
+
+    def pos_diff(xa, xb):
+        out = 0.0
+        for i in range(n):
+            dd = [xa[i][c] - xb[i][c] for c in range(3)]
+            if periodic:  # both wrap into the box, each by its own rule: compare nearest images
+                dd = [dd[c] - L[c] * round(dd[c] / L[c]) for c in range(3)]
+            out = max(out, max(abs(q) for q in dd) / ro[i])
+        return out
+
+    # the displacement over the run, for scale (the packing's initial positions)
+    _, x0, _, _ = data_last(work / "own" / "grainproof.packing.data")
+    moved = pos_diff(xo, x0)
+    dx = pos_diff(xl, xo)
+    dv = max(abs(vl[i][c] - vo[i][c]) for i in range(n) for c in range(3)) / max(abs(q) for vi in vo for q in vi)
+    k_spring, rho = 1e5, 2000.0
+    ek_o, ep_o = sphere_energies(xo, vo, ro, rho, k_spring, box, periodic)
+    ek_l, ep_l = sphere_energies(xl, vl, rl, rho, k_spring, box, periodic)
+    # this script's energies of grainproof's own final state are grainproof's (summary.json): the same formula
+    # summed in another order, to round-off: E_kin 1e-12 (1e4 ulp for 1e3 terms); E_pot 1e-10, since an overlap
+    # delta ~ v sqrt(m/k) ~ 5e-7 m formed from centers ~1e-2 m (here or across a periodic face in the engine)
+    # carries eps 1e-2 / 5e-7 ~ 4e-12 relative, twice that in delta^2
+    check(abs(ek_o - own["kinetic_energy"]) <= 1e-12 * own["kinetic_energy"] and abs(ep_o - own["potential_energy"]) <= 1e-10 * own["potential_energy"],
+          f"energies of grainproof's .data (E_kin {ek_o:.15e}, E_pot {ep_o:.15e} J) = its summary's ({own['kinetic_energy']:.15e}, "
+          f"{own['potential_energy']:.15e} J)")
+    # Both engines integrate the same discrete map (velocity Verlet, the same dt, k delta, m = rho 4/3 pi r^3 from
+    # the same doubles); they differ in the order of the force sums (LAMMPS: its neighbour list, split over the
+    # -np ranks) and where a periodic image is formed, ~1e-16 relative per step. Undamped, that round-off grows
+    # with the packing's divergence of nearby trajectories over 1000 steps (17 contact times here). Measured
+    # (2026-12-21, LAMMPS 20220106, -np 2, 400 spheres): positions 7.8e-13 r (walls 3.1e-14 r), E_kin 1.2e-12
+    # (3.8e-12), E_pot 7.2e-13 (7.5e-16); the velocities 5.4e-10 of max |v|, as expected from omega dx / v with
+    # omega = sqrt(k/m) ~ 1.5e5 1/s, v ~ 0.05 m/s. 1e-9 (the issue's bound) keeps a margin of 1e3; a wrong dt,
+    # mass or spring shows far above it (the negative control below: dt off by 1e-6 gives 2.7e-8 r).
+    tol = 1e-9
+    check(moved > 1e-3, f"the spheres moved: max |x(1000) - x(0)| = {moved:.3e} r")
+    check(dx <= tol, f"positions after {steps} steps: max |x_LAMMPS - x_grainproof| = {dx:.3e} r (tol {tol}); velocities {dv:.3e} of max |v|")
+    check(abs(ek_l - ek_o) <= tol * ek_o, f"E_kin: LAMMPS {ek_l:.15e} J, grainproof {ek_o:.15e} J (rel. {abs(ek_l - ek_o) / ek_o:.2e}, tol {tol})")
+    check(abs(ep_l - ep_o) <= tol * ep_o, f"E_pot: LAMMPS {ep_l:.15e} J, grainproof {ep_o:.15e} J (rel. {abs(ep_l - ep_o) / ep_o:.2e}, tol {tol})")
+    # the negative control: grainproof with dt 1e-6 larger (relative) parts from LAMMPS by more than the tolerance
+    scene2 = work / "scene_dt.toml"
+    dt2 = dt * (1 + 1e-6)
+    scene2.write_text(PARTICLES_SCENE.format(count=a.count, boundary=a.boundary, duration=steps * dt2, dt=dt2))
+    run([g, "run", scene2, "--out", work / "own_dt", "-q"])
+    _, x2, v2, _ = data_last(work / "own_dt" / "grainproof.data")
+    dx2 = pos_diff(xl, x2)
+    ek2, ep2 = sphere_energies(x2, v2, ro, rho, k_spring, box, periodic)
+    de2 = max(abs(ek_l - ek2) / ek2, abs(ep_l - ep2) / ep2)
+    check(dx2 > tol and json.loads((work / "own_dt" / "summary.json").read_text())["steps"] == steps,
+          f"negative control, grainproof with dt (1 + 1e-6): positions differ from LAMMPS by {dx2:.3e} r > tol {tol} (energies {de2:.2e})")
+    if a.report:
+        Path(a.report).write_text(json.dumps({"N": n, "boundary": a.boundary, "np": a.np, "dt": dt, "steps": steps, "moved_r": moved, "dx_r": dx,
+                                              "dv_rel": dv, "ekin": [ek_o, ek_l], "epot": [ep_o, ep_l], "control_dx_r": dx2,
+                                              "control_energy_rel": de2}, indent=1))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     sp = ap.add_subparsers(dest="cmd", required=True)
@@ -527,8 +686,15 @@ def main():
     w.add_argument("--set", action="append", help="section.key=value: override a scene key (as a verify case's [setup.override])")
     w.add_argument("--np", type=int, default=2)
     w.add_argument("--report")
+    q = sp.add_parser("particles")
+    q.add_argument("--grainproof", required=True)
+    q.add_argument("--work", required=True)
+    q.add_argument("--count", type=int, default=400)
+    q.add_argument("--boundary", default="periodic", choices=["periodic", "walls"])
+    q.add_argument("--np", type=int, default=2)
+    q.add_argument("--report")
     a = ap.parse_args()
-    {"pair": cmd_pair, "round": cmd_round, "walls": cmd_walls}[a.cmd](a)
+    {"pair": cmd_pair, "round": cmd_round, "walls": cmd_walls, "particles": cmd_particles}[a.cmd](a)
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1
