@@ -137,15 +137,17 @@ void read_atoms(Reader& r, LammpsData& d, std::size_t n, const std::string& styl
     r.fail("atom style sphere or atomic in \"Atoms # <style>\" (found \"" + style + "\")");
   d.atom_style = style.empty() ? "sphere" : style;
   const bool sphere = d.atom_style == "sphere";
-  d.id.resize(n);
-  d.type.resize(n);
-  d.position.resize(n);
-  if (sphere) {
-    d.radius.resize(n);
-    d.density.resize(n);
-  }
+  // The header's atom count is not trusted for allocation (a corrupt count must give an error at the first
+  // missing line, not an out-of-memory abort; found by fuzzing): grow per atom line.
   for (std::size_t a = 0; a < n; ++a) {
     if (!r.next_nonblank()) r.truncated(fmt::format("atom line {} of {} in Atoms", a + 1, n));
+    d.id.resize(a + 1);
+    d.type.resize(a + 1);
+    d.position.resize(a + 1);
+    if (sphere) {
+      d.radius.resize(a + 1);
+      d.density.resize(a + 1);
+    }
     read_atom_line(r, d, a, sphere, index);
   }
 }

@@ -1,4 +1,5 @@
-# Fuzz targets for the input readers: the scene parser and the .data, .fstat, .ene, LAMMPS dump and wall-file readers.
+# Fuzz targets for the input readers: the scene parser and the .data, .fstat, .ene, LAMMPS dump, wall-file and
+# LAMMPS data-file readers. script/fuzz runs them one after the other for a given time each.
 #  - Every build (GCC included): each target linked with replay_main.cpp runs once over its seed corpus
 #    (tests/fuzz/corpus/<target>/, and scenes/ for the scene parser): ctest label quick, milliseconds.
 #  - With clang and -DGRAINPROOF_FUZZ=ON (preset "fuzz": ASan + UBSan + libFuzzer, build/fuzz): real libFuzzer
@@ -7,7 +8,7 @@
 #    The libFuzzer runtime is in Debian's libclang-rt-14-dev (script/bootstrap with GRAINPROOF_WITH_FUZZ=1).
 option(GRAINPROOF_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 set(GRAINPROOF_FUZZ_SECONDS 20 CACHE STRING "seconds of libFuzzer time per target in the full label")
-set(GP_FUZZ_TARGETS scene mercury_data mercury_fstat mercury_ene lammps_dump lammps_walls)
+set(GP_FUZZ_TARGETS scene mercury_data mercury_fstat mercury_ene lammps_dump lammps_walls lammps_data)
 
 if(GRAINPROOF_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -16,7 +17,7 @@ if(GRAINPROOF_FUZZ)
   # Only the sources the readers need, so that a fuzz build does not compile the engine, the analysis or CGAL.
   add_library(grainproof_fuzz_io STATIC
     ${PROJECT_SOURCE_DIR}/lib/io/scene.cpp ${PROJECT_SOURCE_DIR}/lib/io/mercury.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_dump.cpp
-    ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp
+    ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_data.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/close_packed.cpp ${PROJECT_SOURCE_DIR}/lib/packing/cubic.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/hcp.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice_frame.cpp)
   target_include_directories(grainproof_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -30,6 +31,8 @@ if(GRAINPROOF_FUZZ)
   get_filename_component(GP_QUADMATH_DIR ${GP_QUADMATH_H} DIRECTORY)
   file(COPY ${GP_QUADMATH_DIR}/quadmath.h ${GP_QUADMATH_DIR}/quadmath_weak.h DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/quadmath)
   target_include_directories(grainproof_fuzz_io SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/quadmath)
+  # grainproof_theory (linked below, compiled by clang in this build) includes lib/math/scalar.hpp too.
+  target_include_directories(grainproof_theory SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/quadmath)
   target_link_libraries(grainproof_fuzz_io PUBLIC grainproof_theory Eigen3::Eigen Boost::boost tomlplusplus::tomlplusplus fmt::fmt quadmath)
 endif()
 
