@@ -18,3 +18,5 @@ add_test(NAME cli.analyze_vtk
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_vtk.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_vtk_work)
 set_tests_properties(cli.analyze_vtk PROPERTIES LABELS quick TIMEOUT 120)
+# Kill-resume and determinism tests (README.md "Hardening")
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
