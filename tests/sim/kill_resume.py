@@ -1,9 +1,9 @@
 """Kill-resume test of `grainproof run` (registered in tests/cli/hardening.cmake, label quick). Standard library only.
 
-A checkpointed run (--checkpoint-every) of tests/sim/kill_resume.toml is killed with SIGKILL at three moments
-(right after its first checkpoint, which falls in the relaxation; after checkpoint K_MID, in the loading phase;
-and after K_LATE, whose resumed run is killed a second time before it completes), then continued with
-`grainproof run --resume`. Checked:
+A checkpointed run (--checkpoint-every 1e-3: 20 checkpoints, the relaxation spans the first three) of
+tests/sim/kill_resume.toml is killed with SIGKILL at three moments (right after its first checkpoint, in the
+relaxation; after checkpoint 8, in the loading phase; after checkpoint 14, and its resumed run killed a second time
+three checkpoints later), each then continued with `grainproof run --resume`. Checked:
   * at the moment of each kill nothing looks complete: no summary.json, no NAME.ene / .fstat / .data / .pvd
     (the time series grow as NAME.<ext>.part, lib/io/atomic_file.hpp); each .part time series is a strict prefix
     of the uninterrupted run's file; every other file is checkpoint.bin, another *.part (an atomic write that
