@@ -33,3 +33,5 @@ add_test(NAME cli.analyze_2d
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_2d.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_2d_work)
 set_tests_properties(cli.analyze_2d PROPERTIES LABELS quick TIMEOUT 120)
+# Kill-resume and determinism tests (README.md "Hardening")
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
