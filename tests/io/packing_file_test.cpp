@@ -430,7 +430,7 @@ TEST(PackingFile, TwoDimensionalSceneRules) {
              "load.boundary = \"z+\": a 2D scene (packing.dimension = 2) has no z boundary");
   // a random velocity in 2D has no z component
   const io::Scene sc = io::parse_scene("[packing]\n" + hex + kMaterialRun + "\n[initial]\nrandom_velocity = 0.1\n", "s.toml");
-  ASSERT_EQ(sc.system.initial_velocity.size(), 8u);
+  ASSERT_EQ(sc.system.initial_velocity.size(), 16u);
   for (const auto& v : sc.system.initial_velocity) EXPECT_EQ(v[2], 0.0);
 }
 

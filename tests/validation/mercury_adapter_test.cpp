@@ -114,7 +114,8 @@ class MercuryWriter {
 void expect_same_verdicts(const std::string& name, bool side_files) {
   const auto c = gv::load_case(root + "/verify/cases/" + name + ".toml");
   const std::string dir =
-      (fs::temp_directory_path() / "grainproof_mercury_adapter_test" / (side_files ? "with_side" : "data_only")).string();
+      (fs::temp_directory_path() / "grainproof_mercury_adapter_test" / (name + (side_files ? "_with_side" : "_data_only")))
+          .string();  // one per test: ctest runs them in parallel
   fs::remove_all(dir);
   MercuryWriter writer(c, dir, side_files);
   writer.sc_ = gv::run_scene(c, 0, 0, {root, {}});
