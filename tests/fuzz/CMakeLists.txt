@@ -17,7 +17,7 @@ if(GRAINPROOF_FUZZ)
   endif()
   # Only the sources the readers need, so that a fuzz build does not compile the engine, the analysis or CGAL.
   add_library(grainproof_fuzz_io STATIC
-    ${PROJECT_SOURCE_DIR}/lib/io/scene.cpp ${PROJECT_SOURCE_DIR}/lib/io/mercury.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_dump.cpp
+    ${PROJECT_SOURCE_DIR}/lib/io/scene.cpp ${PROJECT_SOURCE_DIR}/lib/io/scene_toml.cpp ${PROJECT_SOURCE_DIR}/lib/io/mercury.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_dump.cpp
     ${PROJECT_SOURCE_DIR}/lib/io/lammps_walls.cpp ${PROJECT_SOURCE_DIR}/lib/io/lammps_data.cpp
     ${PROJECT_SOURCE_DIR}/lib/io/packing_file.cpp ${PROJECT_SOURCE_DIR}/lib/packing/lattice2d.cpp
     ${PROJECT_SOURCE_DIR}/lib/packing/close_packed.cpp ${PROJECT_SOURCE_DIR}/lib/packing/cubic.cpp
