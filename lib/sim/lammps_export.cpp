@@ -62,7 +62,16 @@ struct Initial {
   bool equal_masses = true;
 };
 
-// The engine's state: the lattice packings (what `grainproof run` builds: positions, dt, walls exactly).
+// The density column of atom_style sphere: LAMMPS sets m = 4/3 pi r^3 density from it in 3D and in 2D alike
+// (AtomVecSphere::data_atom_post, LAMMPS 2022: no dimension test), so the column is m / (4/3 pi r^3): the given
+// density in 3D; 3 rho / (4 r) for grainproof's 2D disk m = rho pi r^2.
+double density_column(double m, double r) { return m / physics::sphere_mass(1.0, r); }
+
+// LAMMPS 2D: z must be periodic, so the data file's z is a slab about z = 0, as thick as the largest disk.
+void z_slab(Initial& in, double r_max) { in.box[4] = -r_max, in.box[5] = r_max; }
+
+// The engine's state: the lattice packings (what `grainproof run` builds: positions, dt, walls exactly). 2D
+// (hex2d, square2d): the engine's z components are exact zeros, four walls, the disk mass m = rho pi a^2.
 Initial initial_of_engine(const Scene& sc) {
   const auto& spec = sc.system;
   dem::SystemSpec s0 = spec;
@@ -71,6 +80,8 @@ Initial initial_of_engine(const Scene& sc) {
   Initial in;
   const auto kind = spec.packing.boundary;
   const bool periodic = kind == packing::BoundaryKind::periodic, walls = kind == packing::BoundaryKind::walls;
+  const bool d2 = e.dimension() == 2;
+  const std::size_t axes = d2 ? 2 : 3;
   const double a = e.radius();
   for (std::size_t i = 0; i < e.size(); ++i) {
     const auto x = periodic ? e.wrapped_position(i) : e.position(i);
@@ -83,7 +94,8 @@ Initial initial_of_engine(const Scene& sc) {
   }
   in.radius.assign(e.size(), a);
   in.mass.assign(e.size(), e.mass());
-  in.density.assign(e.size(), spec.material.density);  // as given: LAMMPS forms 4/3 pi a^3 rho, the engine's mass
+  // 3D: the density as given (LAMMPS forms 4/3 pi a^3 rho, the engine's mass); 2D: the column of the disk mass
+  in.density.assign(e.size(), d2 ? density_column(e.mass(), a) : spec.material.density);
   in.mass_min = e.mass();
   in.dt = e.dt();
   in.skin = spec.skin < 0 ? 0.2 * a : spec.skin;
@@ -92,23 +104,22 @@ Initial initial_of_engine(const Scene& sc) {
   if (walls) in.wall = e.wall_positions();
   if (periodic) {
     const auto hi = e.box_high();
-    for (std::size_t k = 0; k < 3; ++k) in.box[2 * k + 1] = hi[k];
-    return in;
+    for (std::size_t k = 0; k < axes; ++k) in.box[2 * k + 1] = hi[k];
+  } else {
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto& x : in.x)
+      for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+    for (std::size_t k = 0; k < axes; ++k) {
+      in.box[2 * k] = walls ? in.wall[2 * k] : lo[k] - 2 * a;
+      in.box[2 * k + 1] = walls ? in.wall[2 * k + 1] : hi[k] + 2 * a;
+    }
   }
-  std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const auto& x : in.x)
-    for (std::size_t k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
-  for (std::size_t k = 0; k < 3; ++k) {
-    in.box[2 * k] = walls ? in.wall[2 * k] : lo[k] - 2 * a;
-    in.box[2 * k + 1] = walls ? in.wall[2 * k + 1] : hi[k] + 2 * a;
+  if (d2) {
+    z_slab(in, a);
+    if (walls) in.wall[4] = in.box[4], in.wall[5] = in.box[5];  // the wall file's z columns: the slab, as the particles'
   }
   return in;
 }
-
-// The density column of atom_style sphere: LAMMPS sets m = 4/3 pi r^3 density from it in 3D and in 2D alike
-// (AtomVecSphere::data_atom_post, LAMMPS 2022: no dimension test), so the column is m / (4/3 pi r^3): the given
-// density in 3D; 3 rho / (4 r) for grainproof's 2D disk m = rho pi r^2.
-double density_column(double m, double r) { return m / physics::sphere_mass(1.0, r); }
 
 // SystemSpec::particles: positions, radii, masses (given, or from [material] density: 3D rho 4/3 pi r^3, 2D rho pi r^2),
 // the box or the walls at its faces; dt "auto" is t_c / 50 of eq. 117 for the lightest pair (m12 = m_min / 2: the
@@ -153,7 +164,7 @@ Initial initial_of_particles(const Scene& sc) {
   if (kind == packing::BoundaryKind::open)
     throw std::invalid_argument(sc.path + ": packing.boundary: a particle packing needs \"periodic\" or \"walls\"");
   for (std::size_t k = 0; k < 3; ++k) in.box[2 * k] = P.box_low[k], in.box[2 * k + 1] = P.box_high[k];
-  if (d2) in.box[4] = -r_max, in.box[5] = r_max;  // LAMMPS 2D: a periodic z slab about z = 0
+  if (d2) z_slab(in, r_max);
   for (std::size_t k = 0; k < (d2 ? 2u : 3u); ++k)
     if (!(in.box[2 * k + 1] > in.box[2 * k]))
       throw std::invalid_argument(
@@ -225,7 +236,7 @@ std::string deck_setup(const Scene& sc, const LammpsMapping& m, const LammpsExpo
   in += "atom_style sphere\natom_modify map array\n";
   in += pk.boundary == packing::BoundaryKind::periodic ? "boundary p p p\n"
         : pk.boundary == packing::BoundaryKind::walls  ? (d2 ? "boundary f f p\n" : "boundary f f f\n")
-                                                       : "boundary s s s\n";
+                                                       : (d2 ? "boundary s s p\n" : "boundary s s s\n");
   in += "comm_modify vel yes\n";
   in += fmt::format("read_data {}\n", opt.data_name);
   in += fmt::format(
@@ -423,9 +434,6 @@ LammpsDeck lammps_deck(const Scene& scene, const LammpsExportOptions& opt) {
     throw std::invalid_argument(sc.path + ": load: an open packing has no boundary to move");
   if (spec.dimension != 2 && spec.dimension != 3)
     throw std::invalid_argument(fmt::format("{}: packing.dimension = {}: must be 3 or 2", sc.path, spec.dimension));
-  if (spec.dimension == 2 && !spec.particles)
-    throw std::invalid_argument(sc.path +
-                                ": packing.dimension = 2: the 2D lattices are exported through SystemSpec::particles (not built here)");
   // the initial state and dt exactly as `grainproof run` builds them
   const Initial st = spec.particles ? initial_of_particles(sc) : initial_of_engine(sc);
   LammpsDeck d;

@@ -60,9 +60,10 @@
 //     file's. dt "auto" = t_c / 50 of eq. 117 for the lightest pair (m12 = m_min / 2), skin 0.2 r_max; the box
 //     or the walls at its faces. Unequal masses with a dashpot are refused (gran/hooke has one gamma_n for all
 //     pairs, gamma0 = m_eff gamma_n holds for one m_eff only).
-//   dimension = 2: `dimension 2`, `fix nve/sphere disc` + `fix enforce2d`, z a periodic slab -r_max..r_max about
-//     z = 0 (LAMMPS 2D needs a periodic z), boundary p p p or f f p (no z walls: four wall fixes; the wall file's
-//     z columns are the slab and force 0).
+//   dimension = 2 (particles, and the lattices hex2d / square2d, whose disks the engine places at z = 0 with
+//     m = rho pi a^2, the density column as above): `dimension 2`, `fix nve/sphere disc` + `fix enforce2d`, z a
+//     periodic slab -r_max..r_max about z = 0 (LAMMPS 2D needs a periodic z), boundary p p p, f f p or (open
+//     lattice) s s p (no z walls: four wall fixes; the wall file's z columns are the slab and force 0).
 //   Not mapped: precision quad/mpfr50 (LAMMPS runs in double; the deck says so in a comment).
 #pragma once
 
