@@ -92,3 +92,13 @@ add_test(NAME lammps.verify_engine_full
           --case table7_moving_average_quick=pass --case table8_volume_fraction=pass --case table9_contact_network_quick=pass
           --case tables11_12_contact_network_P1000=pass)
 set_tests_properties(lammps.verify_engine_full PROPERTIES LABELS full TIMEOUT 3600 SKIP_RETURN_CODE 77)
+#   lammps.lattice2d_static  scenes/lattice2d/hex2d_static_periodic.toml (36 disks at rest) for 444 steps, exported
+#                       (dimension 2, fix enforce2d, the z slab) and run by lmp: LAMMPS' disk masses = rho pi r^2,
+#                       z stays 0, its overlapping pairs and E_pot from the final dump = grainproof's run (measured
+#                       2026-12-21, LAMMPS 20220106: E_pot 1.9e-13 relative, masses 1.7e-16; about a second; quick)
+add_test(NAME lammps.lattice2d_static
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+          ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps.py lattice2d --grainproof $<TARGET_FILE:grainproof>
+          --scene ${PROJECT_SOURCE_DIR}/scenes/lattice2d/hex2d_static_periodic.toml --set run.duration=2e-4 --set output.every=1e-4
+          --np 1 --work ${CMAKE_CURRENT_BINARY_DIR}/lattice2d_work)
+set_tests_properties(lammps.lattice2d_static PROPERTIES LABELS "quick;full" TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -8,6 +8,8 @@ Standard library only. Exit 77 (ctest: skipped) with the reason when lmp or mpir
                                                                # a wall compression: walls, stress, strains
   check_lammps.py particles --grainproof G --work W [--count 400] [--boundary periodic|walls] [--np 2] [--report JSON]
                                                                # a random polydisperse packing, undamped, 1000 steps
+  check_lammps.py lattice2d --grainproof G --work W --scene S [--set section.key=value ...] [--np 1]
+                                                               # a static 2D lattice: LAMMPS' E_pot and masses = grainproof's
 """
 import argparse
 import json
@@ -664,6 +666,67 @@ def cmd_particles(a):
     return 0
 
 
+# ---------------------------------------------------------------------------------------------------- lattice2d
+def cmd_lattice2d(a):
+    """A 2D lattice scene (hex2d, square2d) exported and run in LAMMPS: the disk masses LAMMPS makes of the data
+    file and the potential energy of its final state (from the dump, nearest images) against grainproof's run."""
+    lmp = need_lammps(a.np)
+    g = a.grainproof
+    work = Path(a.work)
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    scene = work / "scene.toml"
+    text = set_scene_keys(Path(a.scene).read_text(), a.set or [])
+    scene.write_text(text)
+    run([g, "run", scene, "--out", work / "own", "-q"])
+    own = json.loads((work / "own" / "summary.json").read_text())
+    run([g, "export", "lammps", scene, "--out", work / "lmp", "-q"])
+    deck_path = work / "lmp" / "in.grainproof"
+    deck = deck_path.read_text()
+    check("dimension 2\n" in deck and "fix plane all enforce2d\n" in deck, "the deck is 2D: dimension 2, fix enforce2d")
+    check(f"run {own['steps']}\n" in deck, f"the deck runs grainproof's {own['steps']} steps")
+    with open(deck_path, "a") as f:
+        f.write("write_dump all custom masses.dump id mass modify sort id format float %.17g\n")
+    cmd, env = mpi_cmd(lmp, a.np, "in.grainproof")
+    run(cmd, cwd=work / "lmp", env=env)
+    d = read_dump(work / "lmp" / "grainproof.dump")
+    masses = read_dump(work / "lmp" / "masses.dump")["mass"]
+    n = len(d["id"])
+    rho = float(re.search(r"^density\s*=\s*([\d.eE+-]+)", text, re.M).group(1))
+    k_spring = float(re.search(r"^stiffness\s*=\s*([\d.eE+-]+)", text, re.M).group(1))
+    check(own["dimension"] == 2 and n == own["N"], f"LAMMPS has {n} disks, grainproof's 2D run {own['N']}")
+    check(all(z == 0.0 for z in d["z"]) and all(vz == 0.0 for vz in d["vz"]), "z and vz stay exactly 0 (fix enforce2d)")
+    # LAMMPS' mass 4/3 pi r^3 col of the density column against grainproof's disk m = rho pi r^2: the column's
+    # division and LAMMPS' product, a few roundings (measured 1 ulp)
+    dm = max(abs(masses[i] - rho * math.pi * d["radius"][i] ** 2) / (rho * math.pi * d["radius"][i] ** 2) for i in range(n))
+    check(dm <= 8e-16, f"masses: LAMMPS' = rho pi r^2 to {dm:.2e} (tol 8e-16)")
+    lines = [l for l in (work / "lmp" / "grainproof.dump").read_text().split("\n")]
+    k = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
+    box = [float(q) for l in lines[k + 5:k + 8] for q in l.split()]
+    x = [[d["x"][i], d["y"][i], d["z"][i]] for i in range(n)]
+    v = [[d["vx"][i], d["vy"][i], d["vz"][i]] for i in range(n)]
+    periodic = "boundary p p p" in deck
+    _, ep_l = sphere_energies(x, v, d["radius"], rho, k_spring, box, periodic)
+    L = [box[2 * c + 1] - box[2 * c] for c in range(3)]
+    pairs = 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            dd = [x[j][c] - x[i][c] for c in range(3)]
+            if periodic:
+                dd = [dd[c] - L[c] * round(dd[c] / L[c]) for c in range(3)]
+            pairs += math.sqrt(sum(q * q for q in dd)) < d["radius"][i] + d["radius"][j]
+    check(pairs == own["contact_count"], f"contacts: {pairs} overlapping pairs in LAMMPS' final state, grainproof {own['contact_count']}")
+    ep_o = own["potential_energy"]
+    # grainproof's lattice path forms delta from the sites to 1e-12 relative; LAMMPS' overlap comes from absolute
+    # positions ~1e-2 m, delta ~1e-6 m: eps 1e-2 / 1e-6 ~ 2e-12 relative in delta, twice in delta^2, and the
+    # static lattice stays put to round-off (forces ~k eps |x| ~ 1e-13 N). 1e-9 keeps a margin; a wrong radius,
+    # box or position shows as a changed contact count or overlap, far above it.
+    rel = abs(ep_l - ep_o) / ep_o
+    check(rel <= 1e-9, f"E_pot: LAMMPS {ep_l:.15e} J, grainproof {ep_o:.15e} J (rel. {rel:.2e}, tol 1e-9)")
+    print(f"lattice2d: {n} disks, steps {own['steps']}, E_pot LAMMPS {ep_l:.15e} J, grainproof {ep_o:.15e} J, rel {rel:.2e}; masses {dm:.2e}")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     sp = ap.add_subparsers(dest="cmd", required=True)
@@ -693,8 +756,14 @@ def main():
     q.add_argument("--boundary", default="periodic", choices=["periodic", "walls"])
     q.add_argument("--np", type=int, default=2)
     q.add_argument("--report")
+    t = sp.add_parser("lattice2d")
+    t.add_argument("--grainproof", required=True)
+    t.add_argument("--work", required=True)
+    t.add_argument("--scene", required=True)
+    t.add_argument("--set", action="append", help="section.key=value: override a scene key")
+    t.add_argument("--np", type=int, default=1)
     a = ap.parse_args()
-    {"pair": cmd_pair, "round": cmd_round, "walls": cmd_walls, "particles": cmd_particles}[a.cmd](a)
+    {"lattice2d": cmd_lattice2d, "pair": cmd_pair, "round": cmd_round, "walls": cmd_walls, "particles": cmd_particles}[a.cmd](a)
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1
