@@ -261,3 +261,65 @@ TEST(SimRandomPacking, RunWritesThePackingAndPerSphereOutputs) {
   EXPECT_EQ(j["series"]["wall_forces"][0][0].size(), 2u);
   fs::remove_all(dir);
 }
+
+namespace {
+
+// The largest sphere-sphere overlap over the smaller radius and sphere-wall overlap over the radius (walls: the
+// box faces), by all pairs.
+std::array<double, 2> largest_overlaps(const dem::Particles& p, int dim) {
+  double ss = 0, sw = 0;
+  for (std::size_t i = 0; i < p.position.size(); ++i) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+      sw = std::max(sw, (p.radius[i] - (p.position[i][k] - p.box_low[k])) / p.radius[i]);
+      sw = std::max(sw, (p.radius[i] - (p.box_high[k] - p.position[i][k])) / p.radius[i]);
+    }
+    for (std::size_t j = i + 1; j < p.position.size(); ++j) {
+      double d2 = 0;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k)
+        d2 += (p.position[i][k] - p.position[j][k]) * (p.position[i][k] - p.position[j][k]);
+      ss = std::max(ss, (p.radius[i] + p.radius[j] - std::sqrt(d2)) / std::min(p.radius[i], p.radius[j]));
+    }
+  }
+  return {ss, sw};
+}
+
+}  // namespace
+
+// Walls, 400 spheres (disks) below the jamming fraction of a box between walls (3D 0.55, 2D 0.78; measured
+// 2026-12-21 for these radii: 3D relaxed at 0.55, jammed at 0.58 with 2.7e-2 r overlaps; 2D relaxed at 0.78,
+// 1.1e-3 r at 0.82): the packing is as relaxed as a periodic one. Bound: the relaxation stops at
+// E_kin < 1e-12 N k r_mean^2; a residual overlap whose elastic energy k delta^2 / 2 stayed of that order is
+// delta / r <= sqrt(2e-12 N) = 2.8e-5 (measured 2e-8 .. 7e-8). The written .packing.data is read back through
+// [packing] file = (default max_initial_overlap = 0.1) bit for bit: positions, radii, box.
+TEST(SimRandomPacking, WallsPackingIsRelaxedAndReadsBackThroughPackingFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("grainproof_random_walls_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (int dim : {3, 2}) {
+    SCOPED_TRACE(testing::Message() << "dim " << dim);
+    const std::size_t n = 400;
+    const auto spec = random_spec(dim, gp::BoundaryKind::walls, n, dim == 3 ? 0.55 : 0.78);
+    const auto p = sim::make_random_packing(spec);
+    const auto ov = largest_overlaps(p, dim);
+    const double bound = std::sqrt(2e-12 * static_cast<double>(n));
+    EXPECT_LT(ov[0], bound);
+    EXPECT_LT(ov[1], bound);
+    const fs::path file = dir / ("walls" + std::to_string(dim) + ".packing.data");
+    std::ofstream(file, std::ios::binary) << bytes(p, dim);
+    const std::string text = "[packing]\nfile = \"" + file.string() + "\"\nboundary = \"walls\"\n" + "dimension = " + std::to_string(dim) +
+                             "\n\n[material]\ndensity = 2000.0\nstiffness = 1e5\n\n[run]\nduration = 1e-4\ndt = \"auto\"\n";
+    const io::Scene sc = io::parse_scene(text, (dir / "scene.toml").string());
+    ASSERT_TRUE(sc.system.particles.has_value());
+    const auto& q = *sc.system.particles;
+    ASSERT_EQ(q.position.size(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(q.position[i][k], p.position[i][k]);
+      EXPECT_EQ(q.radius[i], p.radius[i]);
+    }
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {  // 2D: the reader's z slab is its own
+      EXPECT_EQ(q.box_low[k], p.box_low[k]);
+      EXPECT_EQ(q.box_high[k], p.box_high[k]);
+    }
+  }
+  fs::remove_all(dir);
+}
