@@ -22,6 +22,13 @@
 // sqrt and floor only, so the bytes are the same on every run and on every IEEE platform that does not contract
 // a * b + c into one rounding (x86-64's default; elsewhere build with -ffp-contract=off).
 // The fraction reached is volume_fraction to rounding (the box edge); overlaps are not subtracted (as eqs. 131/142).
+// Walls: the fraction is that of the box between the walls (sum V_i / L^d, the box [0, L]^d the engine's volume()
+// and the summary's volume_fraction report). A box between walls jams below the bulk random close packing: the
+// layer at each wall is loose (no center nearer a wall than its radius). Measured 2026-12-21 for 400 spheres of
+// r in [0.8, 1.2] mm (L = 7 diameters): 3D relaxed at 0.55 (overlaps 6e-8 r), jammed at 0.58 (2.7e-2 r) and 0.62
+// (0.12 r, E_pot 0.09 J), the same with 10x slower compression (2000 steps a stage); 2D relaxed at 0.78, jammed at 0.82 (1.1e-3 r). Above
+// that the protocol ends in a jammed, overlapping packing (what a compressed start needs; [packing] file = reads it back only with a larger
+// max_initial_overlap). A periodic box of the same N jams near 0.64 (3D).
 #pragma once
 
 #include "lib/dem/system.hpp"
