@@ -3,6 +3,8 @@
 //   strains   bestfit (eqs. 30-33), liao (eq. 39), cambou (eq. 40), cambou_delaunay (eq. 41): strain2d_bestfit.hpp;
 //             bagi (eqs. 12-21, D = 2), satake (eqs. 44-56, 2D forms): strain2d_cells.hpp
 //   stress    eq. (11) per unit area, sigma = (1/A) sum l (x) F, of the current snapshot
+//   emt       eq. (74) per unit area, C = (1/A) sum_c k l_c^2 n n n n (emt_static on the planar copy, its z rows
+//             and columns zero); eq. (147) and the density correction are 3D only
 //   contacts  the count and overlaps of the current network (the HCP check is 3D only)
 //   area fraction of a rectangle, exact disk-box areas (disk_box_area.hpp)
 #include <fmt/format.h>
@@ -47,7 +49,8 @@ void refuse_unsupported_2d(const AnalysisRequest& q) {
   const auto no = [](const std::string& what) {
     throw std::invalid_argument(what + ": not available for 2D snapshots (disks in the x-y plane) yet");
   };
-  if (q.emt) no("--emt");
+  if (q.emt && *q.emt == EmtConvention::tav) no("--emt tav (eq. 147; --emt eq74 is available)");
+  if (q.density_reference) no("--density-correction");
   if (q.moving_average) no("--moving-average");
   if (q.subtract_lenses) no("--subtract-lenses");
   if (q.particle_strains) no("--vtk (per-particle strains)");
@@ -70,6 +73,11 @@ void refuse_non_finite(const AnalysisResult& out) {
                               " (2D): the result is not finite (a coordinate, radius or displacement beyond the range of double?)");
   if (out.stress && !finite(*out.stress))
     throw std::domain_error("stress (2D): the result is not finite (a coordinate or overlap beyond the range of double?)");
+  if (out.emt)
+    for (std::size_t I = 0; I < 6; ++I)
+      for (std::size_t J = 0; J < 6; ++J)
+        if (!std::isfinite(out.emt->emt.C(I, J)))
+          throw std::domain_error("emt (2D): the result is not finite (a coordinate, overlap or stiffness beyond the range of double?)");
   if (out.volume_fraction && !std::isfinite(out.volume_fraction->fraction))
     throw std::domain_error("area fraction (2D): the result is not finite (a coordinate or radius beyond the range of double?)");
 }
@@ -137,22 +145,30 @@ void strains_stage(Run2d& run) {
   }
 }
 
-// Stress (eq. 11 per unit area) and the contact count of the current snapshot.
+// Stress (eq. 11 per unit area), EMT (eq. 74 per unit area) and the contact count of the current snapshot.
 void current_contacts_stage(Run2d& run) {
   const auto& q = run.q;
   auto& out = run.out;
   run.stage("contacts_cur");
   const auto net = find_contacts(run.C, q.stiffness);
   const auto Ac = planar_selection_area(run.C, run.sel);
-  if (q.stress && !Ac)
+  if ((q.stress || q.emt) && !Ac)
     throw std::invalid_argument("--select " + q.selection + ": " +
                                 (run.sel.kind == core::Selection::Kind::center ? "a center:N selection" : "an open packing's all") +
-                                " has no area of its own; use box:x0,x1,y0,y1,z0,z1 (z ignored) for --stress in 2D");
+                                " has no area of its own; use box:x0,x1,y0,y1,z0,z1 (z ignored) for --stress/--emt in 2D");
   out.current_volume = Ac;
+  const bool all = run.sel.kind == core::Selection::Kind::all;
+  const auto in_cur = all ? std::vector<char>{} : select(run.C, planar_selection(run.sel));
   if (q.stress) {
     run.stage("stress");
-    const bool all = run.sel.kind == core::Selection::Kind::all;
-    out.stress = all ? stress(net, *Ac) : stress(run.C, net, select(run.C, planar_selection(run.sel)), *Ac);
+    out.stress = all ? stress(net, *Ac) : stress(run.C, net, in_cur, *Ac);
+  }
+  if (q.emt) {  // eq. (74) per unit area: the 3D sum over the planar contacts (normals in the x-y plane), V -> A
+    run.stage("emt");
+    EmtResult e;
+    e.convention = *q.emt;
+    e.emt = emt_static(net, *Ac, e.convention, in_cur);
+    out.emt = std::move(e);
   }
   if (q.contacts) {
     run.stage("contacts_2d");
@@ -195,7 +211,7 @@ AnalysisResult run_analysis_2d(const AnalysisRequest& q) {
     out.displacements = displacements(run.R, run.C);
   }
   strains_stage(run);
-  if (q.stress || q.contacts) current_contacts_stage(run);
+  if (q.stress || q.emt || q.contacts) current_contacts_stage(run);
   if (q.volume_fraction_box) {
     run.stage("area_fraction");
     out.volume_fraction = area_fraction(run.C, *q.volume_fraction_box);

@@ -1,7 +1,8 @@
 // JSON views of the analysis results for `grainproof analyze --json` (issue 4): `strain.<name>` with
 // `gradient` (3x3, e_ij = du_i/dx_j; 2x2 for a 2D snapshot), `symmetric`, `volume` (null when the definition has
 // none; an area in 2D), `n_used`;
-// `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components). Numbers as
+// `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components; 2D: the 3x3 block
+// 11,22,12, emt_json_2d). Numbers as
 // doubles; the library keeps the working precision, the JSON is for reading. Rendering only (lib/explain):
 // the numbers come from lib/analysis.
 #pragma once
@@ -57,6 +58,33 @@ nlohmann::json emt_json(const analysis::StaticEmt<T>& e, analysis::EmtConvention
           {"n_spheres", e.n_spheres},
           {"n_contacts", e.n_contacts},
           {"fabric_per_sphere", matrix_json(e.fabric_per_sphere)}};
+}
+
+// The 3x3 Voigt block 11,22,12 of a 6x6 Voigt matrix (rows and columns 0, 1, 5): a 2D EMT, whose z rows and
+// columns are zero.
+template <class T>
+nlohmann::json voigt_json_2d(const math::Voigt6<T>& C) {
+  constexpr std::size_t idx[3] = {0, 1, 5};
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::size_t I : idx) {
+    nlohmann::json row = nlohmann::json::array();
+    for (const std::size_t J : idx) row.push_back(as_double(C(I, J)));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// emt of a 2D snapshot (eq. 74 per unit area): `C` and `fabric_per_disk` as the 3x3 Voigt block named by
+// `voigt` ("11,22,12"), `area` the A of C = (1/A) sum_c k l^2 n n n n.
+template <class T>
+nlohmann::json emt_json_2d(const analysis::StaticEmt<T>& e, analysis::EmtConvention conv) {
+  return {{"convention", conv == analysis::EmtConvention::canonical ? "eq74" : "eq147_tav"},
+          {"voigt", "11,22,12"},
+          {"C", voigt_json_2d(e.C)},
+          {"area", as_double(e.volume)},
+          {"n_disks", e.n_spheres},
+          {"n_contacts", e.n_contacts},
+          {"fabric_per_disk", voigt_json_2d(e.fabric_per_sphere)}};
 }
 
 template <class T>

@@ -100,6 +100,15 @@ std::string current_text(const AnalysisResult& r) {
           "\ncontacts (current snapshot, 2D): {} contacts, {} disks, coordination {:.6g}, overlap min {:.6e} max {:.6e} mean {:.6e}\n",
           c->count, c->check.spheres, c->check.spheres ? 2.0 * double(c->count) / double(c->check.spheres) : 0.0, c->check.overlap_min,
           c->check.overlap_max, c->check.overlap_mean);
+    if (r.emt) {
+      text += fmt::format("\nEMT (eq. 74 per unit area, 2D, N/m), Voigt 11,22,12, current snapshot, A = {:.10g}:\n", r.emt->emt.volume);
+      constexpr std::size_t idx[3] = {0, 1, 5};
+      for (const std::size_t I : idx) {
+        text += "   ";
+        for (const std::size_t J : idx) text += fmt::format(" {:>12.5e}", r.emt->emt.C(I, J));
+        text += "\n";
+      }
+    }
     return text;
   }
   if (r.stress)
@@ -146,7 +155,7 @@ json analysis_json(const AnalysisRequest& q, const AnalysisResult& r, const Repo
                   {"bestfit_valid", p->bestfit.valid_count()}};
   if (r.stress) out["stress"] = matrix_json(*r.stress, dim);
   if (const auto& e = r.emt) {
-    out["emt"] = emt_json(e->emt, e->convention);
+    out["emt"] = dim == 2 ? emt_json_2d(e->emt, e->convention) : emt_json(e->emt, e->convention);
     if (const auto& d = e->density_corrected)
       out["emt"]["density_corrected"] = {{"phi_measured", d->phi_measured}, {"phi_reference", d->phi_reference}, {"C", matrix_json(d->C)}};
   }

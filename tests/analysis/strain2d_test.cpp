@@ -303,16 +303,110 @@ TEST(Strain2d, HiddenDisksInThePowerDiagram) {
   EXPECT_NEAR(satake.area(), A, 1e-12 * A);
 }
 
+// EMT of the compressed hex2d lattice, eq. (74) per unit area: per disk 3 contacts (0, 60, 120 deg) of length l,
+// area (sqrt3/2) l^2 per disk, C_ijkl = (2/sqrt3) k sum_3 n_i n_j n_k n_l: C11 = C22 = 3 sqrt3/4 k,
+// C12 = C66 = sqrt3/4 k, C16 = C26 = 0, every z row and column exactly 0. Tolerance 1e-12 relative: 288
+// terms of equal size and one division, a few hundred eps; a missing 1/2, a 3D volume or a wrong k is O(1).
+TEST(Emt2d, Hex2dEq74) {
+  const double a = 0.5, delta = 1e-3, k = 2e5;
+  const auto ps = hex2d(12, 8, a, delta);
+  auto q = request_2d(ps, ps);
+  q.strains.clear();
+  q.emt = EmtConvention::canonical;
+  q.stiffness = k;
+  const auto r = run_analysis(q);
+  ASSERT_TRUE(r.emt);
+  const auto& C = r.emt->emt.C;
+  const double c11 = 3 * std::sqrt(3.0) / 4 * k, c12 = std::sqrt(3.0) / 4 * k, tol = 1e-12 * c11;
+  EXPECT_NEAR(C(0, 0), c11, tol);
+  EXPECT_NEAR(C(1, 1), c11, tol);
+  EXPECT_NEAR(C(0, 1), c12, tol);
+  EXPECT_NEAR(C(1, 0), c12, tol);
+  EXPECT_NEAR(C(5, 5), c12, tol);
+  EXPECT_NEAR(C(0, 5), 0.0, tol);
+  EXPECT_NEAR(C(1, 5), 0.0, tol);
+  for (std::size_t I = 0; I < 6; ++I)
+    for (std::size_t J : {2, 3, 4}) EXPECT_EQ(C(I, J), 0.0) << I << "," << J;
+  EXPECT_DOUBLE_EQ(r.emt->emt.volume, ps.box_length[0] * ps.box_length[1]);
+  EXPECT_EQ(r.emt->emt.n_contacts, 3.0 * double(ps.size()));
+  EXPECT_EQ(r.emt->emt.n_spheres, ps.size());
+}
+
+// eq. (74) per unit area on disordered polydisperse disks (periodic and walls) against a direct sum over all
+// overlapping pairs (minimum image when periodic): C_ijkl = (1/A) sum k |l|^2 n_i n_j n_k n_l, A = the box's
+// x-y area. Tolerance 1e-12 relative to C11: the two sums add the same ~300 terms in different orders
+// (different rounding of n, about 1e-16 each), far below; a lost or doubled contact changes C by ~1/300.
+TEST(Emt2d, DisorderedEq74AgainstADirectSum) {
+  for (const auto boundary : {core::Boundary::periodic, core::Boundary::walls}) {
+    const double k = 3.5e4;
+    const auto ps = disordered_disks(14, 12, boundary, 11);
+    auto q = request_2d(ps, ps);
+    q.strains.clear();
+    q.emt = EmtConvention::canonical;
+    q.stiffness = k;
+    const auto r = run_analysis(q);
+    ASSERT_TRUE(r.emt);
+    const double A = ps.box_length[0] * ps.box_length[1];
+    double C[3][3][3][3] = {};
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      for (std::size_t j = i + 1; j < ps.size(); ++j) {
+        double l[2];
+        for (int d = 0; d < 2; ++d) {
+          l[d] = ps.position[j][d] - ps.position[i][d];
+          if (boundary == core::Boundary::periodic) l[d] -= ps.box_length[d] * std::round(l[d] / ps.box_length[d]);
+        }
+        const double len = std::hypot(l[0], l[1]);
+        if (!(len < ps.radius[i] + ps.radius[j])) continue;
+        ++count;
+        const double n[3] = {l[0] / len, l[1] / len, 0.0};
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            for (int c = 0; c < 3; ++c)
+              for (int d = 0; d < 3; ++d) C[a][b][c][d] += k * len * len * n[a] * n[b] * n[c] * n[d] / A;
+      }
+    EXPECT_GT(count, 250u);  // 334 periodic, 297 walls
+    EXPECT_EQ(r.emt->emt.n_contacts, double(count));
+    EXPECT_DOUBLE_EQ(r.emt->emt.volume, A);
+    const int vi[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};  // Voigt 11,22,33,23,13,12
+    const auto& E = r.emt->emt.C;
+    for (int I = 0; I < 6; ++I)
+      for (int J = 0; J < 6; ++J)
+        EXPECT_NEAR(E(I, J), C[vi[I][0]][vi[I][1]][vi[J][0]][vi[J][1]], 1e-12 * C[0][0][0][0])
+            << I << "," << J << " boundary " << int(boundary);
+    std::printf("  boundary %d: %zu contacts, C11 %.6e C22 %.6e C12 %.6e C66 %.6e\n", int(boundary), count, E(0, 0), E(1, 1), E(0, 1),
+                E(5, 5));
+  }
+}
+
 // Bad input and what 2D does not do: clear errors naming the option or field.
 TEST(Strain2d, ClearErrors) {
   const auto ref = disordered_disks(6, 6, core::Boundary::periodic, 1);
   auto q = request_2d(ref, ref);
-  q.emt = EmtConvention::canonical;
+  q.emt = EmtConvention::tav;  // eq. (147) is 3D only (eq. 74 is not: Emt2d)
   try {
     run_analysis(q);
-    FAIL() << "--emt accepted in 2D";
+    FAIL() << "--emt tav accepted in 2D";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--emt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--emt tav"), std::string::npos) << e.what();
+  }
+  q.emt = EmtConvention::canonical;
+  q.density_reference = 0.9;
+  try {
+    run_analysis(q);
+    FAIL() << "--density-correction accepted in 2D";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--density-correction"), std::string::npos) << e.what();
+  }
+  q.density_reference.reset();
+  auto qo = request_2d(disordered_disks(6, 6, core::Boundary::open, 1), disordered_disks(6, 6, core::Boundary::open, 1));
+  qo.strains.clear();
+  qo.emt = EmtConvention::canonical;  // an open packing has no area
+  try {
+    run_analysis(qo);
+    FAIL() << "--emt on an open 2D packing accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("area"), std::string::npos) << e.what();
   }
   auto q2 = request_2d(ref, ref);
   q2.current.points.dimension = 3;
