@@ -1,7 +1,8 @@
 """End-to-end check of `grainproof analyze` on 2D snapshots (tests/cli/CMakeLists.txt): a disordered polydisperse
 disk packing written as a MercuryDPM 2D .data pair (header "N time xmin ymin xmax ymax", lines
 "x y vx vy r angleZ omegaZ info") and as a periodic LAMMPS dump pair, the current snapshot the reference under
-u = H x; every 2x2 gradient of --strain all must be H. Standard library only.
+u = H x; every 2x2 gradient of --strain all must be H; --emt eq74 (3x3 Voigt block 11,22,12) against a direct sum
+over the overlapping pairs. Standard library only.
 
 The MercuryDPM 2D files are read with --dimension 2 --boundary open: the snapshot reader of this branch maps a 2D
 file onto the 3D columns with a z box range 0..0 and does not set the dimension (helper "input" does), and a
@@ -112,10 +113,46 @@ def main():
         f = out.get("area_fraction", {}).get("fraction")
         check(f is not None and abs(f - phi) <= 1e-12, f"area fraction {f}, expected {phi}")
         check(out["contacts"]["count"] > len(pts), f"2D contacts {out['contacts']}")
+    # eq. (74) per unit area of the periodic dump: the 3x3 Voigt block 11,22,12 against a direct sum over the
+    # overlapping pairs (minimum image), C_ijkl = (1/A) sum k |l|^2 n_i n_j n_k n_l. Tolerance 1e-12 of C11: both
+    # sums add ~230 terms in different orders from 17-digit decimal positions (~1e-15 each); a lost contact is ~1/230.
+    k = 1e4
+    p = run([g, "analyze", "--ref", str(D1), "--cur", str(D1), "--emt", "eq74", "--stiffness", repr(k), "--json", "--dimension", "2"])
+    if p.returncode == 0:
+        e = json.loads(p.stdout).get("emt", {})
+        A = box[0] * box[1]
+        C = [[0.0] * 3 for _ in range(3)]
+        pairs = [(0, 0), (1, 1), (0, 1)]  # Voigt 11, 22, 12
+        count = 0
+        for i in range(len(wrapped)):
+            for j in range(i + 1, len(wrapped)):
+                l = [wrapped[j][d] - wrapped[i][d] for d in range(2)]
+                l = [l[d] - box[d] * round(l[d] / box[d]) for d in range(2)]
+                ln = math.hypot(*l)
+                if ln >= wrapped[i][2] + wrapped[j][2]:
+                    continue
+                count += 1
+                n = [l[0] / ln, l[1] / ln]
+                for I, (a, b) in enumerate(pairs):
+                    for J, (c, d) in enumerate(pairs):
+                        C[I][J] += k * ln * ln * n[a] * n[b] * n[c] * n[d] / A
+        check(e.get("voigt") == "11,22,12" and e.get("convention") == "eq74", f"emt fields {sorted(e)}")
+        got = e.get("C", [])
+        ok = len(got) == 3 and all(len(row) == 3 for row in got)
+        check(ok, f"emt.C is not 3x3: {got}")
+        if ok:
+            err = max(abs(got[I][J] - C[I][J]) for I in range(3) for J in range(3))
+            check(err <= 1e-12 * C[0][0], f"emt.C {got}, direct sum {C} (error {err:.3e})")
+        check(abs(e.get("area", 0) - A) <= 1e-14 * A and e.get("n_contacts") == count, f"emt area/n_contacts {e}, {A} {count}")
+    p = run([g, "analyze", "--ref", str(D1), "--cur", str(D1), "--emt", "eq74", "--stiffness", "1", "--dimension", "2"])
+    check("Voigt 11,22,12" in p.stdout and "A = " in p.stdout, f"2D EMT text: {p.stdout}")
     # 3. the same dump as 3D is a flat (singular) set: a clear error, exit 2; and what 2D refuses
     p = run([g, "analyze", "--ref", str(D1), "--cur", str(D2), "--strain", "bestfit", "--dimension", "3"], expect_rc=2)
-    p = run([g, "analyze", "--ref", str(D1), "--cur", str(D2), "--emt", "--stiffness", "1", "--dimension", "2"], expect_rc=2)
-    check("--emt" in p.stderr and "2D" in p.stderr, f"--emt in 2D: {p.stderr.strip()}")
+    p = run([g, "analyze", "--ref", str(D1), "--cur", str(D2), "--emt", "tav", "--dimension", "2"], expect_rc=2)
+    check("--emt tav" in p.stderr and "2D" in p.stderr, f"--emt tav in 2D: {p.stderr.strip()}")
+    p = run([g, "analyze", "--ref", str(D1), "--cur", str(D1), "--emt", "eq74", "--stiffness", "1", "--density-correction", "0.9",
+             "--dimension", "2"], expect_rc=2)
+    check("--density-correction" in p.stderr, f"--density-correction in 2D: {p.stderr.strip()}")
     p = run([g, "analyze", "--ref", str(D1), "--cur", str(D2), "--strain", "bagi", "--dimension", "4"], expect_rc=2)
     return verdict("cli.analyze_2d: all checks passed")
 
