@@ -26,6 +26,15 @@
 //     the theory's normal R (normals_A or normals_B, whichever layer fits better; the theory lists them in
 //     the thesis' row order), its neighbour's number, normal component K = 1..3 and overlap, the largest
 //     |n_R - n_R(theory)|, and 1 when the sphere's layer is B.
+//
+// 2D (the point set's dimension = 2: disks in the plane z = 0, the lattices hex2d / square2d) only D = 0, the
+// whole box, of cell_* and emt_*, and phi_lattice, time_steps: the contact search on the planar copy
+// (lib/analysis/planar.hpp), the area L_x L_y for the volume (cell_volume_d0 is the area), the disk area pi a^2
+// for the sphere volume, eq. (74) per unit area C = (1/A) sum_c k l_c^2 n n n n (each contact's own branch) under
+// the 3D Voigt names of the x-y block (11, 22, 12, 66 = C_1212, 16 = C_1112, 26 = C_2212; the other entries are
+// exactly 0), the affine theory (1/A_p) (k l^2 / 2) sum of the Z exact normals of theory/lattice2d with the area
+// per disk A_p = cell_area l^2, phi_lattice = pi a^2 / A_p, and cell_wall_spheres_d0 counts disks with fewer than
+// Z contacts. Sub-cells (D > 0), moving_average_* and sphere_row_* throw std::invalid_argument naming the case.
 #pragma once
 
 #include <array>
@@ -49,30 +58,66 @@
 #include "lib/validation/case.hpp"
 #include "lib/validation/runner.hpp"
 #include "lib/validation/state_points.hpp"
+#include "lib/analysis/planar.hpp"
 #include "theory/hcp/contacts.hpp"
+#include "theory/lattice2d/lattice2d.hpp"
 
 namespace grainproof::validation {
 
 namespace static_detail {
 
+inline bool ident_char(char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; }
+
+// A check formula with its quoted theory('...') / printed('...') paths blanked out.
+inline std::string bare_formula(const std::string& f) {
+  std::string bare = f;
+  for (std::size_t q = bare.find('\''); q != std::string::npos; q = bare.find('\'', q + 1)) {
+    const std::size_t e = bare.find('\'', q + 1);
+    if (e == std::string::npos) break;
+    std::fill(bare.begin() + static_cast<long>(q), bare.begin() + static_cast<long>(e) + 1, ' ');
+    q = e;
+  }
+  return bare;
+}
+
 // Whether a check formula names a variable starting with one of the prefixes: as a variable, i.e. not
 // inside a quoted theory('...') / printed('...') path and not in the middle of another identifier.
 inline bool names(const Case& c, std::initializer_list<const char*> prefixes) {
-  const auto ident = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  const auto ident = ident_char;
   for (const auto& ck : c.checks)
     for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis}) {
-      std::string bare = *f;  // quoted paths blanked out
-      for (std::size_t q = bare.find('\''); q != std::string::npos; q = bare.find('\'', q + 1)) {
-        const std::size_t e = bare.find('\'', q + 1);
-        if (e == std::string::npos) break;
-        std::fill(bare.begin() + static_cast<long>(q), bare.begin() + static_cast<long>(e) + 1, ' ');
-        q = e;
-      }
+      const std::string bare = bare_formula(*f);
       for (const char* n : prefixes)
         for (std::size_t at = bare.find(n); at != std::string::npos; at = bare.find(n, at + 1))
           if (at == 0 || !ident(bare[at - 1])) return true;
     }
   return false;
+}
+
+// The first variable of a check formula that names a sub-cell, cell_*_dD or emt_*_dD with D > 0; "" if none.
+inline std::string first_subcell_name(const Case& c) {
+  for (const auto& ck : c.checks)
+    for (const std::string* f : {&ck.observable, &ck.reference, &ck.thesis}) {
+      const std::string bare = bare_formula(*f);
+      for (std::size_t at = 0; at < bare.size();) {
+        if (!ident_char(bare[at])) {
+          ++at;
+          continue;
+        }
+        std::size_t e = at;
+        while (e < bare.size() && ident_char(bare[e])) ++e;
+        const std::string id = bare.substr(at, e - at);
+        at = e;
+        if (id.rfind("cell_", 0) != 0 && id.rfind("emt_", 0) != 0) continue;
+        const std::size_t u = id.rfind("_d");
+        if (u == std::string::npos || u + 2 >= id.size()) continue;
+        const std::string digits = id.substr(u + 2);
+        if (std::all_of(digits.begin(), digits.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }) &&
+            digits != "0")
+          return id;
+      }
+    }
+  return "";
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -146,16 +191,18 @@ void moving_average_observables(const Case& c, const core::PointSet<T>& ps, cons
 template <class T>
 void emt_cell_observables(const Case& c, const core::PointSet<T>& ps, const analysis::ContactNetwork<T>& net,
                           const analysis::AlignedBox<T>& whole, int d, const T& a, const T& k, const T& ball, const T& phi_lattice,
-                          const analysis::Voigt<T>& affine, std::map<std::string, T>& vars) {
+                          const analysis::Voigt<T>& affine, std::map<std::string, T>& vars, bool planar = false,
+                          std::size_t full_contacts = 12) {
   const std::string sfx = "_d" + std::to_string(d);
+  if (planar && d != 0) throw std::logic_error(c.path + ": 2D static EMT: only the whole box (divisions 0)");
   const analysis::AlignedBox<T> cell = d == 0 ? whole : analysis::center_cell(whole, d, analysis::EvenCenter::upper);
-  const T V = cell.volume();
+  const T V = planar ? cell.width(0) * cell.width(1) : cell.volume();  // 2D: the area L_x L_y
   std::vector<T> w(ps.size(), T(1));
   T spheres(0), wall_spheres(0);
   for (std::size_t p = 0; p < ps.size(); ++p) {
     if (d > 0) w[p] = analysis::sphere_box_volume(ps.position[p], a, cell).volume / ball;
     spheres += w[p];
-    if (net.of_sphere[p].size() < 12) wall_spheres += w[p];
+    if (net.of_sphere[p].size() < full_contacts) wall_spheres += w[p];
   }
   // eq. (74), each sphere's contacts with the sphere's weight and l^2 / 2
   analysis::Voigt<T> C;
@@ -198,6 +245,32 @@ void emt_observables(const Case& c, const core::PointSet<T>& ps, const analysis:
   affine *= k * l * l / (T(2) * Vp);
   for (int d = 0; d <= 8; ++d) emt_cell_observables(c, ps, net, whole, d, a, k, ball, phi_lattice, affine, vars);
   rec.stages.push_back({"static EMT (eq. 74) of the whole box and the center cells of 1..8 divisions", seconds_since(t), 0});
+}
+
+// 2D (see the header comment): phi_lattice and the whole box (d = 0) against the affine theory of the lattice
+// `lattice` (theory/lattice2d); `flat` is the planar copy, `net` its contacts. Records one stage.
+template <class T>
+void planar_emt_observables(const Case& c, const core::PointSet<T>& flat, const analysis::ContactNetwork<T>& net,
+                            const std::string& lattice, const T& a, const T& l, const T& k, std::map<std::string, T>& vars,
+                            RunRecord& rec) {
+  namespace l2 = theory::lattice2d;
+  auto t = std::chrono::steady_clock::now();
+  if (lattice != "hex2d" && lattice != "square2d")
+    throw std::invalid_argument(c.path + ": emt_ / cell_ / phi_lattice observables of a 2D run: packing.lattice = \"" + lattice +
+                                "\": the affine reference needs the 2D lattice hex2d or square2d");
+  const l2::Lattice lat = l2::parse_lattice(lattice);
+  const T disk = math::pi<T>() * a * a;                                  // the disk area, for the sphere volume
+  const T Ap = from_decimal<T>(l2::cell_area(lat).decimal(40)) * l * l;  // the area per disk (one disk per primitive cell)
+  const T phi_lattice = disk / Ap;
+  vars["phi_lattice"] = phi_lattice;
+  // the affine theory: eq. (74) in 2D over the perfect lattice, (1/A_p) (k l^2 / 2) sum of the Z exact nnnn
+  const auto normals = l2::contact_normals(lat);
+  analysis::Voigt<T> affine;
+  for (const auto& n : normals)
+    affine += math::nnnn_voigt(math::Vec3<T>{from_decimal<T>(n.x.decimal(40)), from_decimal<T>(n.y.decimal(40)), T(0)});
+  affine *= k * l * l / (T(2) * Ap);
+  emt_cell_observables(c, flat, net, analysis::packing_box(flat), 0, a, k, disk, phi_lattice, affine, vars, true, normals.size());
+  rec.stages.push_back({"static EMT (eq. 74 per unit area) of the whole 2D box", seconds_since(t), 0});
 }
 
 // Matches sphere p's twelve contacts (mine) to the exact normals of one layer in row order: row_of[r] is the
@@ -273,6 +346,21 @@ void static_observables(const Case& c, const E& engine, std::map<std::string, T>
   vars["time_steps"] = T(static_cast<double>(engine.steps()));  // 0 when the case took no time step (dynamics = false)
   const core::PointSet<T> ps = points_of(engine);
   const T a = engine.radius(), l = engine.branch(), k = T(engine.spec().material.stiffness);
+  if (ps.dimension == 2) {  // 2D: the whole box's EMT only (see the header comment)
+    const auto not_2d = [&](const std::string& what, const std::string& rule) {
+      throw std::invalid_argument(c.path + ": observable " + what + " on a 2D run (dimension = 2): " + rule);
+    };
+    if (want_ma) not_2d("moving_average_*", "the moving average of the volume fraction is written for 3D cells of spheres only");
+    if (want_rows) not_2d("sphere_row_*", "the contact rows of Tables 9-12 are the HCP's 12 contacts, not a 2D lattice's");
+    const std::string sub = sd::first_subcell_name(c);
+    if (!sub.empty()) not_2d(sub, "2D static EMT is computed for the whole box only (divisions d = 0), not for sub-cells d > 0");
+    const core::PointSet<T> flat = analysis::planar(ps, analysis::planar_z_length(ps, ps));
+    auto tc = std::chrono::steady_clock::now();
+    const analysis::ContactNetwork<T> net = analysis::find_contacts(flat, k);
+    rec.stages.push_back({"contact network (" + std::to_string(net.contacts.size()) + " disk contacts)", sd::seconds_since(tc), 0});
+    sd::planar_emt_observables(c, flat, net, engine.spec().packing.lattice, a, l, k, vars, rec);
+    return;
+  }
   const T ball = T(4) / T(3) * math::pi<T>() * a * a * a;
   const analysis::AlignedBox<T> whole = analysis::packing_box(ps);
 
