@@ -1,5 +1,6 @@
 #include "lib/sim/run_scene.hpp"
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -320,20 +321,30 @@ void SceneWriter<T>::resume() {
   ph.relaxing = run_phase == 0;
   pod(ph.relax_end);
   pod(ph.relaxed_at);
-  for (const char* f : {"ene", "fstat", "data"}) {
-    std::uint64_t off = 0;
-    pod(off);
-    if (files_.count(f)) files_.at(f).resume_at(off);
-  }
-  std::uint64_t len = 0;
-  pod(len);
-  std::string s(len, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(len));
-  series_ = len ? json::parse(s) : json();
-  pod(len);
-  std::string v(len, '\0');
-  in.read(v.data(), static_cast<std::streamsize>(len));
-  vtk_ = json::parse(v);
+  // Everything is read and checked before an output file is touched: a damaged checkpoint is an error that
+  // leaves the .part files as they are (a later resume from a good checkpoint still works).
+  std::array<std::uint64_t, 3> offsets{};  // ene, fstat, data
+  for (auto& off : offsets) pod(off);
+  const auto file_size = static_cast<std::uint64_t>(std::filesystem::file_size(checkpoint_path()));
+  auto block = [&](const char* what, bool may_be_empty) {
+    std::uint64_t len = 0;
+    pod(len);
+    const auto here = static_cast<std::uint64_t>(in ? static_cast<std::streamoff>(in.tellg()) : 0);
+    if (!in || len > file_size - here)
+      throw std::runtime_error(checkpoint_path() + ": truncated or damaged (" + what + " block); no output file was changed");
+    std::string text(len, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(len));
+    if (!in) throw std::runtime_error(checkpoint_path() + ": truncated (" + what + " block); no output file was changed");
+    if (len == 0 && may_be_empty) return json();
+    try {
+      return json::parse(text);
+    } catch (const json::exception& e) {
+      throw std::runtime_error(checkpoint_path() + ": the " + what + " block is not valid JSON (" + e.what() +
+                               "); no output file was changed");
+    }
+  };
+  series_ = block("time series", true);
+  vtk_ = block("VTK index", false);
   std::uint8_t ref = 0;  // 002 has no reference block
   if (m == std::string(kMagic, 8)) pod(ref);
   if (ref) {
@@ -355,7 +366,15 @@ void SceneWriter<T>::resume() {
     throw std::runtime_error(checkpoint_path() + ": written after the relaxation without its strain reference (" + m +
                              "), output.vtk_strain_reference = \"relaxed\" needs it: run again without --resume");
   }
-  protocol_.engine().load(in);
+  try {
+    protocol_.engine().load(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(checkpoint_path() + ": " + e.what() + " (engine state); no output file was changed");
+  }
+  if (!in) throw std::runtime_error(checkpoint_path() + ": truncated (engine state); no output file was changed");
+  const char* names[] = {"ene", "fstat", "data"};
+  for (std::size_t k = 0; k < 3; ++k)
+    if (files_.count(names[k])) files_.at(names[k]).resume_at(offsets[k]);
   protocol_.resume(ph);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "lib/dem/engine.hpp"
@@ -226,4 +227,46 @@ TEST(RunScene, MovingWallFollowsEq119) {
   }
   // The wall has come to rest at z_f after half a period and the spheres push on it (force along +z).
   EXPECT_GT(e.wall_forces()[5][2], 0.0);
+}
+
+// A damaged checkpoint (truncated, or its JSON block spoilt by hand) is refused with the file named before any
+// output file is touched: the .part files keep their bytes, and a resume from the good checkpoint still gives the
+// uninterrupted run's files (SIGKILL cannot make such a file: the checkpoint is written atomically).
+TEST(RunScene, DamagedCheckpointIsRefusedAndChangesNoOutput) {
+  const auto sc = io::parse_scene(kScene, "test.toml");
+  const auto a = tmpdir("damaged_a"), c = tmpdir("damaged_c");
+  sim::RunOptions oa;
+  oa.out_dir = a.string();
+  ASSERT_TRUE(sim::run_scene(sc, oa).completed);
+  sim::RunOptions oc = oa;
+  oc.out_dir = c.string();
+  oc.checkpoint_every = 3e-5;
+  oc.stop_after_steps = 301;
+  EXPECT_FALSE(sim::run_scene(sc, oc).completed);
+  const std::string good = slurp(c / "checkpoint.bin");
+  std::map<std::string, std::string> parts;
+  for (const char* f : {"grainproof.ene.part", "grainproof.fstat.part", "grainproof.data.part"}) parts[f] = slurp(c / f);
+  auto write = [&](const std::string& bytes) { std::ofstream(c / "checkpoint.bin", std::ios::binary) << bytes; };
+  oc.stop_after_steps = -1;
+  oc.resume = true;
+  std::string spoilt = good;
+  const auto brace = spoilt.find('{');  // the time-series JSON block
+  ASSERT_NE(brace, std::string::npos);
+  spoilt[brace] = '#';
+  for (const std::string& bad : {good.substr(0, good.size() / 2), good.substr(0, 40), spoilt}) {
+    write(bad);
+    try {
+      sim::run_scene(sc, oc);
+      ADD_FAILURE() << "a damaged checkpoint of " << bad.size() << " bytes was accepted";
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("checkpoint.bin"), std::string::npos) << bad.size() << " bytes: " << what;
+      EXPECT_NE(what.find("no output file was changed"), std::string::npos) << what;
+    }
+    for (const auto& [f, bytes] : parts) EXPECT_EQ(slurp(c / f), bytes) << f << " changed by a refused resume";
+  }
+  write(good);
+  ASSERT_TRUE(sim::run_scene(sc, oc).completed);
+  for (const char* f : {"grainproof.ene", "grainproof.fstat", "grainproof.data"}) EXPECT_EQ(slurp(a / f), slurp(c / f)) << f;
+  for (const auto& d : {a, c}) fs::remove_all(d);
 }
