@@ -18,18 +18,37 @@
 
 namespace grainproof::dem {
 
-// The highest normal-mode frequency (rad/s) of the linearised network of `contacts` between n spheres of
-// mass m, springs of stiffness k (k_over_m = k/m): power iteration on the mass-weighted stiffness matrix.
-// 0 without contacts.
+namespace detail {
+
+// y = factor K x with K the stiffness matrix of the springs: a pair (i, j, n) adds n n^T (x_j - x_i) to j and the
+// opposite to i, a wall contact n n^T x_i.
 template <class T>
-T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n, double k_over_m) {
+void apply_springs(const std::vector<Contact<T>>& contacts, double factor, const std::vector<double>& x, std::vector<double>& y) {
+  std::fill(y.begin(), y.end(), 0.0);
+  for (const auto& c : contacts) {
+    const double nv[3] = {math::to_double(c.normal[0]), math::to_double(c.normal[1]), math::to_double(c.normal[2])};
+    const std::size_t i = c.i;
+    if (c.j >= 0) {
+      const std::size_t j = static_cast<std::size_t>(c.j);
+      const double r =
+          factor * (nv[0] * (x[3 * j] - x[3 * i]) + nv[1] * (x[3 * j + 1] - x[3 * i + 1]) + nv[2] * (x[3 * j + 2] - x[3 * i + 2]));
+      for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
+    } else {
+      const double r = factor * (nv[0] * x[3 * i] + nv[1] * x[3 * i + 1] + nv[2] * x[3 * i + 2]);
+      for (int k = 0; k < 3; ++k) y[3 * i + k] += r * nv[k];
+    }
+  }
+}
+
+// Power iteration on S (factor K) S for n spheres, S = diag(inv_sqrt_mass) per sphere (the identity when empty).
+// Rayleigh quotients increase towards lambda_max; stop when they change by less than 1e-7 relative (or after 2000
+// iterations). Returns sqrt(lambda_max); 0 without contacts.
+template <class T>
+T highest_mode(const std::vector<Contact<T>>& contacts, std::size_t n, double factor, const std::vector<double>& inv_sqrt_mass) {
   using std::sqrt;
-  // y = (K/m) x with K the stiffness of the springs: a pair (i, j, n) adds k n n^T (x_j - x_i) to j and the
-  // opposite to i, a wall contact k n n^T x_i. Rayleigh quotients of the power iteration increase towards
-  // lambda_max; stop when they change by less than 1e-7 relative (or after 2000 iterations).
   if (contacts.empty()) return T(0);
-  const double km = k_over_m;
-  std::vector<double> x(3 * n), y(3 * n);
+  const bool weighted = !inv_sqrt_mass.empty();
+  std::vector<double> x(3 * n), y(3 * n), u(weighted ? 3 * n : 0);
   std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
   for (auto& v : x) {
     state ^= state << 13, state ^= state >> 7, state ^= state << 17;
@@ -37,19 +56,12 @@ T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n,
   }
   double lambda = 0;
   for (int it = 0; it < 2000; ++it) {
-    std::fill(y.begin(), y.end(), 0.0);
-    for (const auto& c : contacts) {
-      const double nv[3] = {math::to_double(c.normal[0]), math::to_double(c.normal[1]), math::to_double(c.normal[2])};
-      const std::size_t i = c.i;
-      if (c.j >= 0) {
-        const std::size_t j = static_cast<std::size_t>(c.j);
-        const double r =
-            km * (nv[0] * (x[3 * j] - x[3 * i]) + nv[1] * (x[3 * j + 1] - x[3 * i + 1]) + nv[2] * (x[3 * j + 2] - x[3 * i + 2]));
-        for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
-      } else {
-        const double r = km * (nv[0] * x[3 * i] + nv[1] * x[3 * i + 1] + nv[2] * x[3 * i + 2]);
-        for (int k = 0; k < 3; ++k) y[3 * i + k] += r * nv[k];
-      }
+    if (weighted) {
+      for (std::size_t m = 0; m < 3 * n; ++m) u[m] = x[m] * inv_sqrt_mass[m / 3];
+      apply_springs(contacts, factor, u, y);
+      for (std::size_t m = 0; m < 3 * n; ++m) y[m] *= inv_sqrt_mass[m / 3];
+    } else {
+      apply_springs(contacts, factor, x, y);
     }
     double xy = 0, xx = 0, yy = 0;
     for (std::size_t k = 0; k < x.size(); ++k) xy += x[k] * y[k], xx += x[k] * x[k], yy += y[k] * y[k];
@@ -66,50 +78,21 @@ T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n,
   return sqrt(T(lambda));
 }
 
+}  // namespace detail
+
+// The highest normal-mode frequency (rad/s) of the linearised network of `contacts` between n spheres of
+// mass m, springs of stiffness k (k_over_m = k/m): power iteration on the mass-weighted stiffness matrix.
+// 0 without contacts.
+template <class T>
+T highest_mode_frequency(const std::vector<Contact<T>>& contacts, std::size_t n, double k_over_m) {
+  return detail::highest_mode(contacts, n, k_over_m, {});
+}
+
 // The same for spheres of their own masses: power iteration on M^(-1/2) K M^(-1/2), inv_sqrt_mass[i] = 1/sqrt(m_i),
 // K the springs of stiffness k.
 template <class T>
 T highest_mode_frequency(const std::vector<Contact<T>>& contacts, const std::vector<double>& inv_sqrt_mass, double stiffness) {
-  using std::sqrt;
-  if (contacts.empty()) return T(0);
-  const std::size_t n = inv_sqrt_mass.size();
-  std::vector<double> x(3 * n), y(3 * n), u(3 * n);
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL;  // fixed seed: deterministic
-  for (auto& v : x) {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    v = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
-  }
-  double lambda = 0;
-  for (int it = 0; it < 2000; ++it) {
-    for (std::size_t m = 0; m < 3 * n; ++m) u[m] = x[m] * inv_sqrt_mass[m / 3];
-    std::fill(y.begin(), y.end(), 0.0);
-    for (const auto& c : contacts) {
-      const double nv[3] = {math::to_double(c.normal[0]), math::to_double(c.normal[1]), math::to_double(c.normal[2])};
-      const std::size_t i = c.i;
-      if (c.j >= 0) {
-        const std::size_t j = static_cast<std::size_t>(c.j);
-        const double r =
-            stiffness * (nv[0] * (u[3 * j] - u[3 * i]) + nv[1] * (u[3 * j + 1] - u[3 * i + 1]) + nv[2] * (u[3 * j + 2] - u[3 * i + 2]));
-        for (int k = 0; k < 3; ++k) y[3 * j + k] += r * nv[k], y[3 * i + k] -= r * nv[k];
-      } else {
-        const double r = stiffness * (nv[0] * u[3 * i] + nv[1] * u[3 * i + 1] + nv[2] * u[3 * i + 2]);
-        for (int k = 0; k < 3; ++k) y[3 * i + k] += r * nv[k];
-      }
-    }
-    for (std::size_t m = 0; m < 3 * n; ++m) y[m] *= inv_sqrt_mass[m / 3];
-    double xy = 0, xx = 0, yy = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) xy += x[k] * y[k], xx += x[k] * x[k], yy += y[k] * y[k];
-    const double next = xy / xx;
-    if (yy == 0) return T(0);
-    const double scale = 1 / std::sqrt(yy);
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] = y[k] * scale;
-    if (it > 20 && std::abs(next - lambda) <= 1e-7 * next) {
-      lambda = next;
-      break;
-    }
-    lambda = next;
-  }
-  return sqrt(T(lambda));
+  return detail::highest_mode(contacts, inv_sqrt_mass.size(), stiffness, inv_sqrt_mass);
 }
 
 // The velocity Verlet limit of a scene: omega_max is the highest normal mode of its contact network and at
