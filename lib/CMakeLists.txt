@@ -33,7 +33,8 @@ set_target_properties(grainproof_tessellation_cgal PROPERTIES POSITION_INDEPENDE
 grainproof_module(tessellation DIRS tessellation DEPS core math EXCLUDE_SOURCES ${TESSELLATION_CGAL_SOURCES}
   PUBLIC_HEADERS tessellation/tessellation.hpp tessellation/frame.hpp tessellation/strain.hpp tessellation/resplit.hpp
                  tessellation/huge_page_allocator.hpp tessellation/cell_geometry.hpp tessellation/selection_mask.hpp
-                 tessellation/tessellation2d.hpp tessellation/triangle_geometry.hpp tessellation/contact_faces2d.hpp)
+                 tessellation/tessellation2d.hpp tessellation/triangle_geometry.hpp tessellation/contact_faces2d.hpp
+                 tessellation/power_cell.hpp)
 target_sources(grainproof_tessellation PRIVATE $<TARGET_OBJECTS:grainproof_tessellation_cgal>)
 # contacts, stress, EMT, volume fraction and the strain definitions on point sets; the analysis pipeline
 grainproof_module(analysis DIRS analysis DEPS tessellation core physics math theory

@@ -9,6 +9,7 @@
 
 #include "lib/analysis/contact_listing.hpp"
 #include "lib/tessellation/cell_geometry.hpp"
+#include "lib/tessellation/power_cell.hpp"
 
 namespace grainproof::analysis {
 
@@ -155,20 +156,13 @@ std::vector<PowerFacePiece> power_face_pieces(const SatakeSystem<double>& s, con
   pieces.reserve(6 * tess.cells.size());
   for (std::size_t c = 0; c < tess.cells.size(); ++c) {
     const auto& cell = tess.cells[c];
-    // The points of satake.cpp, in the same local coordinates about node 0.
-    const math::Vec3<double> origin = frame.position(cell[0]);
-    std::array<math::Vec3<double>, 4> x;
-    std::array<double, 4> w;
-    for (std::size_t k = 0; k < 4; ++k) {
-      x[k] = frame.position(cell[k]) - origin;
-      w[k] = reference.radius[cell[k].sphere] * reference.radius[cell[k].sphere];  // eq. (44): weight r^2
-    }
-    const math::Vec3<double> D = tessellation::power_center(x, w);  // eq. (47)
-    std::array<math::Vec3<double>, 4> F;                            // power center of the face opposite node k
-    F[0] = tessellation::power_center(x[1], x[2], x[3], w[1], w[2], w[3]);
-    F[1] = tessellation::power_center(x[0], x[2], x[3], w[0], w[2], w[3]);
-    F[2] = tessellation::power_center(x[0], x[1], x[3], w[0], w[1], w[3]);
-    F[3] = tessellation::power_center(x[0], x[1], x[2], w[0], w[1], w[2]);
+    // The points of satake.cpp (one function), in the same local coordinates about node 0.
+    const tessellation::PowerCell<double> pc = tessellation::power_cell(frame, cell, reference.radius);  // eqs. (44)-(47)
+    const auto& origin = pc.origin;
+    const auto& x = pc.x;
+    const auto& w = pc.w;
+    const auto& D = pc.D;
+    const auto& F = pc.F;
     for (std::size_t k = 0; k < 6; ++k) {
       const auto [i, j, a, b] = tessellation::cell_edges[k];
       const math::Vec3<double> p = tessellation::power_point(x[i], x[j], w[i], w[j]);

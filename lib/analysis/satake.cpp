@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lib/tessellation/cell_geometry.hpp"
+#include "lib/tessellation/power_cell.hpp"
 #include "lib/tessellation/selection_mask.hpp"
 
 namespace grainproof::analysis {
@@ -30,21 +31,12 @@ SatakeSystem<T>::SatakeSystem(const core::PointSet<T>& reference, const core::Se
       hull == SatakeHull::closed && reference_.boundary != core::Boundary::periodic && selection.kind == core::Selection::Kind::all;
   for (std::size_t c = 0; c < tess_.cells.size(); ++c) {
     const auto& cell = tess_.cells[c];
-    // Local coordinates about node 0: the cell's size sets the round-off, not its distance from the origin.
-    const math::Vec3<T> origin = frame_.position(cell[0]);
-    std::array<math::Vec3<T>, 4> x;
-    std::array<T, 4> w;
-    for (std::size_t k = 0; k < 4; ++k) {
-      x[k] = frame_.position(cell[k]) - origin;
-      w[k] = reference_.radius[cell[k].sphere] * reference_.radius[cell[k].sphere];  // eq. (44): weight r^2
-    }
+    const tessellation::PowerCell<T> pc = tessellation::power_cell(frame_, cell, reference_.radius);  // eqs. (44)-(47)
+    const auto& x = pc.x;
+    const auto& w = pc.w;
+    const auto& D = pc.D;
+    const auto& F = pc.F;
     cell_volume.add(tessellation::cell_geometry(x).volume);
-    const math::Vec3<T> D = tessellation::power_center(x, w);  // eq. (47) Dirichlet center
-    std::array<math::Vec3<T>, 4> F;                            // power center of the face opposite node k
-    F[0] = tessellation::power_center(x[1], x[2], x[3], w[1], w[2], w[3]);
-    F[1] = tessellation::power_center(x[0], x[2], x[3], w[0], w[2], w[3]);
-    F[2] = tessellation::power_center(x[0], x[1], x[3], w[0], w[1], w[3]);
-    F[3] = tessellation::power_center(x[0], x[1], x[2], w[0], w[1], w[2]);
     for (std::size_t k = 0; k < 6; ++k) {
       const auto [i, j, a, b] = tessellation::cell_edges[k];
       const math::Vec3<T> p = tessellation::power_point(x[i], x[j], w[i], w[j]);
