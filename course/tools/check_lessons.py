@@ -11,7 +11,7 @@ continues on the next line, as in bash), the lines after it up to the next "$ " 
 its expected standard output, compared verbatim (trailing whitespace of each line and trailing empty lines
 stripped; standard error is not compared, `2>&1` puts it in). The exit status must be 0, or N for a block
 `console exit=N`. All console blocks of one lesson run in order, in one scratch directory that starts as a copy
-of course/, with the directory of --grainproof first on PATH. Besides the commands, a lesson fails on:
+of course/ (the folder whose lessons/ holds the lesson; else the one beside this checker), with the directory of --grainproof first on PATH. Besides the commands, a lesson fails on:
 - an image or link to a relative path that does not exist (from the lesson's folder in the source tree);
 - a fence that is not closed, or an info string `console ...` other than `console` and `console exit=N`;
 - a number in the prose (outside fenced blocks) written with a decimal point and at least two significant
@@ -129,6 +129,12 @@ class Lesson:
                                "(numbers come from commands shown in the lesson)")
 
 
+def course_of(path):
+    """The course folder a lesson belongs to: the parent of its lessons/ folder (so a lesson of another checkout
+    runs with that checkout's data/ and figures/), else the course/ beside this checker."""
+    return path.parent.parent if path.parent.name == "lessons" else COURSE
+
+
 def normalise(lines):
     out = [s.rstrip() for s in lines]
     while out and out[-1] == "":
@@ -140,7 +146,7 @@ def run_lesson(lesson, grainproof, work, timeout, update):
     """Runs every command of the lesson in `work`; returns (errors, seconds, new lines if update)."""
     if work.exists():
         shutil.rmtree(work)
-    shutil.copytree(COURSE, work, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    shutil.copytree(course_of(lesson.path), work, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     env = dict(os.environ)
     env["PATH"] = str(Path(grainproof).resolve().parent) + os.pathsep + env.get("PATH", "/usr/bin:/bin")
     env["LC_ALL"] = "C"
