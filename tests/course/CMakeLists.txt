@@ -21,3 +21,7 @@ add_test(NAME course.checker_fails
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 ${GRAINPROOF_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR}/check_checker.py $<TARGET_FILE:grainproof> ${CMAKE_CURRENT_BINARY_DIR}/checker)
 set_tests_properties(course.checker_fails PROPERTIES LABELS quick TIMEOUT 120)
+# The PDF version (course/tools/md2tex.py) compiles as the reports' LaTeX does (tests/report/latex_check.sh).
+add_test(NAME course.pdf_compiles
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pdf_compiles.sh ${GRAINPROOF_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pdf)
+set_tests_properties(course.pdf_compiles PROPERTIES LABELS quick TIMEOUT 600 SKIP_RETURN_CODE 77)
