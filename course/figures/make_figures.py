@@ -3,6 +3,11 @@ snapshots (MercuryDPM 2D .data pairs, from seeded generators) into --data and th
 arguments, into course/figures/data/ and course/figures/ beside this script. The ctest cli.analyze_svg runs it into
 a scratch folder and compares every byte with the committed files, so a figure cannot go stale.
 
+The lessons' figures (LESSONS below) are drawn from DEM runs of the lessons' own scenes (course/data/<slug>/): each
+scene is run by `grainproof run` into a temporary folder and its first and last snapshots drawn by `grainproof
+analyze --svg`; the lesson shows the same two commands and compares its picture with the committed file (`cmp`),
+so its ctest (course.lesson.<slug>) fails when a figure is stale. A new lesson adds a row to LESSONS.
+
     /usr/bin/python3 course/figures/make_figures.py --grainproof build/release/lib/cli/grainproof
 
 Standard library only."""
@@ -11,6 +16,7 @@ import math
 import random
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -74,6 +80,36 @@ FIGURES = {
 }
 
 
+COURSE = HERE.parent
+# lesson figure -> (scene under course/, snapshot file of the run, options of grainproof analyze)
+LESSONS = {
+    "01-bagi-e11.svg": ("data/equivalent-continuum/disordered.toml", "grainproof.data",
+                        ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,contacts,box", "--svg-color", "bagi:e11"]),
+}
+
+
+def lesson_figures(grainproof, out):
+    """Runs each lesson scene once (in a temporary folder) and draws its figures into out."""
+    runs = {}
+    with tempfile.TemporaryDirectory(prefix="course-figures-") as tmp:
+        for fig, (scene, snap, opts) in LESSONS.items():
+            if scene not in runs:
+                d = Path(tmp) / f"run{len(runs)}"
+                p = subprocess.run([grainproof, "run", str(COURSE / scene), "--out", str(d)], capture_output=True, text=True)
+                if p.returncode != 0:
+                    print(f"grainproof run {scene}: exit {p.returncode}: {p.stderr.strip()}")
+                    return 1
+                runs[scene] = d
+            data = str(runs[scene] / snap)
+            cmd = [grainproof, "analyze", "--ref", data, "--cur", data, "--svg", str(out / fig)] + opts
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                print(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
+                return 1
+            print(out / fig)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--grainproof", required=True)
@@ -91,7 +127,7 @@ def main():
             print(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
             return 1
         print(out / fig)
-    return 0
+    return lesson_figures(a.grainproof, out)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,8 @@ of course/ (the folder whose lessons/ holds the lesson; else the one beside this
 - a fence that is not closed, or an info string `console ...` other than `console` and `console exit=N`;
 - a number in the prose (outside fenced blocks) written with a decimal point and at least two significant
   digits, or with an exponent (1.5, 0.25, 2e-3), that occurs nowhere in the lesson's console blocks: the
-  numbers of a lesson come from commands the reader can run, never typed by hand.
+  numbers of a lesson come from commands the reader can run, never typed by hand (section numbers, "sec. 2.3",
+  are not numbers).
 `--index` also checks (`--index-only`: only checks) course/README.md: every lesson is linked from it and every link in it exists.
 
 Reports the first difference of each lesson as `FILE:LINE: expected ... / got ...`. Exit 0 when every lesson
@@ -38,6 +39,7 @@ CONSOLE = re.compile(r"^console(?:\s+exit=(\d+))?$")
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 # a decimal number (1.5, -0.25, 3.0e-4) or one with an exponent (2e-3), not part of a dotted section number
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.\d+(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)(?![\w]|\.\d)")
+SECTION = re.compile(r"\b(?:secs?|sections?|ch|chapters?)\.?\s*(?:\d+(?:\.\d+)*\s*(?:,|and|-|to)\s*)*$", re.I)
 
 
 class Command:
@@ -121,7 +123,10 @@ class Lesson:
     def check_numbers(self):
         console = "\n".join(self.console_text)
         for no, text in self.prose:
-            for num in NUMBER.findall(text):
+            for m in NUMBER.finditer(text):
+                num = m.group(0)
+                if SECTION.search(text[max(0, m.start() - 40):m.start()]):
+                    continue  # a section number: sec. 2.3, secs. 2.2 and 2.4
                 digits = re.sub(r"[eE].*$", "", num).lstrip("+-").replace(".", "").lstrip("0")
                 if ("e" not in num.lower() and len(digits) < 2) or num in console:
                     continue

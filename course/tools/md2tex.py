@@ -37,7 +37,7 @@ def escape(text, where, code=False):
     for ch in text:
         if ch in SPECIAL:
             out.append(SPECIAL[ch])
-        elif ord(ch) < 128:
+        elif ord(ch) < 128 or ch in "\x01\x02":
             out.append(ch)
         elif ch in UNICODE:
             out.append(UNICODE[ch])
@@ -122,7 +122,8 @@ def escape_url(url):
 
 
 def emphasis(text, where):
-    """**bold** and *italic* in text free of code and math."""
+    """**bold** and *italic* in text free of code and math; straight double quotes as TeX's ``...''."""
+    text = re.sub(r'(^|[\s(\[])"', "\\1\x01", text).replace('"', "\x02")
     parts = re.split(r"(\*\*[^*]+\*\*|(?<![\w*])\*[^*\s][^*]*(?<!\s)\*(?![\w*]))", text)
     out = []
     for p in parts:
@@ -132,7 +133,7 @@ def emphasis(text, where):
             out.append("\\emph{" + escape(p[1:-1], where) + "}")
         else:
             out.append(escape(p, where))
-    return "".join(out)
+    return "".join(out).replace("\x01", "``").replace("\x02", "''")
 
 
 class Converter:
@@ -245,8 +246,7 @@ class Converter:
                 self.solutions.append((details[0], label, "".join(target)))
                 details = None
                 target = out
-                target.append(f"\\emph{{{escape(self.solutions[-1][0], where(i))}: Section~\\ref{{{label}}}, "
-                              f"p.~\\pageref{{{label}}}.}}\n")
+                target.append(f"\\emph{{{escape(self.solutions[-1][0], where(i))} {k}: page~\\pageref{{{label}}}.}}\n")
                 i += 1
                 continue
             h = re.match(r"^(#{1,6})\s+(.*)$", line)
@@ -255,7 +255,8 @@ class Converter:
                 level = len(h.group(1))
                 if level > 3:
                     raise Error(f"{where(i)}: heading level {level}: use #, ## or ###")
-                target.append(f"\\{levels[level]}{{{inline(h.group(2), where(i))}}}\n")
+                title = re.sub(r"^\d\d\s+", "", h.group(2)) if level == 1 else h.group(2)  # "01 Title": LaTeX numbers it
+                target.append(f"\\{levels[level]}{{{inline(title, where(i))}}}\n")
                 if level == 1:
                     target.append(f"\\label{{{self.tag}}}\n")
                 i += 1
