@@ -85,6 +85,7 @@ COURSE = HERE.parent
 LESSONS = {
     "01-bagi-e11.svg": ("data/equivalent-continuum/disordered.toml", "grainproof.data",
                         ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,contacts,box", "--svg-color", "bagi:e11"]),
+    "02-disks-ids.svg": ("data/bestfit/disordered.toml", "grainproof.data", ["--svg-layers", "particles,contacts,box,ids"]),
 }
 
 

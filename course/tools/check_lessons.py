@@ -140,6 +140,11 @@ def course_of(path):
     return path.parent.parent if path.parent.name == "lessons" else COURSE
 
 
+def tail(text, lines=6):
+    """The last lines of a command's standard error (a Python traceback ends with its message)."""
+    return "\n  ".join(text.strip().split("\n")[-lines:])
+
+
 def normalise(lines):
     out = [s.rstrip() for s in lines]
     while out and out[-1] == "":
@@ -171,7 +176,7 @@ def run_lesson(lesson, grainproof, work, timeout, update):
             replace[cmd.line] = got
             if p.returncode != cmd.exit:
                 errors.append(f"{lesson.path}:{cmd.line}: '{cmd.text}' exited {p.returncode}, the lesson expects "
-                              f"{cmd.exit}" + (f"\n  stderr: {p.stderr.strip()[:2000]}" if p.stderr.strip() else ""))
+                              f"{cmd.exit}" + (f"\n  stderr: {tail(p.stderr)}" if p.stderr.strip() else ""))
             exp = normalise([t for _, t in cmd.expected])
             for k in range(max(len(exp), len(got))):
                 e = exp[k] if k < len(exp) else None
@@ -182,7 +187,7 @@ def run_lesson(lesson, grainproof, work, timeout, update):
                     errors.append(f"{lesson.path}:{line}: output of '{cmd.text}' differs at its line {k + 1}:\n"
                                   f"  expected: {'(nothing)' if e is None else repr(e)}\n"
                                   f"  got:      {'(nothing)' if g is None else repr(g)}"
-                                  + (f"\n  stderr: {p.stderr.strip()[:2000]}" if p.stderr.strip() else ""))
+                                  + (f"\n  stderr: {tail(p.stderr)}" if p.stderr.strip() else ""))
                     break
             if errors and not update:
                 return errors, time.monotonic() - t0, None

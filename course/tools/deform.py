@@ -5,7 +5,8 @@ writes them) by a chosen field and write the result as a new .data file, for exp
 
 u = H (x - c) with c the box centre (--gradient, rows separated by ';', 2x2 or 3x3), then a rigid rotation by THETA
 radians about c (in the x-y plane; the exact finite rotation), then an independent uniform random displacement
-in [-EPS, EPS] per coordinate (Python's random.Random(S), the same bytes on every machine). The box and the radii
+in [-EPS, EPS] per coordinate (Python's random.Random(S), the same bytes on every machine), then a rigid
+translation (--translate 'tx,ty'). The box and the radii
 are kept, so analyse the pair with --boundary open unless H is that of the box. Positions are written with
 repr() (17 significant digits). Standard library only; exit 2 on a file that is not a .data snapshot."""
 import argparse
@@ -20,6 +21,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--gradient", default=None)
     ap.add_argument("--rotate", type=float, default=0.0)
+    ap.add_argument("--translate", default=None, help="'tx,ty' (3D: 'tx,ty,tz'): a rigid translation, added last")
     ap.add_argument("--noise", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--time", type=float, default=1.0, help="the time written into the header (default 1)")
@@ -54,6 +56,8 @@ def main():
             y[0], y[1] = c[0] + cs * d[0] - sn * d[1], c[1] + sn * d[0] + cs * d[1]
         if a.noise:
             y = [v + rng.uniform(-a.noise, a.noise) for v in y]
+        if a.translate:
+            y = [v + float(t) for v, t in zip(y, a.translate.split(","))]
         out.append(" ".join([repr(v) for v in y] + f[dim:]))
     open(a.out, "w").write("\n".join(out) + "\n")
     return 0
