@@ -86,6 +86,7 @@ LESSONS = {
     "01-bagi-e11.svg": ("data/equivalent-continuum/disordered.toml", "grainproof.data",
                         ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,contacts,box", "--svg-color", "bagi:e11"]),
     "02-disks-ids.svg": ("data/bestfit/disordered.toml", "grainproof.data", ["--svg-layers", "particles,contacts,box,ids"]),
+    "03-contacts.svg": ("data/liao/disordered.toml", "grainproof.data", ["--svg-layers", "particles,contacts,box,ids"]),
 }
 
 

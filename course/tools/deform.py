@@ -6,7 +6,8 @@ writes them) by a chosen field and write the result as a new .data file, for exp
 u = H (x - c) with c the box centre (--gradient, rows separated by ';', 2x2 or 3x3), then a rigid rotation by THETA
 radians about c (in the x-y plane; the exact finite rotation), then an independent uniform random displacement
 in [-EPS, EPS] per coordinate (Python's random.Random(S), the same bytes on every machine), then a rigid
-translation (--translate 'tx,ty'). The box and the radii
+translation (--translate 'tx,ty'); --spin PHI turns every disk about its own centre by PHI (its angleZ, which
+Liao's definition reads). The box and the radii
 are kept, so analyse the pair with --boundary open unless H is that of the box. Positions are written with
 repr() (17 significant digits). Standard library only; exit 2 on a file that is not a .data snapshot."""
 import argparse
@@ -22,6 +23,8 @@ def main():
     ap.add_argument("--gradient", default=None)
     ap.add_argument("--rotate", type=float, default=0.0)
     ap.add_argument("--translate", default=None, help="'tx,ty' (3D: 'tx,ty,tz'): a rigid translation, added last")
+    ap.add_argument("--spin", type=float, default=None,
+                    help="2D: add this angle (rad) to every disk's orientation angleZ (column 6), e.g. with --rotate")
     ap.add_argument("--noise", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--time", type=float, default=1.0, help="the time written into the header (default 1)")
@@ -58,7 +61,13 @@ def main():
             y = [v + rng.uniform(-a.noise, a.noise) for v in y]
         if a.translate:
             y = [v + float(t) for v, t in zip(y, a.translate.split(","))]
-        out.append(" ".join([repr(v) for v in y] + f[dim:]))
+        rest = f[dim:]
+        if a.spin is not None:
+            if dim != 2:
+                print("deform.py: --spin is for 2D files (3D orientations are Euler angles)", file=sys.stderr)
+                return 2
+            rest[3] = repr(float(rest[3]) + a.spin)
+        out.append(" ".join([repr(v) for v in y] + rest))
     open(a.out, "w").write("\n".join(out) + "\n")
     return 0
 
