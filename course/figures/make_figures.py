@@ -87,6 +87,10 @@ LESSONS = {
                         ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,contacts,box", "--svg-color", "bagi:e11"]),
     "02-disks-ids.svg": ("data/bestfit/disordered.toml", "grainproof.data", ["--svg-layers", "particles,contacts,box,ids"]),
     "03-contacts.svg": ("data/liao/disordered.toml", "grainproof.data", ["--svg-layers", "particles,contacts,box,ids"]),
+    "04-open-hex2d.svg": ("data/cambou/hex2d.toml", "grainproof.data",
+                          ["--boundary", "open", "--svg-layers", "particles,delaunay,contacts"]),
+    "04-contacts-delaunay.svg": ("data/cambou/disordered.toml", "grainproof.data",
+                                 ["--svg-layers", "particles,delaunay,contacts,box"]),
 }
 
 
