@@ -91,6 +91,8 @@ LESSONS = {
                           ["--boundary", "open", "--svg-layers", "particles,delaunay,contacts"]),
     "04-contacts-delaunay.svg": ("data/cambou/disordered.toml", "grainproof.data",
                                  ["--svg-layers", "particles,delaunay,contacts,box"]),
+    "05-edge-vectors.svg": ("data/bagi/lattice2d.toml", "grainproof.data",
+                            ["--svg-layers", "particles,delaunay,box,ids", "--svg-edge", "15-16"]),
 }
 
 
