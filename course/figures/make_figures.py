@@ -93,6 +93,8 @@ LESSONS = {
                                  ["--svg-layers", "particles,delaunay,contacts,box"]),
     "05-edge-vectors.svg": ("data/bagi/lattice2d.toml", "grainproof.data",
                             ["--svg-layers", "particles,delaunay,box,ids", "--svg-edge", "15-16"]),
+    "06-power-14-53.svg": ("data/satake/disordered.toml", "grainproof.data",
+                           ["--svg-layers", "particles,power,delaunay,box,ids", "--svg-edge", "14-53"]),
 }
 
 
