@@ -81,7 +81,16 @@ FIGURES = {
 
 
 COURSE = HERE.parent
-# lesson figure -> (scene under course/, snapshot file of the run, options of grainproof analyze)
+def hcp_layers(run, tmp):
+    """Lesson 07: the lowest A and B layers of the HCP run, projected to a 2D pair (data/hcp-internal-shift/layers.py)."""
+    ref, cur = tmp / "ab_ref.data", tmp / "ab_cur.data"
+    subprocess.run([sys.executable, str(COURSE / "data/hcp-internal-shift/layers.py"), str(run / "grainproof.data"), str(ref),
+                    str(cur)], check=True, capture_output=True)
+    return ref, cur
+
+
+# lesson figure -> (scene under course/, snapshot file of the run or a function (run dir, temporary dir) -> (ref, cur)
+# making the pair from the run, options of grainproof analyze)
 LESSONS = {
     "01-bagi-e11.svg": ("data/equivalent-continuum/disordered.toml", "grainproof.data",
                         ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,contacts,box", "--svg-color", "bagi:e11"]),
@@ -95,6 +104,8 @@ LESSONS = {
                             ["--svg-layers", "particles,delaunay,box,ids", "--svg-edge", "15-16"]),
     "06-power-14-53.svg": ("data/satake/disordered.toml", "grainproof.data",
                            ["--svg-layers", "particles,power,delaunay,box,ids", "--svg-edge", "14-53"]),
+    "07-ab-layers-e22.svg": ("data/hcp-internal-shift/hcp_y_384.toml", hcp_layers,
+                             ["--strain", "bagi", "--svg-layers", "color,delaunay,particles,box", "--svg-color", "bagi:e22"]),
 }
 
 
@@ -110,8 +121,11 @@ def lesson_figures(grainproof, out):
                     print(f"grainproof run {scene}: exit {p.returncode}: {p.stderr.strip()}")
                     return 1
                 runs[scene] = d
-            data = str(runs[scene] / snap)
-            cmd = [grainproof, "analyze", "--ref", data, "--cur", data, "--svg", str(out / fig)] + opts
+            if callable(snap):
+                ref, cur = (str(p) for p in snap(runs[scene], Path(tmp)))
+            else:
+                ref = cur = str(runs[scene] / snap)
+            cmd = [grainproof, "analyze", "--ref", ref, "--cur", cur, "--svg", str(out / fig)] + opts
             p = subprocess.run(cmd, capture_output=True, text=True)
             if p.returncode != 0:
                 print(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
