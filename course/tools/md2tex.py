@@ -1,7 +1,7 @@
 """The course as one LaTeX document for printing: course/README.md (the introduction) and course/lessons/*.md, in
 order, into OUT/course.tex, with every SVG figure converted to PDF by `rsvg-convert -f pdf` into OUT/figures/.
 
-    /usr/bin/python3 course/tools/md2tex.py --out build/release/course && (cd build/release/course && latexmk -pdf course.tex)
+    /usr/bin/python3 course/tools/md2tex.py --out build/course && (cd build/course && latexmk -pdf course.tex)
 
 It reads the Markdown subset of the lesson convention (course/README.md) and nothing else: headings (#, ##, ###),
 paragraphs, **bold**, *italic*, `code`, fenced blocks (console blocks as printed terminal sessions), pipe tables,
@@ -369,7 +369,10 @@ def main():
         intro = Converter(out, "intro")
         readme = COURSE / "README.md"
         body = intro.convert(readme.relative_to(COURSE.parent), readme.read_text(encoding="utf-8"), "section")
-        parts.append(body.replace("\\section{", "\\section*{", 1).replace("\\label{intro}\n", "", 1))
+        # the introduction unnumbered (the lessons are sections 1, 2, ...), its parts still in the contents
+        body = re.sub(r"\\(section|subsection)\{(.*)\}\n",
+                      lambda m: f"\\{m.group(1)}*{{{m.group(2)}}}\n\\addcontentsline{{toc}}{{{m.group(1)}}}{{{m.group(2)}}}\n", body)
+        parts.append(body.replace("\\label{intro}\n", "", 1))
         for k, lesson in enumerate(lessons, start=1):
             c = Converter(out, f"lesson{k}")
             text = lesson.read_text(encoding="utf-8")
