@@ -39,6 +39,7 @@ CONSOLE = re.compile(r"^console(?:\s+exit=(\d+))?$")
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 # a decimal number (1.5, -0.25, 3.0e-4) or one with an exponent (2e-3), not part of a dotted section number
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.\d+(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)(?![\w]|\.\d)")
+CODE = re.compile(r"(`+)[^`].*?\1")  # a code span: a link inside it is text
 SECTION = re.compile(r"\b(?:secs?|sections?|ch|chapters?)\.?\s*(?:\d+(?:\.\d+)*\s*(?:,|and|-|to)\s*)*$", re.I)
 
 
@@ -113,7 +114,7 @@ class Lesson:
 
     def check_links(self):
         for no, text in self.prose:
-            for target in LINK.findall(text):
+            for target in LINK.findall(CODE.sub("", text)):
                 if re.match(r"^[a-z]+:", target) or target.startswith("#"):
                     continue
                 path = (self.path.parent / target.split("#")[0]).resolve()
@@ -228,7 +229,7 @@ def check_index(lessons):
     text = readme.read_text(encoding="utf-8")
     linked = set()
     for no, line in enumerate(text.split("\n"), start=1):
-        for target in LINK.findall(line):
+        for target in LINK.findall(CODE.sub("", line)):
             if re.match(r"^[a-z]+:", target) or target.startswith("#"):
                 continue
             path = (readme.parent / target.split("#")[0]).resolve()
@@ -246,7 +247,8 @@ def main():
     ap.add_argument("--grainproof", required=True, help="the built grainproof executable")
     ap.add_argument("--lesson", action="append", help="a lesson file (repeatable; default: course/lessons/*.md)")
     ap.add_argument("--work", help="scratch root (one folder per lesson; default: a temporary folder, removed)")
-    ap.add_argument("--timeout", type=float, default=120.0, help="seconds per command (default 120)")
+    ap.add_argument("--timeout", type=float, default=240.0,
+                    help="seconds per command (default 240: a lesson's slowest command takes ~10 s, ~10x on a loaded machine)")
     ap.add_argument("--update", action="store_true", help="rewrite the expected outputs with what was printed")
     ap.add_argument("--index", action="store_true", help="also check that course/README.md links every lesson")
     ap.add_argument("--index-only", action="store_true", help="check only course/README.md, run no lesson")

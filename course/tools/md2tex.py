@@ -144,7 +144,7 @@ class Converter:
         self.figures = []
 
     def figure(self, caption, target, src, where):
-        svg = (src.parent / target).resolve()
+        svg = ((COURSE.parent / src).parent / target).resolve()  # src: relative to the checkout (or absolute)
         if not svg.exists():
             raise Error(f"{where}: the image {target} does not exist")
         if svg.suffix == ".svg":

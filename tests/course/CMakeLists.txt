@@ -9,7 +9,7 @@ foreach(lesson ${GP_COURSE_LESSONS})
     COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 ${GRAINPROOF_PYTHON}
             ${PROJECT_SOURCE_DIR}/course/tools/check_lessons.py --grainproof $<TARGET_FILE:grainproof>
             --lesson ${lesson} --work ${CMAKE_CURRENT_BINARY_DIR}/lessons)
-  set_tests_properties(course.lesson.${slug} PROPERTIES LABELS quick TIMEOUT 300)
+  set_tests_properties(course.lesson.${slug} PROPERTIES LABELS quick TIMEOUT 900)
 endforeach()
 # The index links every lesson and every link in it exists.
 add_test(NAME course.index
@@ -20,7 +20,7 @@ set_tests_properties(course.index PROPERTIES LABELS quick TIMEOUT 60)
 add_test(NAME course.checker_fails
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 ${GRAINPROOF_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR}/check_checker.py $<TARGET_FILE:grainproof> ${CMAKE_CURRENT_BINARY_DIR}/checker)
-set_tests_properties(course.checker_fails PROPERTIES LABELS quick TIMEOUT 120)
+set_tests_properties(course.checker_fails PROPERTIES LABELS quick TIMEOUT 300)
 # The PDF version (course/tools/md2tex.py) compiles as the reports' LaTeX does (tests/report/latex_check.sh).
 add_test(NAME course.pdf_compiles
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pdf_compiles.sh ${GRAINPROOF_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pdf)

@@ -23,7 +23,8 @@ def check(ok, what):
 
 GOOD = """# A planted lesson
 
-The snapshot has 0.25 of its 1.5e-3 in the prose, both printed below; 0.5 and 7 need no command.
+The snapshot has 0.25 of its 1.5e-3 in the prose, both printed below; 0.5 and 7 need no command, nor sec. 2.3.1;
+an image in code, `![x](../figures/none.svg)`, is text.
 
 ```console
 $ echo 0.25 1.5e-3
