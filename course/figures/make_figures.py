@@ -6,12 +6,14 @@ a scratch folder and compares every byte with the committed files, so a figure c
 The lessons' figures (LESSONS below) are drawn from DEM runs of the lessons' own scenes (course/data/<slug>/): each
 scene is run by `grainproof run` into a temporary folder and its first and last snapshots drawn by `grainproof
 analyze --svg`; the lesson shows the same two commands and compares its picture with the committed file (`cmp`),
-so its ctest (course.lesson.<slug>) fails when a figure is stale. A new lesson adds a row to LESSONS.
+so its ctest (course.lesson.<slug>) fails when a figure is stale. A new lesson adds a row to LESSONS, or to the
+LESSONS_* dict of a course/figures/lessons_*.py of its own (merged by more_lessons()).
 
     /usr/bin/python3 course/figures/make_figures.py --grainproof build/release/lib/cli/grainproof
 
 Standard library only."""
 import argparse
+import importlib
 import math
 import random
 import subprocess
@@ -109,11 +111,27 @@ LESSONS = {
 }
 
 
+def more_lessons():
+    """LESSONS plus the rows of every course/figures/lessons_*.py (a dict named LESSONS_* in each: the figures of
+    lessons written elsewhere, e.g. lessons_08_14.py), so a set of lessons adds its figures without editing this file."""
+    rows = dict(LESSONS)
+    sys.path.insert(0, str(HERE))
+    for path in sorted(HERE.glob("lessons_*.py")):
+        module = importlib.import_module(path.stem)
+        for name, value in vars(module).items():
+            if name.startswith("LESSONS") and isinstance(value, dict):
+                clash = set(rows) & set(value)
+                if clash:
+                    raise SystemExit(f"make_figures.py: {path.name}: {sorted(clash)[0]} is drawn twice")
+                rows.update(value)
+    return rows
+
+
 def lesson_figures(grainproof, out):
     """Runs each lesson scene once (in a temporary folder) and draws its figures into out."""
     runs = {}
     with tempfile.TemporaryDirectory(prefix="course-figures-") as tmp:
-        for fig, (scene, snap, opts) in LESSONS.items():
+        for fig, (scene, snap, opts) in more_lessons().items():
             if scene not in runs:
                 d = Path(tmp) / f"run{len(runs)}"
                 p = subprocess.run([grainproof, "run", str(COURSE / scene), "--out", str(d)], capture_output=True, text=True)

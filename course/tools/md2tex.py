@@ -89,7 +89,9 @@ def inline(text, where):
                 if j >= n:
                     raise Error(f"{where}: an unclosed $ (write a dollar sign in code)")
                 flush()
-                out.append("$" + check_math(text[i + 1:j], where) + "$")
+                math = check_math(text[i + 1:j], where)
+                # an environment (a matrix) inside inline math cannot break across lines: display it
+                out.append(f"\\[{math}\\]" if "\\begin{" in math else "$" + math + "$")
                 i = j + 1
         elif c == "!" and text.startswith("![", i):
             raise Error(f"{where}: an image inside a paragraph: put it on a line of its own")
@@ -171,8 +173,14 @@ class Converter:
         for k, r in enumerate(body):
             if len(r) != ncol:
                 raise Error(f"{where}: table row {k + 1} has {len(r)} cells, the header {ncol}")
-        width = [max(len(r[c]) for r in [head] + body) for c in range(ncol)]
-        width = [min(max(w, 4), 60) for w in width]
+        # column widths in characters of \small text (~80 to a line): each column at least its longest word (which
+        # cannot break; header words are bold, ~10 % wider), the rest of the line shared by how much more each wants
+        word = [max([int(len(w) * 1.1) + 1 for w in head[c].split()] + [len(w) + 1 for r in body for w in r[c].split()] + [4])
+                for c in range(ncol)]
+        want = [min(max(len(r[c]) for r in [head] + body), 40) for c in range(ncol)]
+        extra = max(0, 80 - sum(word))
+        more = [max(0, want[c] - word[c]) for c in range(ncol)]
+        width = [word[c] + (extra * more[c] / sum(more) if sum(more) else extra / ncol) for c in range(ncol)]
         total = sum(width)
         spec = "".join(f">{{\\raggedright\\arraybackslash}}p{{{0.98 * w / total:.3f}\\dimexpr\\linewidth-{2 * ncol}\\tabcolsep\\relax}}"
                        for w in width)
@@ -344,6 +352,7 @@ PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
 \usepackage{booktabs,longtable,array}
 \usepackage{xcolor}
 \usepackage{fvextra}
+\usepackage[justification=raggedright,singlelinecheck=true]{caption}
 \usepackage[hidelinks]{hyperref}
 \setlength{\parindent}{0pt}
 \setlength{\parskip}{0.5em}
