@@ -120,7 +120,7 @@ def more_lessons():
         module = importlib.import_module(path.stem)
         for name, value in vars(module).items():
             if name.startswith("LESSONS") and isinstance(value, dict):
-                clash = set(rows) & set(value)
+                clash = {k for k in set(rows) & set(value) if rows[k] != value[k]}  # the same row twice is one row
                 if clash:
                     raise SystemExit(f"make_figures.py: {path.name}: {sorted(clash)[0]} is drawn twice")
                 rows.update(value)
