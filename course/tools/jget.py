@@ -3,7 +3,7 @@ tools/jget.py PATH...` prints, one line per PATH, `PATH = VALUE`. A PATH is dott
 (`strain.bagi.gradient`, `strain.bagi.gradient.0.0`, `cells.bagi.3.vertices`); a number is printed with --sig
 significant digits (default 6, %g style), a list of numbers as [a, b, ...], a matrix row by row. With --zero EPS
 every number of magnitude below EPS prints as 0: round-off (1e-20 where the exact value is 0) is not a result,
-and its digits change with the compiler. `-` reads a file instead of standard input: --file F. Standard library
+and its digits change with the compiler. --file F reads F instead of standard input. Standard library
 only; exit 2 on a path that does not exist, naming it and the keys there."""
 import argparse
 import json
