@@ -247,8 +247,8 @@ def main():
     ap.add_argument("--grainproof", required=True, help="the built grainproof executable")
     ap.add_argument("--lesson", action="append", help="a lesson file (repeatable; default: course/lessons/*.md)")
     ap.add_argument("--work", help="scratch root (one folder per lesson; default: a temporary folder, removed)")
-    ap.add_argument("--timeout", type=float, default=240.0,
-                    help="seconds per command (default 240: a lesson's slowest command takes ~10 s, ~10x on a loaded machine)")
+    ap.add_argument("--timeout", type=float, default=600.0,
+                    help="seconds per command (default 600: the slowest, theory --json, takes ~10 s; a loaded machine ran it 25x slower)")
     ap.add_argument("--update", action="store_true", help="rewrite the expected outputs with what was printed")
     ap.add_argument("--index", action="store_true", help="also check that course/README.md links every lesson")
     ap.add_argument("--index-only", action="store_true", help="check only course/README.md, run no lesson")

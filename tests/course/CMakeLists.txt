@@ -9,7 +9,7 @@ foreach(lesson ${GP_COURSE_LESSONS})
     COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 ${GRAINPROOF_PYTHON}
             ${PROJECT_SOURCE_DIR}/course/tools/check_lessons.py --grainproof $<TARGET_FILE:grainproof>
             --lesson ${lesson} --work ${CMAKE_CURRENT_BINARY_DIR}/lessons)
-  set_tests_properties(course.lesson.${slug} PROPERTIES LABELS quick TIMEOUT 900)
+  set_tests_properties(course.lesson.${slug} PROPERTIES LABELS quick TIMEOUT 1500)
 endforeach()
 # The index links every lesson and every link in it exists.
 add_test(NAME course.index
