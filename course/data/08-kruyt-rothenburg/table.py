@@ -7,6 +7,7 @@
                                                                   the largest difference of their gradients
     python3 data/08-kruyt-rothenburg/table.py cell NAME ID,ID,..  the cell with these vertices (any rotation)
     python3 data/08-kruyt-rothenburg/table.py spread NAME         the smallest and largest e11 of NAME's cells
+    python3 data/08-kruyt-rothenburg/table.py means NAME          NAME's cell gradients averaged: plain and area-weighted
     python3 data/08-kruyt-rothenburg/table.py with NAME ID        the cells of NAME that have disk ID as a vertex
     python3 data/08-kruyt-rothenburg/table.py theory-kr           (on `grainproof theory --json --lattice L`) the
                                                                   exact g, h of each contact and sum l (x) h
@@ -84,6 +85,15 @@ def main():
     elif what == "spread":
         e = [c["gradient"][0][0] for c in d["cells"][args[0]]]
         print(f"{args[0]}: e11 of the cells from {min(e):.6e} to {max(e):.6e}")
+    elif what == "means":
+        cells = d["cells"][args[0]]
+        total = sum(c["area"] for c in cells)
+        plain = [sum(flat(c["gradient"])[k] for c in cells) / len(cells) for k in range(4)]
+        weighted = [sum(c["area"] * flat(c["gradient"])[k] for c in cells) / total for k in range(4)]
+        scale = max(abs(x) for x in plain + weighted)
+        print(f"{args[0]}: the mean of the gradients of its {len(cells)} cells, e11 e12 e21 e22")
+        print("  plain mean          " + "  ".join(fmt(x, scale) for x in plain))
+        print("  weighted by area    " + "  ".join(fmt(x, scale) for x in weighted))
     elif what == "with":
         cells = [c["vertices"] for c in d["cells"][args[0]] if int(args[1]) in c["vertices"]]
         print(f"{args[0]}: {len(cells)} cells with disk {args[1]}" + (":" if cells else ""))
