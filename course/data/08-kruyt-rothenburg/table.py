@@ -8,6 +8,7 @@
     python3 data/08-kruyt-rothenburg/table.py cell NAME ID,ID,..  the cell with these vertices (any rotation)
     python3 data/08-kruyt-rothenburg/table.py spread NAME         the smallest and largest e11 of NAME's cells
     python3 data/08-kruyt-rothenburg/table.py means NAME          NAME's cell gradients averaged: plain and area-weighted
+    python3 data/08-kruyt-rothenburg/table.py compare OTHER.json  each definition in both: same or changed
     python3 data/08-kruyt-rothenburg/table.py with NAME ID        the cells of NAME that have disk ID as a vertex
     python3 data/08-kruyt-rothenburg/table.py theory-kr           (on `grainproof theory --json --lattice L`) the
                                                                   exact g, h of each contact and sum l (x) h
@@ -94,6 +95,16 @@ def main():
         print(f"{args[0]}: the mean of the gradients of its {len(cells)} cells, e11 e12 e21 e22")
         print("  plain mean          " + "  ".join(fmt(x, scale) for x in plain))
         print("  weighted by area    " + "  ".join(fmt(x, scale) for x in weighted))
+    elif what == "compare":
+        other = json.load(open(args[0]))["strain"]
+        for n in [n for n in ORDER if n in d["strain"] and n in other]:
+            a, b = flat(d["strain"][n]["gradient"]), flat(other[n]["gradient"])
+            scale = max(abs(x) for x in a + b) or 1.0
+            diff = max(abs(x - y) for x, y in zip(a, b))
+            va, vb = d["strain"][n]["volume"], other[n]["volume"]
+            area = "same area" if abs(va - vb) <= 1e-12 * abs(va) else "other area"
+            verdict = "same" if diff <= 1e-12 * scale else f"changed by up to {diff:.3e}"
+            print(f"{n:16s} {verdict} ({area}, n_used {d['strain'][n]['n_used']} -> {other[n]['n_used']})")
     elif what == "with":
         cells = [c["vertices"] for c in d["cells"][args[0]] if int(args[1]) in c["vertices"]]
         print(f"{args[0]}: {len(cells)} cells with disk {args[1]}" + (":" if cells else ""))
