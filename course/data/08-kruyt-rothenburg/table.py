@@ -26,6 +26,10 @@ def fmt(x, scale):
     return "0" if abs(x) <= 1e-12 * scale else f"{x:.6e}"
 
 
+def area(v):
+    return "none" if v is None else f"{v:.6e}"  # an open packing gives best-fit, Liao, Cambou no area
+
+
 def flat(g):
     return [g[0][0], g[0][1], g[1][0], g[1][1]]
 
@@ -34,7 +38,7 @@ def strains(d, names):
     s = d["strain"]
     names = names or [n for n in ORDER if n in s]
     scale = max(abs(x) for n in names for x in flat(s[n]["gradient"])) or 1.0
-    rows = [[n, str(s[n]["n_used"]), f"{s[n]['volume']:.6e}"] + [fmt(x, scale) for x in flat(s[n]["gradient"])]
+    rows = [[n, str(s[n]["n_used"]), area(s[n]["volume"])] + [fmt(x, scale) for x in flat(s[n]["gradient"])]
             for n in names]
     head = ["definition", "n_used", "area", "e11", "e12", "e21", "e22"]
     w = [max(len(r[k]) for r in rows + [head]) for k in range(len(head))]
@@ -71,6 +75,9 @@ def main():
         scale = max(abs(x) for c in a.values() for x in flat(c["gradient"]))
         diff = max((abs(x - y) for k in common for x, y in zip(flat(a[k]["gradient"]), flat(b[k]["gradient"]))), default=0)
         print(f"{args[0]}: {len(a)} cells, {args[1]}: {len(b)} cells, {len(common)} with the same vertices")
+        if not common:
+            print("no cell in common: nothing to compare cell by cell")
+            return
         verdict = "below 1e-12 of the largest entry (round-off)" if diff <= 1e-12 * scale else f"{diff:.3e}"
         print(f"largest |difference| of their gradients: {verdict}")
     elif what == "cell":
@@ -102,7 +109,8 @@ def main():
             scale = max(abs(x) for x in a + b) or 1.0
             diff = max(abs(x - y) for x, y in zip(a, b))
             va, vb = d["strain"][n]["volume"], other[n]["volume"]
-            area = "same area" if abs(va - vb) <= 1e-12 * abs(va) else "other area"
+            same = va == vb or (va is not None and vb is not None and abs(va - vb) <= 1e-12 * abs(va))
+            area = "same area" if same else "other area"
             verdict = "same" if diff <= 1e-12 * scale else f"changed by up to {diff:.3e}"
             print(f"{n:16s} {verdict} ({area}, n_used {d['strain'][n]['n_used']} -> {other[n]['n_used']})")
     elif what == "with":
