@@ -9,6 +9,8 @@
     python3 data/08-kruyt-rothenburg/table.py spread NAME         the smallest and largest e11 of NAME's cells
     python3 data/08-kruyt-rothenburg/table.py means NAME          NAME's cell gradients averaged: plain and area-weighted
     python3 data/08-kruyt-rothenburg/table.py compare OTHER.json  each definition in both: same or changed
+    python3 data/08-kruyt-rothenburg/table.py groups              the definitions whose gradients agree (1e-12)
+    python3 data/08-kruyt-rothenburg/table.py invariants          e11 + e22, (e12 + e21)/2, (e21 - e12)/2
     python3 data/08-kruyt-rothenburg/table.py with NAME ID        the cells of NAME that have disk ID as a vertex
     python3 data/08-kruyt-rothenburg/table.py theory-kr           (on `grainproof theory --json --lattice L`) the
                                                                   exact g, h of each contact and sum l (x) h
@@ -113,6 +115,27 @@ def main():
             area = "same area" if same else "other area"
             verdict = "same" if diff <= 1e-12 * scale else f"changed by up to {diff:.3e}"
             print(f"{n:16s} {verdict} ({area}, n_used {d['strain'][n]['n_used']} -> {other[n]['n_used']})")
+    elif what == "groups":
+        s = d["strain"]
+        names = [n for n in ORDER if n in s]
+        scale = max(abs(x) for n in names for x in flat(s[n]["gradient"])) or 1.0
+        groups = []
+        for n in names:
+            for g in groups:
+                if max(abs(x - y) for x, y in zip(flat(s[n]["gradient"]), flat(s[g[0]]["gradient"]))) <= 1e-12 * scale:
+                    g.append(n)
+                    break
+            else:
+                groups.append([n])
+        for g in groups:
+            print(" = ".join(g))
+    elif what == "invariants":
+        s = d["strain"]
+        names = [n for n in ORDER if n in s]
+        print(f"{'definition':16s}  {'e11 + e22':>13s}  {'(e12 + e21)/2':>13s}  {'(e21 - e12)/2':>13s}")
+        for n in names:
+            g = s[n]["gradient"]
+            print(f"{n:16s}  {g[0][0] + g[1][1]:13.6e}  {(g[0][1] + g[1][0]) / 2:13.6e}  {(g[1][0] - g[0][1]) / 2:13.6e}")
     elif what == "with":
         cells = [c["vertices"] for c in d["cells"][args[0]] if int(args[1]) in c["vertices"]]
         print(f"{args[0]}: {len(cells)} cells with disk {args[1]}" + (":" if cells else ""))
