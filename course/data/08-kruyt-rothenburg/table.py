@@ -11,6 +11,7 @@
     python3 data/08-kruyt-rothenburg/table.py compare OTHER.json  each definition in both: same or changed
     python3 data/08-kruyt-rothenburg/table.py groups              the definitions whose gradients agree (1e-12)
     python3 data/08-kruyt-rothenburg/table.py invariants          e11 + e22, (e12 + e21)/2, (e21 - e12)/2
+    python3 data/08-kruyt-rothenburg/table.py exact A,B,C,D       each definition against the gradient [[A, B], [C, D]]
     python3 data/08-kruyt-rothenburg/table.py with NAME ID        the cells of NAME that have disk ID as a vertex
     python3 data/08-kruyt-rothenburg/table.py theory-kr           (on `grainproof theory --json --lattice L`) the
                                                                   exact g, h of each contact and sum l (x) h
@@ -136,6 +137,13 @@ def main():
         for n in names:
             g = s[n]["gradient"]
             print(f"{n:16s}  {g[0][0] + g[1][1]:13.6e}  {(g[0][1] + g[1][0]) / 2:13.6e}  {(g[1][0] - g[0][1]) / 2:13.6e}")
+    elif what == "exact":
+        H = [float(v) for v in args[0].split(",")]
+        scale = max(abs(x) for x in H)
+        for n in [n for n in ORDER if n in d["strain"]]:
+            diff = max(abs(x - y) for x, y in zip(flat(d["strain"][n]["gradient"]), H))
+            verdict = "= H to 1e-12 of its largest entry" if diff <= 1e-12 * scale else f"differs from H by up to {diff:.3e}"
+            print(f"{n:16s} {verdict}")
     elif what == "with":
         cells = [c["vertices"] for c in d["cells"][args[0]] if int(args[1]) in c["vertices"]]
         print(f"{args[0]}: {len(cells)} cells with disk {args[1]}" + (":" if cells else ""))
