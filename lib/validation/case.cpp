@@ -200,10 +200,14 @@ void read_setup(const Ctx& cx, const toml::node& sn, Case& c) {
 // one [[check]] table; w is "check[i]."
 Check read_check(const Ctx& cx, const toml::table& t, const std::string& w) {
   check_keys(cx, t, w,
-             {"observable", "reference", "expect", "tolerance", "tolerance_kind", "reason", "thesis", "thesis_kind", "sweep_spread"});
+             {"observable", "reference", "reference_kind", "expect", "tolerance", "tolerance_kind", "reason", "thesis", "thesis_kind",
+              "sweep_spread"});
   Check ck;
   ck.observable = str(cx, t, w, "observable", true);
   ck.reference = str(cx, t, w, "reference", true);
+  ck.reference_kind = str(cx, t, w, "reference_kind", false, "exact");
+  if (ck.reference_kind != "exact" && ck.reference_kind != "prediction" && ck.reference_kind != "bound")
+    cx.fail(w + "reference_kind", '"' + ck.reference_kind + '"', "must be \"exact\", \"prediction\" or \"bound\"");
   ck.expect = str(cx, t, w, "expect", false, "agree");
   if (ck.expect != "agree" && ck.expect != "differ") cx.fail(w + "expect", '"' + ck.expect + '"', "must be \"agree\" or \"differ\"");
   if (!t.get("tolerance")) cx.fail(w + "tolerance", "", "is required");

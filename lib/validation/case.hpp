@@ -21,8 +21,13 @@ struct CaseRun {
 
 // One comparison, evaluated for every run of the case.
 struct Check {
-  std::string observable;        // a formula over the observables and run variables (verify/cases/README.md)
-  std::string reference;         // a formula over theory('path') and the run variables
+  std::string observable;  // a formula over the observables and run variables (verify/cases/README.md)
+  std::string reference;   // a formula over theory('path') and the run variables
+  // What the reference is (the results' "reference_kind", the pages' column): "exact" (exact theory: the
+  // value the observable must have), "prediction" (a formula that predicts it exactly from quantities of
+  // the same run, e.g. a selection's lever on the reference lattice), "bound" (a bound the value must stay
+  // within, not its value).
+  std::string reference_kind = "exact";
   std::string expect = "agree";  // "agree": |deviation| <= tolerance; "differ": |deviation| > tolerance
   double tolerance = 0.0;
   bool relative = true;                      // deviation = (sim - ref)/ref, or sim - ref when "absolute"

@@ -29,6 +29,7 @@ namespace grainproof::validation {
 // packing are not free). Names: strain_{bagi,bestfit,satake}_{11,22,33}[_center], bestfit_lever_kk[_center].
 struct StrainWants {
   bool bagi = false, satake = false, bestfit = false, any = false;
+  bool bagi_lever = false, satake_lever = false, satake_count = false;  // the shift levers, the contact count
 };
 inline StrainWants strain_wants(const Case& c) {
   StrainWants w;
@@ -37,9 +38,14 @@ inline StrainWants strain_wants(const Case& c) {
       w.bagi = w.bagi || f->find("strain_bagi_") != std::string::npos;
       w.satake = w.satake || f->find("strain_satake_") != std::string::npos || f->find("satake_identity_") != std::string::npos;
       w.bestfit = w.bestfit || f->find("strain_bestfit_") != std::string::npos || f->find("bestfit_lever_") != std::string::npos;
+      w.bagi_lever = w.bagi_lever || f->find("bagi_lever_") != std::string::npos;
+      w.satake_lever = w.satake_lever || f->find("satake_lever_") != std::string::npos;
+      w.satake_count = w.satake_count || f->find("satake_count_") != std::string::npos;
       w.any = w.any || f->find("strain_imposed") != std::string::npos;
     }
-  w.any = w.any || w.bagi || w.satake || w.bestfit;
+  w.bagi = w.bagi || w.bagi_lever;
+  w.satake = w.satake || w.satake_lever;
+  w.any = w.any || w.bagi || w.satake || w.bestfit || w.satake_count;
   return w;
 }
 
@@ -76,6 +82,52 @@ std::vector<char> b_sublattice(const core::PointSet<T>& ps, double l) {
   return b;
 }
 
+// Satake's eq. (56) on a selection of a perfect periodic HCP, predicted by counting contacts (no tessellation).
+// Every power face of the HCP is a face of its trapezo-rhombic Dirichlet cell, all 12 of area S = sqrt2 l^2/4
+// (theory/hcp/dirichlet: 6 rhombi and 6 trapezoids of equal area; the octahedra's diagonals have no face), so
+// h_c = S n_c, V_c = l S / 3 and, over the n selected nearest-neighbour pairs (both spheres selected: the
+// contacts eq. 56 uses in a periodic packing), a displacement u = E x + s [p in B] gives exactly
+//   e_kk = E_kk (3/n) sum_c n_ck^2 + (s_k / l) (3/n) sum_c (b_n - b_m) n_ck
+// (n_c from m to n, b = 1 on the B sublattice). identity[k] = (3/n) sum n_k^2 (= satake_identity_kk, a
+// rational: n_k^2 is 0, 1/12, 1/4, 1/3, 2/3, 3/4 or 1), lever[k] = (3/n) sum (b_n - b_m) n_k.
+struct SatakeCount {
+  std::array<double, 3> identity{}, lever{};
+  std::size_t pairs = 0;
+};
+template <class T>
+SatakeCount satake_count(const core::PointSet<T>& ref, const std::vector<char>& in, const std::vector<char>& b, double l) {
+  if (ref.boundary != core::Boundary::periodic)
+    throw std::invalid_argument("strain observables: satake_count_* needs a periodic reference (a perfect HCP whose faces are all closed)");
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!(static_cast<double>(ref.box_length[k]) >= 3 * l))
+      throw std::invalid_argument("strain observables: satake_count_*: box length " +
+                                  std::to_string(static_cast<double>(ref.box_length[k])) + " along axis " + std::to_string(k + 1) +
+                                  " is below 3 l (a pair would touch through two images)");
+  SatakeCount out;
+  std::array<long double, 3> id{}, lv{};
+  for (std::size_t p = 0; p < ref.size(); ++p) {
+    if (!in[p]) continue;
+    for (std::size_t q = p + 1; q < ref.size(); ++q) {
+      if (!in[q]) continue;
+      const auto d = core::minimum_image(ref, math::Vec3<T>(ref.position[q] - ref.position[p]));
+      const double dx = static_cast<double>(d[0]), dy = static_cast<double>(d[1]), dz = static_cast<double>(d[2]);
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (r > 1.2 * l) continue;  // the next HCP shell is at sqrt2 l
+      if (std::abs(r - l) > 1e-9 * l)
+        throw std::invalid_argument("strain observables: satake_count_*: spheres " + std::to_string(p + 1) + " and " +
+                                    std::to_string(q + 1) + " are " + std::to_string(r / l) +
+                                    " l apart: the reference is not a perfect HCP of branch l");
+      const double n[3] = {dx / r, dy / r, dz / r};
+      for (std::size_t k = 0; k < 3; ++k) id[k] += n[k] * n[k], lv[k] += (b[q] - b[p]) * n[k];
+      ++out.pairs;
+    }
+  }
+  if (out.pairs == 0) throw std::invalid_argument("strain observables: satake_count_*: the selection has no contact");
+  for (std::size_t k = 0; k < 3; ++k)
+    out.identity[k] = static_cast<double>(3 * id[k] / out.pairs), out.lever[k] = static_cast<double>(3 * lv[k] / out.pairs);
+  return out;
+}
+
 // The strain observables of one selection (suffix "" or "_center").
 template <class T>
 void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, const core::PointSet<T>& cur, const core::Selection& sel,
@@ -88,6 +140,18 @@ void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, cons
     auto t = Clock::now();
     const analysis::BagiSystem<T> bagi(ref, sel);  // eq. (21)
     put("bagi", bagi.strain(bagi.displacement_to(cur)).symmetric);
+    if (w.bagi_lever) {
+      // eq. (21) of u = E x + s [p in B]: Delta u = E l + s (b_n - b_m) per edge, so e_kk = E_kk + (s_k / l)
+      // lever_k with lever = (l / V) sum_edges (b_n - b_m) d (the cells used; 0 for the whole periodic box)
+      const auto b = b_sublattice(ref, static_cast<double>(l));
+      math::Vec3<T> g;
+      for (std::size_t e = 0; e < bagi.edges().edges.size(); ++e) {
+        const auto& ed = bagi.edges().edges[e];
+        const int db = b[ed.n] - b[ed.m];
+        if (db != 0) g += bagi.complementary_area()[e] * T(db);
+      }
+      for (std::size_t k = 0; k < 3; ++k) vars["bagi_lever_" + std::string(kk[k]) + suffix] = l * g[k] / bagi.volume();
+    }
     rec.stages.push_back({"strain bagi" + suffix + " (Delaunay, eq. 21)", since(t), 0});
   }
   if (w.satake) {
@@ -97,7 +161,29 @@ void strain_observables(const StrainWants& w, const core::PointSet<T>& ref, cons
     // (sum l (x) h)_kk / V: 1 for the whole periodic box; below 1 where faces are dropped (hull, selection edge)
     const math::Mat3<T> lh = satake.branch_dual_sum();
     for (std::size_t k = 0; k < 3; ++k) vars["satake_identity_" + std::string(kk[k]) + suffix] = lh(k, k) / satake.volume();
+    if (w.satake_lever) {
+      // eq. (56) of u = E x + s [p in B]: u_c = E l_c + s (b_n - b_m), so e_kk = E_kk satake_identity_kk +
+      // (s_k / l) lever_k with lever = (l / V) sum_used (b_n - b_m) h_c
+      const auto b = b_sublattice(ref, static_cast<double>(l));
+      math::Vec3<T> g;
+      for (std::size_t e = 0; e < satake.edges().edges.size(); ++e) {
+        if (!satake.contact_used()[e]) continue;
+        const auto& ed = satake.edges().edges[e];
+        const int db = b[ed.n] - b[ed.m];
+        if (db != 0) g += satake.dual_branch()[e] * T(db);
+      }
+      for (std::size_t k = 0; k < 3; ++k) vars["satake_lever_" + std::string(kk[k]) + suffix] = l * g[k] / satake.volume();
+    }
     rec.stages.push_back({"strain satake" + suffix + " (power diagram, eq. 56)", since(t), 0});
+  }
+  if (w.satake_count) {
+    auto t = Clock::now();
+    const auto cnt = satake_count(ref, analysis::select(ref, sel), b_sublattice(ref, static_cast<double>(l)), static_cast<double>(l));
+    for (std::size_t k = 0; k < 3; ++k) {
+      vars["satake_count_identity_" + std::string(kk[k]) + suffix] = T(cnt.identity[k]);
+      vars["satake_count_lever_" + std::string(kk[k]) + suffix] = T(cnt.lever[k]);
+    }
+    rec.stages.push_back({"satake count" + suffix + " (eq. 56 predicted from the selected contacts)", since(t), 0});
   }
   if (w.bestfit) {
     auto t = Clock::now();

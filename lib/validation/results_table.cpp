@@ -71,6 +71,7 @@ nlohmann::json to_json(const CaseResult& r) {
     nlohmann::json cj{{"run", c.run},
                       {"observable", ck.observable},
                       {"reference", ck.reference},
+                      {"reference_kind", ck.reference_kind},
                       {"expect", ck.expect},
                       {"simulated", c.simulated_decimal},
                       {"exact_theory", c.reference_decimal},
