@@ -99,10 +99,10 @@ SatakeCount satake_count(const core::PointSet<T>& ref, const std::vector<char>& 
   if (ref.boundary != core::Boundary::periodic)
     throw std::invalid_argument("strain observables: satake_count_* needs a periodic reference (a perfect HCP whose faces are all closed)");
   for (std::size_t k = 0; k < 3; ++k)
-    if (!(static_cast<double>(ref.box_length[k]) >= 3 * l))
+    if (!(static_cast<double>(ref.box_length[k]) > 2.5 * l))
       throw std::invalid_argument("strain observables: satake_count_*: box length " +
                                   std::to_string(static_cast<double>(ref.box_length[k])) + " along axis " + std::to_string(k + 1) +
-                                  " is below 3 l (a pair would touch through two images)");
+                                  " is not above 2.5 l (a pair could touch through two images)");
   SatakeCount out;
   std::array<long double, 3> id{}, lv{};
   for (std::size_t p = 0; p < ref.size(); ++p) {
