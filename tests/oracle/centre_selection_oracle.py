@@ -90,6 +90,23 @@ def centre_selection(sites, L, origin, count):
     return [t[2] for t in d2[:count]], float(gap)
 
 
+def weighted_identity(sites, L, sel, area):
+    """(sum l (x) h)_kk / V over the selected contacts with face areas area(d) (d the branch vector): the
+    tessellation's identity from first principles, for --self-test's planted face areas."""
+    num = [sp.Integer(0)] * 3
+    vol = sp.Integer(0)
+    for a in range(len(sel)):
+        for b in range(a + 1, len(sel)):
+            d = min_image(sites[sel[b]][0] - sites[sel[a]][0], L)
+            if float(d.norm()) > 1.2:
+                continue
+            S = area(d)
+            vol += S / 3
+            for k in range(3):
+                num[k] += S * d[k] ** 2
+    return [sp.nsimplify(sp.radsimp(sp.expand(v / vol))) for v in num]
+
+
 def identity_and_lever(sites, L, sel):
     ids = [sp.Integer(0)] * 3
     lev = [sp.Integer(0)] * 3
@@ -111,6 +128,9 @@ def identity_and_lever(sites, L, sel):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--self-test", action="store_true",
+                    help="plant the thesis' Table 22 face areas (squares of 3/8 on the out-of-plane faces): the counting "
+                         "identity must then no longer be the tessellation's")
     args = ap.parse_args()
     S = equal_faces()
     a, delta = Q(107, 100000), Q(1, 1000000)  # Table 15: a = 1.07e-3 m, delta = 1e-6 m
@@ -123,6 +143,12 @@ def main():
     for k, name in enumerate(("11", "22", "33")):
         print(f"  satake_count_identity_{name}_center = {ids[k]} = {float(ids[k]):.17g}; "
               f"satake_count_lever_{name}_center = {lev[k]} = {float(lev[k]):.17g}")
+    true_area = weighted_identity(sites, L, sel, lambda d: S)
+    ho.check(true_area == ids, f"equal faces sqrt2/4 give {true_area}, the count {ids}")
+    if args.self_test:
+        planted = weighted_identity(sites, L, sel, lambda d: Q(3, 8) if d[2] != 0 else S)
+        ho.check(planted != ids, "the planted face areas were not detected")
+        print(f"self-test: planted areas 3/8 out of plane give identities {planted}, not {ids}: detected")
     if args.check:
         ho.check(ids[0] == Q(247, 244), f"identity_11 = {ids[0]}, not 247/244")
         ho.check(ids[2] == Q(184, 183), f"identity_33 = {ids[2]}, not 184/183")

@@ -12,7 +12,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "lib/dem/engine.hpp"
