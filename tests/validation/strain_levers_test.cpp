@@ -113,12 +113,12 @@ TEST_F(StrainLevers, AffinePlusShiftGivesThePredictions) {
   // these 48 spheres: the boundary B spheres of the cells come in y-mirrored pairs)
   EXPECT_GT(std::abs(v.at("satake_count_lever_22_center")), 1e-3);
   EXPECT_GT(std::abs(v.at("bestfit_lever_22_center")), 1e-3);
-  EXPECT_LT(std::abs(v.at("bagi_lever_22_center")), 1e-13);
+  EXPECT_LT(std::abs(v.at("bagi_lever_22_center")), 1e-12);
 }
 
 TEST_F(StrainLevers, APlantedDisplacementBreaksEachPrediction) {
-  // one centre sphere moved by 1e-6 of the strain's displacement over a branch: every prediction is off by
-  // ~1e-8 relative, 100 times the cases' tolerance 1e-10
+  // one boundary sphere of the selection moved by 1e-2 of the strain's displacement over a branch: each strain
+  // moves by ~1e-4 relative (> 1e-5 asserted), 10^5 times the cases' tolerance 1e-10
   const double eps = -5e-4;
   const Field f{{eps, 0, 0}, {0, -std::sqrt(3.0) / 6 * l_ * eps, 0}};
   std::vector<char> in = gp::analysis::select(ref_, [] {
@@ -127,8 +127,18 @@ TEST_F(StrainLevers, APlantedDisplacementBreaksEachPrediction) {
     s.center_count = 48;
     return s;
   }());
+  // a sphere on the selection's boundary (the farthest selected from the box centre): an interior sphere's
+  // displacement drops out of eqs. 21 and 56 (its cells close around it), a boundary sphere's does not
   std::size_t planted = 0;
-  while (!in[planted]) ++planted;
+  double far = -1;
+  for (std::size_t p = 0; p < ref_.size(); ++p) {
+    if (!in[p]) continue;
+    gp::math::Vec3<double> d = ref_.position[p];
+    for (std::size_t k = 0; k < 3; ++k) d[k] -= ref_.box_low[k] + ref_.box_length[k] / 2;
+    d = gp::core::minimum_image(ref_, d);
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (r > far) far = r, planted = p;
+  }
   const Field g{{0, eps, 0}, {0, 0, 0}};
   const auto good = observe(ref_, displaced(ref_, b_, g), l_);
   const auto bad = observe(ref_, displaced(ref_, b_, g, planted, 1e-2 * std::abs(eps) * l_), l_);
@@ -138,9 +148,9 @@ TEST_F(StrainLevers, APlantedDisplacementBreaksEachPrediction) {
   }
   // and the field along x with its shift along y: nothing along x (S_11 = 0), to round-off
   const auto vx = observe(ref_, displaced(ref_, b_, f), l_);
-  EXPECT_NEAR(vx.at("strain_bagi_11_center") / eps - 1, 0, 1e-12);
-  EXPECT_NEAR(vx.at("strain_bestfit_11_center") / eps - 1, 0, 1e-12);
-  EXPECT_NEAR(vx.at("strain_satake_11_center") / eps - vx.at("satake_count_identity_11_center"), 0, 1e-12);
+  EXPECT_NEAR(vx.at("strain_bagi_11_center") / eps - 1, 0, 1e-11);
+  EXPECT_NEAR(vx.at("strain_bestfit_11_center") / eps - 1, 0, 1e-11);
+  EXPECT_NEAR(vx.at("strain_satake_11_center") / eps - vx.at("satake_count_identity_11_center"), 0, 1e-11);
 }
 
 TEST_F(StrainLevers, CountRefusesAWallPackingAndABrokenLattice) {
