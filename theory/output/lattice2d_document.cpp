@@ -72,7 +72,9 @@ json kruyt_rothenburg_section(Lattice lattice) {
           {"sum_l_outer_h", to_json_number(kruyt_rothenburg_sum_l_outer_h(lattice))},
           {"note",
            "eqs. 22-23: polygons of the contact graph; g from the centre (vertex mean) of the polygon left of l = x_j - x_1 to the "
-           "one on its right, h = -e g (g turned by +90 degrees); e_ij = (1/A) sum (u_j - u_1)_j h_i"}};
+           "one on its right, h = -e g (g turned by +90 degrees); e = (1/A) sum over the contacts 1-j of (u^j - u^1) (x) h^{1j}, e_ik = "
+           "(1/A) sum (u^j - u^1)_i h^{1j}_k (the "
+           "gradient du_i/dx_k)"}};
 }
 }  // namespace
 
