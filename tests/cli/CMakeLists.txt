@@ -56,4 +56,4 @@ add_test(NAME cli.analyze_svg
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analyze_svg.py --grainproof $<TARGET_FILE:grainproof>
           --scene ${CMAKE_CURRENT_SOURCE_DIR}/periodic_x_compression.toml --work ${CMAKE_CURRENT_BINARY_DIR}/analyze_svg_work)
-set_tests_properties(cli.analyze_svg PROPERTIES LABELS quick TIMEOUT 120)
+set_tests_properties(cli.analyze_svg PROPERTIES LABELS quick TIMEOUT 900)  # regenerates every course figure (~6 s quiet; a loaded 2-core machine is 25-70x slower)
