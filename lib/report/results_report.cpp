@@ -13,6 +13,7 @@
 
 #include "lib/report/builder.hpp"
 #include "lib/report/results_json.hpp"
+#include "lib/report/thesis_tables.hpp"
 #include "theory/output/thesis_checks.hpp"
 
 namespace grainproof::report {
@@ -289,7 +290,7 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
     }
   }
   if (!rows.empty()) {
-    r.heading(1, "Results");
+    r.heading(2, "Results");
     std::vector<std::string> header{"#", "run", "N", "observable", "thesis (printed)", "grainproof (double)"};
     if (has_quad) header.push_back("grainproof (quad)");
     if (has_mpfr) header.push_back("grainproof (mpfr50)");
@@ -352,7 +353,7 @@ void results_table(ReportBuilder& r, const std::vector<const json*>& cases, cons
 // One case: what it is, its runs and stages, and the reason of every tolerance.
 void case_section(ReportBuilder& r, const std::vector<const json*>& cases, std::size_t ci, const json& theory) {
   const json& c = *cases[ci];
-  r.heading(1, "C" + std::to_string(ci + 1) + ". " + str(c, "title"));
+  r.heading(2, "C" + std::to_string(ci + 1) + ". " + str(c, "title"));
   std::string labels;
   for (const auto& l : field(c, "labels")) labels += (labels.empty() ? "" : ", ") + l.get<std::string>();
   const bool pass = field(c, "pass").is_boolean() && c["pass"].get<bool>();
@@ -454,7 +455,11 @@ Page results_page(const json& results_in, const std::string& page, const json& t
         "Engines: grainproof only. These results hold no LAMMPS runs: `grainproof verify --engine lammps --json` (where LAMMPS is "
         "installed: `GRAINPROOF_WITH_LAMMPS=1 script/bootstrap`) gives them, side by side with grainproof's.");
   }
+  // the thesis' tables in the thesis' layout first, then the figures, then every check in the appendix
+  for (const auto& t : thesis_tables(results, page, theory, theory::thesis_printed_values())) render_thesis_table(r, t);
   figures_section(r, page_data(results, page, theory), figures);
+  r.heading(1, "Appendix: the checks");
+  r.paragraph("Every check of the cases of this page, as `grainproof verify` judged it; the tables above show the ones the thesis prints.");
   results_table(r, cases, theory);
   for (std::size_t ci = 0; ci < cases.size(); ++ci) case_section(r, cases, ci, theory);
   out.markdown = r.markdown();
