@@ -301,6 +301,7 @@ std::vector<ThesisTable> contact_networks(const TableContext& cx) {
        std::vector<std::tuple<std::string, long, std::string>>{{"w900", 900, "left: sphere no. 422 of the 900-sphere wall packing"},
                                                                {"w3840", 3840, "right: sphere no. 1466 of the 3840-sphere wall packing"}}) {
     const std::string prefix = "sim/table10/" + key + "/";
+    const long size = n;  // a copy: the cell lambda captures it
     std::vector<std::string> rows;
     for (const auto& r : printed_rows(cx, prefix, {""}))
       if (r.find('-') != std::string::npos) rows.push_back(r);
@@ -308,7 +309,7 @@ std::vector<ThesisTable> contact_networks(const TableContext& cx) {
         "Table 10 (" + what + "): overlaps after relaxation",
         "Overlap in m. Exact: the initial overlap delta = 1e-6 m that an undisturbed lattice keeps (the case's reference; "
         "the relaxation changes it near the walls). Deviation: grainproof - exact.",
-        "Contact", rows, {"overlap"}, [&, prefix](const std::string& row, std::size_t) { return cx.cell_of_printed(prefix + row, n); },
+        "Contact", rows, {"overlap"}, [&cx, prefix, size](const std::string& row, std::size_t) { return cx.cell_of_printed(prefix + row, size); },
         spaced_pair);
     out.push_back(std::move(t));
   }

@@ -183,7 +183,7 @@ TEST(ThesisTables, AMissingResultIsAFootnoteNotAnEmptyCell) {
 TEST(ThesisTables, PagesOpenWithTheTableAndKeepTheChecksInTheAppendix) {
   // the page: the thesis' table first, the checks in the appendix
   const auto page = results_page(results(), "table23", theory(), json::object());
-  const auto table_at = page.markdown.find("## Table 23: error in the strain estimation");
+  const auto table_at = page.markdown.find("### Table 23: error in the strain estimation");
   const auto appendix_at = page.markdown.find("## Appendix: the checks");
   ASSERT_NE(table_at, std::string::npos);
   ASSERT_NE(appendix_at, std::string::npos);
