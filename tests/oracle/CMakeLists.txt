@@ -32,3 +32,10 @@ add_test(NAME oracle.kuhn_qm
   COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
           ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kuhn_qm_oracle.py --dump $<TARGET_FILE:kuhn_qm_dump>)
 set_tests_properties(oracle.kuhn_qm PROPERTIES LABELS quick TIMEOUT 600)
+
+# The centre selection of Table 23 (48 spheres of a periodic HCP): SymPy derives the exact face areas of its
+# power cells (all sqrt2 l^2/4), the counting identity and the shift levers of eq. 56 and eq. 21 that the
+# table23 cases use as predictions; --self-test plants the thesis' face areas and must see the identity change.
+add_test(NAME oracle.centre_selection
+         COMMAND ${GRAINPROOF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/centre_selection_oracle.py --check --self-test)
+set_tests_properties(oracle.centre_selection PROPERTIES LABELS quick TIMEOUT 600)
