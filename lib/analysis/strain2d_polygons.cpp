@@ -69,19 +69,6 @@ std::vector<math::Vec3<T>> ContactPolygons2d<T>::vertices(const tessellation::Co
 namespace {
 
 template <class T>
-std::vector<math::Vec3<T>> node_displacements(const tessellation::Frame<T>& frame, const tessellation::Displacement<T>& u,
-                                              const std::vector<tessellation::Node>& nodes) {
-  std::vector<math::Vec3<T>> d;
-  d.reserve(nodes.size());
-  for (const auto& v : nodes) {
-    math::Vec3<T> x = u.of(frame, v);
-    x[2] = T(0);  // planar: only the x-y components enter
-    d.push_back(x);
-  }
-  return d;
-}
-
-template <class T>
 void check_size(const tessellation::Displacement<T>& u, std::size_t n, const char* name) {
   if (u.u.size() != n)
     throw std::invalid_argument(std::string(name) + " (2D): " + std::to_string(u.u.size()) + " displacements for " + std::to_string(n) +
@@ -118,7 +105,7 @@ PolygonStrain<T> kruyt_rothenburg_strain(const ContactPolygons2d<T>& p, const te
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (!p.face_used()[f]) continue;
     const auto x = p.vertices(faces[f]);
-    const auto d = node_displacements(p.frame(), u, faces[f].vertices);
+    const auto d = planar_node_displacements(p.frame(), u, faces[f].vertices);
     const auto pieces = kruyt_rothenburg_pieces(x);
     math::Mat3<T> s;
     for (std::size_t k = 0; k < x.size(); ++k) {
@@ -149,8 +136,8 @@ PolygonStrain<T> kuhn_strain(const ContactPolygons2d<T>& p, const tessellation::
   const auto& faces = p.faces().faces;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (!p.face_used()[f]) continue;
-    const auto c = kuhn_cell_gradient(p.vertices(faces[f]), node_displacements(p.frame(), u, faces[f].vertices));  // eq. (25)
-    sum.add(c.gradient * c.area);                                                                                  // eq. (24)
+    const auto c = kuhn_cell_gradient(p.vertices(faces[f]), planar_node_displacements(p.frame(), u, faces[f].vertices));  // eq. (25)
+    sum.add(c.gradient * c.area);                                                                                         // eq. (24)
     out.cells.push_back(PolygonCell<T>{faces[f].vertices, c.area, c.gradient});
   }
   out.strain = tessellation::make_strain(sum.value(), p.area(), out.cells.size());
@@ -168,19 +155,11 @@ PolygonStrain<T> cambou_dedecker_strain(const Triangles2d<T>& t, const tessellat
     if (!t.triangle_used()[c]) continue;
     const auto x = t.nodes(ts[c]);
     const std::vector<tessellation::Node> nodes{ts[c][0], ts[c][1], ts[c][2]};
-    const auto d = node_displacements(t.frame(), u, nodes);
-    // eq. (28): a [x1 - x0, x2 - x0] = [u1 - u0, u2 - u0], solved by Cramer's rule on the 2x2 block
-    const math::Vec3<T> p = x[1] - x[0], q = x[2] - x[0], dp = d[1] - d[0], dq = d[2] - d[0];
-    const T det = cross_z(p, q);  // twice the area (counter-clockwise)
-    math::Mat3<T> a;
-    for (std::size_t i = 0; i < 2; ++i) {
-      a(i, 0) = (dp[i] * q[1] - dq[i] * p[1]) / det;
-      a(i, 1) = (dq[i] * p[0] - dp[i] * q[0]) / det;
-    }
-    const T A = det / T(2);
-    sum.add(a * A);  // eq. (27): the area-weighted mean of a^e (eq. 29: its symmetric / antisymmetric parts)
-    area.add(A);
-    out.cells.push_back(PolygonCell<T>{nodes, A, a});
+    const auto d = planar_node_displacements(t.frame(), u, nodes);
+    const auto g = cambou_dedecker_triangle_gradient(x, std::array<math::Vec3<T>, 3>{d[0], d[1], d[2]});  // eq. (28)
+    sum.add(g.gradient * g.area);  // eq. (27): the area-weighted mean of a^e (eq. 29: its symmetric / antisymmetric parts)
+    area.add(g.area);
+    out.cells.push_back(PolygonCell<T>{nodes, g.area, g.gradient});
   }
   out.strain = tessellation::make_strain(sum.value(), area.value(), out.cells.size());
   return out;

@@ -47,6 +47,7 @@
 // symmetric part, (cos theta - 1) I, is not zero: these are small-strain measures); disk spins never enter.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -90,6 +91,28 @@ T twice_polygon_area(const std::vector<math::Vec3<T>>& x) {
   return s;
 }
 
+// eq. (25)'s vectors of one void cell (vertices x counter-clockwise): b^j = rot_cw(x_{j+1} - x_j), the outward
+// normal of edge j times its length (Kuhn's Fig. 8).
+template <class T>
+std::vector<math::Vec3<T>> kuhn_edge_vectors(const std::vector<math::Vec3<T>>& x) {
+  const std::size_t m = x.size();
+  std::vector<math::Vec3<T>> b(m);
+  for (std::size_t j = 0; j < m; ++j) b[j] = rotate_cw(math::Vec3<T>(x[(j + 1) % m] - x[j]));
+  return b;
+}
+
+// eq. (25)'s relative displacements of one void cell: u^j = u_{j+1} - u_j (x-y components) along edge j.
+template <class T>
+std::vector<math::Vec3<T>> kuhn_relative_displacements(const std::vector<math::Vec3<T>>& u) {
+  const std::size_t m = u.size();
+  std::vector<math::Vec3<T>> du(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    du[j] = u[(j + 1) % m] - u[j];
+    du[j][2] = T(0);
+  }
+  return du;
+}
+
 // eq. (25) one void cell: vertices x (counter-clockwise, m >= 3) and their displacements u.
 template <class T>
 CellGradient<T> kuhn_cell_gradient(const std::vector<math::Vec3<T>>& x, const std::vector<math::Vec3<T>>& u) {
@@ -98,12 +121,8 @@ CellGradient<T> kuhn_cell_gradient(const std::vector<math::Vec3<T>>& x, const st
     throw std::invalid_argument("kuhn (2D): a void cell of " + std::to_string(m) + " vertices and " + std::to_string(u.size()) +
                                 " displacements (needs m >= 3 of each)");
   const auto Q = kuhn_q<T>(m);
-  std::vector<math::Vec3<T>> du(m), b(m);
-  for (std::size_t j = 0; j < m; ++j) {
-    du[j] = u[(j + 1) % m] - u[j];
-    du[j][2] = T(0);
-    b[j] = rotate_cw(math::Vec3<T>(x[(j + 1) % m] - x[j]));
-  }
+  const auto du = kuhn_relative_displacements(u);
+  const auto b = kuhn_edge_vectors(x);
   CellGradient<T> c;
   c.area = twice_polygon_area(x) / T(2);
   math::Mat3<T> s;
@@ -114,17 +133,52 @@ CellGradient<T> kuhn_cell_gradient(const std::vector<math::Vec3<T>>& x, const st
   return c;
 }
 
+// eqs. (28)-(29) one Delaunay triangle (Cambou & Dedecker): nodes x (counter-clockwise) and their displacements d;
+// a^e [x1 - x0, x2 - x0] = [u1 - u0, u2 - u0], solved by Cramer's rule on the 2x2 block; area = the triangle's.
+template <class T>
+CellGradient<T> cambou_dedecker_triangle_gradient(const std::array<math::Vec3<T>, 3>& x, const std::array<math::Vec3<T>, 3>& d) {
+  const math::Vec3<T> p = x[1] - x[0], q = x[2] - x[0], dp = d[1] - d[0], dq = d[2] - d[0];
+  const T det = cross_z(p, q);  // twice the area (counter-clockwise)
+  CellGradient<T> c;
+  for (std::size_t i = 0; i < 2; ++i) {
+    c.gradient(i, 0) = (dp[i] * q[1] - dq[i] * p[1]) / det;
+    c.gradient(i, 1) = (dq[i] * p[0] - dp[i] * q[0]) / det;
+  }
+  c.area = det / T(2);
+  return c;
+}
+
 // eq. (23) one polygon's share of Kruyt & Rothenburg's h per step k (x_k -> x_{k+1}): rot_cw(P - mid_k), P the
 // vertex mean (the polygon's center).
+// eq. (23)'s polygon center P (the vertex mean, as theory/lattice2d), relative to x[0]: P - x[0].
+template <class T>
+math::Vec3<T> polygon_center_offset(const std::vector<math::Vec3<T>>& x) {
+  math::Vec3<T> P;
+  for (const auto& p : x) P += p - x[0];
+  return P / T(int(x.size()));
+}
+
 template <class T>
 std::vector<math::Vec3<T>> kruyt_rothenburg_pieces(const std::vector<math::Vec3<T>>& x) {
   const std::size_t m = x.size();
-  math::Vec3<T> P;
-  for (const auto& p : x) P += p - x[0];
-  P = P / T(int(m));
+  const math::Vec3<T> P = polygon_center_offset(x);
   std::vector<math::Vec3<T>> h(m);
   for (std::size_t k = 0; k < m; ++k) h[k] = rotate_cw(math::Vec3<T>(P - ((x[k] - x[0]) + (x[(k + 1) % m] - x[0])) / T(2)));
   return h;
+}
+
+// The displacements of `nodes` (periodic images included), x-y components only: what enters eqs. (22)-(29).
+template <class T>
+std::vector<math::Vec3<T>> planar_node_displacements(const tessellation::Frame<T>& frame, const tessellation::Displacement<T>& u,
+                                                     const std::vector<tessellation::Node>& nodes) {
+  std::vector<math::Vec3<T>> d;
+  d.reserve(nodes.size());
+  for (const auto& v : nodes) {
+    math::Vec3<T> x = u.of(frame, v);
+    x[2] = T(0);  // planar: only the x-y components enter
+    d.push_back(x);
+  }
+  return d;
 }
 
 // One cell of a definition: its disks (Nodes, counter-clockwise), area and gradient.

@@ -3,6 +3,10 @@
 // Snapshot names: lib/io/snapshot_reader.hpp.
 #include <fmt/format.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -13,6 +17,7 @@
 
 #include "lib/cli/commands.hpp"
 #include "lib/explain/explain.hpp"
+#include "lib/io/atomic_file.hpp"
 #include "lib/sim/analyze_files.hpp"
 
 namespace grainproof::cli {
@@ -24,8 +29,8 @@ using analysis::ExplainKind;
 struct AnalyzeOptions {
   std::string ref, cur, select = "all", strain, emt, volume_fraction, explain, edge, split = "cgal", boundary, explain_format = "markdown";
   std::string moving_average, density_correction, vtk, walls, satake_hull = "closed", cells_vtk;
-  std::string svg, svg_layers, svg_color, svg_edge, svg_snapshot = "ref";
-  long sphere = 0;
+  std::string svg, svg_layers, svg_color, svg_edge, svg_snapshot = "ref", explain_figure;
+  long sphere = 0, cell = 0;
   int dimension = 0;  // 0: the snapshots' own
   bool json_out = false, stress = false, contacts = false, log_stages = false, subtract_lenses = false, cells = false;
   double stiffness = 0, radius = 0;
@@ -153,8 +158,54 @@ sim::AnalyzeFilesRequest parse_request(const AnalyzeOptions& o) {
   return r;
 }
 
+// FILE.svg -> FILE.pdf with rsvg-convert (librsvg), for the LaTeX explanation's \includegraphics: LaTeX cannot
+// include SVG, and the PDF is the same drawing (vector), converted by the tool that renders SVG for GNOME.
+void svg_to_pdf(const std::string& svg, const std::string& pdf) {
+  std::vector<std::string> args = {"rsvg-convert", "-f", "pdf", "-o", pdf, svg};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "rsvg-convert", nullptr, nullptr, argv.data(), ::environ) != 0)
+    throw std::runtime_error("--explain-figure " + svg +
+                             " with --explain-format latex: needs rsvg-convert (librsvg2-bin) on PATH to "
+                             "turn the SVG into the PDF the LaTeX document includes; not found");
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("--explain-figure " + svg + ": rsvg-convert failed to write " + pdf);
+}
+
+// --cell N and --explain-figure FILE.svg (lib/explain explain.hpp): the explanation made again with them, and the
+// picture written beside it (Markdown links FILE.svg; LaTeX includes FILE.pdf, converted by rsvg-convert).
+void explain_with_figure(const AnalyzeOptions& o, const sim::ExplainRequest& e, sim::AnalyzeFilesResult& r) {
+  if (o.explain.empty()) {
+    if (o.cell != 0) throw std::invalid_argument(fmt::format("--cell {}: needs --explain kruyt_rothenburg|kuhn|cambou_dedecker", o.cell));
+    if (!o.explain_figure.empty()) throw std::invalid_argument("--explain-figure " + o.explain_figure + ": needs --explain KIND");
+    return;
+  }
+  if (o.cell == 0 && o.explain_figure.empty()) return;
+  explain::ExplainOptions x;
+  x.kind = e.kind;
+  x.m = e.m;
+  x.n = e.n;
+  x.sphere = r.request.sphere;
+  x.split = e.split;
+  x.cell = o.cell;
+  x.figure = o.explain_figure;
+  const auto format = explain::parse_format(e.format);
+  const auto doc = explain::explain_analysis(r.request, r.result, x);
+  if (!x.figure.empty()) {
+    io::write_file_atomically(x.figure, explain::render_svg(r.request, r.result, explain::explain_figure_svg(r.request, r.result, x)));
+    if (format == explain::Format::latex) svg_to_pdf(x.figure, explain::figure_pdf_name(x.figure));
+  }
+  r.explanation = explain::render(doc, format);
+}
+
 int analyze(const AnalyzeOptions& o) {
-  const auto r = sim::analyze_files(parse_request(o));
+  const auto request = parse_request(o);
+  if (o.cell < 0) throw std::invalid_argument(fmt::format("--cell {}: a cell number is 1 or more", o.cell));
+  auto r = sim::analyze_files(request);
+  explain_with_figure(o, request.explain, r);
   if (o.json_out)
     std::cout << sim::analyze_files_json(r).dump(1) << "\n";
   else
@@ -207,7 +258,9 @@ void register_analyze(CLI::App& app) {
   cmd->add_option("--stiffness", o->stiffness, "contact stiffness k, N/m (forces k delta)");
   cmd->add_option("--explain", o->explain,
                   "worked computation, 2D or 3D, each step with its thesis equation: bagi or satake (--edge M-N), bestfit "
-                  "(--sphere ID), liao, cambou, cambou_delaunay (--edge M-N for one pair, else the whole sum)")
+                  "(--sphere ID), liao, cambou, cambou_delaunay (--edge M-N for one pair, else the whole sum), 2D: "
+                  "kruyt_rothenburg, kuhn (one contact polygon / void cell), cambou_dedecker (one Delaunay triangle), "
+                  "--cell N or --edge M-N")
       ->check(
           CLI::IsMember({"bagi", "satake", "bestfit", "liao", "cambou", "cambou_delaunay", "kruyt_rothenburg", "kuhn", "cambou_dedecker"}));
   cmd->add_option("--explain-format", o->explain_format,
@@ -215,6 +268,13 @@ void register_analyze(CLI::App& app) {
       ->check(CLI::IsMember({"markdown", "latex"}));
   cmd->add_option("--edge", o->edge, "edge M-N (sphere ids) for --explain bagi|satake|liao|cambou|cambou_delaunay");
   cmd->add_option("--sphere", o->sphere, "sphere id for --explain bestfit or --contacts");
+  cmd->add_option("--cell", o->cell,
+                  "cell N (1-based, the order of cells.<name> in --cells --json) for --explain kruyt_rothenburg|kuhn|"
+                  "cambou_dedecker (default: --edge M-N, the cell on the left of M -> N, else cell 1)");
+  cmd->add_option("--explain-figure", o->explain_figure,
+                  "FILE.svg: the picture of the explained edge or cell (2D: bagi, satake, kruyt_rothenburg, kuhn, "
+                  "cambou_dedecker), linked from the Markdown as written; with --explain-format latex also FILE.pdf "
+                  "(rsvg-convert), included by the LaTeX document");
   cmd->add_option("--split", o->split,
                   "octahedron split for Bagi's exact print: cgal (the tessellation's) or thesis (Fig. 36, Table 16), or "
                   "upper:U,lower:L (theory/hcp/space_cells.hpp)");

@@ -28,6 +28,7 @@
 #include "lib/analysis/bagi.hpp"
 #include "lib/analysis/pipeline.hpp"
 #include "lib/explain/explain_doc.hpp"
+#include "lib/explain/svg.hpp"
 #include "lib/core/point_set.hpp"
 #include "lib/analysis/satake.hpp"
 #include "lib/math/vec.hpp"
@@ -55,11 +56,16 @@ std::optional<ExactLattice> exact_hcp_lattice(const tessellation::Frame<double>&
 
 // What `grainproof analyze --explain KIND` asks: the kind, the edge (sphere ids; 0 0 for the whole sum of
 // liao / cambou / cambou_delaunay), the sphere (bestfit), Bagi's split for the exact 3D print.
+// kruyt_rothenburg, kuhn, cambou_dedecker (2D): the cell is `cell` (1-based, the order of cells.<name>), else the
+// one on the left of --edge M-N, else cell 1. `figure`: the picture beside the explanation (2D), linked from the
+// Markdown as written and included in the LaTeX as the same name with .pdf (explain_figure.hpp); empty: none.
 struct ExplainOptions {
   analysis::ExplainKind kind = analysis::ExplainKind::none;
   long m = 0, n = 0;
   long sphere = 0;
   std::string split = "cgal";
+  long cell = 0;
+  std::string figure;
 };
 const char* explain_kind_name(analysis::ExplainKind kind);
 // The ExplainKind of a name; throws std::invalid_argument naming --explain and the value.
@@ -70,6 +76,15 @@ bool explain_needs_edge(analysis::ExplainKind kind);  // bagi, satake
 // by r.dimension. Throws std::invalid_argument naming the option and value (--edge M-N not an edge / contact,
 // a 2D-only kind in 3D, ...).
 Doc explain_analysis(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, const ExplainOptions& o);
+
+// The picture beside the 2D explanation of `o` (o.figure: --explain-figure FILE.svg; explain_figure.cpp): the options
+// of render_svg (svg.hpp) that draw the edge or cell the explanation shows -- bagi: the Delaunay triangles and the
+// edge's vectors (b, a, d); satake: the power cells and h; kruyt_rothenburg: the polygon with g^c and h^c; kuhn:
+// the void cell with b^{i,j}; cambou_dedecker: the Delaunay triangle and its sides. Throws std::invalid_argument
+// naming --explain-figure for a 3D analysis or a definition without a picture (liao, cambou, cambou_delaunay, bestfit).
+SvgOptions explain_figure_svg(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, const ExplainOptions& o);
+// The caption under the picture (the same words in Markdown and LaTeX).
+std::string explain_figure_caption(const ExplainOptions& o);
 
 // The 3D explanations of Bagi, Satake and best-fit as models, and rendered as Markdown.
 Doc bagi_edge_doc(const BagiSystem<double>& system, const core::PointSet<double>& reference, const tessellation::Displacement<double>& u,

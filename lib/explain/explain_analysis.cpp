@@ -9,6 +9,7 @@
 #include "lib/analysis/rotation.hpp"
 #include "lib/explain/explain.hpp"
 #include "lib/explain/explain_internal.hpp"
+#include "lib/explain/polygon_choice.hpp"
 
 namespace grainproof::explain {
 
@@ -88,7 +89,9 @@ bool explain_needs_edge(analysis::ExplainKind k) {
   return k == ExplainKind::bagi || k == ExplainKind::satake;
 }
 
-Doc explain_analysis(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, const ExplainOptions& o) {
+namespace {
+
+Doc explanation_doc(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, const ExplainOptions& o) {
   using analysis::ExplainKind;
   const std::string name = explain_kind_name(o.kind);
   if (explain_needs_edge(o.kind) && (o.m == 0 || o.n == 0)) throw std::invalid_argument("--explain " + name + " needs --edge M-N");
@@ -104,11 +107,29 @@ Doc explain_analysis(const analysis::AnalysisRequest& q, const analysis::Analysi
   if (o.m != 0) check_id(o.m, fmt::format("--edge {}-{}", o.m, o.n)), check_id(o.n, fmt::format("--edge {}-{}", o.m, o.n));
   if (o.kind == ExplainKind::bestfit) check_id(o.sphere, fmt::format("--sphere {}", o.sphere));
   if (o.kind == ExplainKind::kruyt_rothenburg || o.kind == ExplainKind::kuhn || o.kind == ExplainKind::cambou_dedecker) {
-    if (r.dimension == 3)
-      throw std::invalid_argument("--explain " + name +
-                                  ": a 2D definition (disks in the x-y plane, thesis sec. 2.2); the snapshots are 3D");
-    throw std::invalid_argument("--explain " + name + ": not available yet (the 2D definition is not in this build's explain mode)");
+    if (r.dimension == 3) {
+      const char* why = o.kind == ExplainKind::kruyt_rothenburg
+                            ? "Kruyt & Rothenburg's polygons of contacting disks, thesis sec. 2.2.2; in 3D they would be complexly "
+                              "shaped polyhedra that the papers do not define, sec. 2.5"
+                        : o.kind == ExplainKind::kuhn
+                            ? "Kuhn's void cells of the particle graph, thesis sec. 2.2.3; in 3D they would be complexly shaped "
+                              "polyhedra that the papers do not define, sec. 2.5"
+                            : "Cambou & Dedecker's definition is 'only valid for two dimensional assemblies', thesis sec. 2.2.4; its 3D "
+                              "counterpart on the Delaunay tetrahedra is bagi";
+      throw std::invalid_argument("--explain " + name + ": a 2D definition (" + why + "); the snapshots are 3D");
+    }
+    if (o.cell < 0) throw std::invalid_argument(fmt::format("--cell {}: a cell number is 1 or more", o.cell));
+    if (o.cell != 0 && o.m != 0)
+      throw std::invalid_argument(
+          fmt::format("--cell {} and --edge {}-{}: give one of them (the cell by number or by an edge)", o.cell, o.m, o.n));
+    detail::CellChoice choice;
+    choice.number = o.cell;
+    choice.m = o.m;
+    choice.n = o.n;
+    return detail::explain_polygon_2d(q, r, o.kind, choice);
   }
+  if (o.cell != 0)
+    throw std::invalid_argument(fmt::format("--cell {}: only for --explain kruyt_rothenburg, kuhn, cambou_dedecker", o.cell));
   if (o.kind == ExplainKind::liao || o.kind == ExplainKind::cambou || o.kind == ExplainKind::cambou_delaunay)
     return detail::explain_pairs(q, r, o.kind, o.m, o.n);
   if (r.dimension == 2) {
@@ -133,6 +154,23 @@ Doc explain_analysis(const analysis::AnalysisRequest& q, const analysis::Analysi
     }
   }
   throw std::invalid_argument("--explain: nothing asked");
+}
+
+}  // namespace
+
+Doc explain_analysis(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, const ExplainOptions& o) {
+  if (!o.figure.empty()) explain_figure_svg(q, r, o);  // a kind or dimension without a picture: refused first
+  Doc doc = explanation_doc(q, r, o);
+  if (!o.figure.empty()) {
+    // the picture beside the explanation: after the heading and the set-up paragraph
+    Block b;
+    b.kind = Block::Kind::figure;
+    b.file = o.figure;
+    b.line = {text(explain_figure_caption(o))};
+    const auto at = doc.blocks.size() >= 2 ? doc.blocks.begin() + 2 : doc.blocks.end();
+    doc.blocks.insert(at, b);
+  }
+  return doc;
 }
 
 }  // namespace grainproof::explain

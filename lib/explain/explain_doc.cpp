@@ -198,15 +198,22 @@ std::string render_markdown(const Doc& doc) {
         out += "\n";
         break;
       }
+      case Block::Kind::figure:
+        out += "![" + md_line(b.line) + "](" + b.file + ")\n\n";
+        break;
     }
   }
   return out;
 }
 
 std::string render_latex(const Doc& doc) {
+  bool figure = false;
+  for (const auto& b : doc.blocks) figure = figure || b.kind == Block::Kind::figure;
   std::string out =
       "\\documentclass[10pt]{article}\n\\usepackage[a4paper,margin=15mm,landscape]{geometry}\n"
-      "\\usepackage{amsmath}\n\\usepackage{booktabs}\n\\usepackage{longtable}\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{4pt}\n"
+      "\\usepackage{amsmath}\n\\usepackage{booktabs}\n\\usepackage{longtable}\n" +
+      std::string(figure ? "\\usepackage{graphicx}\n" : "") +
+      "\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{4pt}\n"
       "\\begin{document}\n\\small\n";
   for (const auto& b : doc.blocks) {
     switch (b.kind) {
@@ -233,9 +240,18 @@ std::string render_latex(const Doc& doc) {
         out += "\\bottomrule\n\\end{longtable}\n\n";
         break;
       }
+      case Block::Kind::figure:
+        out += "\\begin{center}\n\\includegraphics[width=\\linewidth,height=\\textheight,keepaspectratio]{" + figure_pdf_name(b.file) +
+               "}\n\\end{center}\n" + tex_line(b.line) + "\n\n";
+        break;
     }
   }
   return out + "\\end{document}\n";
+}
+
+std::string figure_pdf_name(const std::string& svg) {
+  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".svg") == 0) return svg.substr(0, svg.size() - 4) + ".pdf";
+  return svg + ".pdf";
 }
 
 std::string render(const Doc& doc, Format f) { return f == Format::latex ? render_latex(doc) : render_markdown(doc); }

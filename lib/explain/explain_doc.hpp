@@ -35,27 +35,38 @@ Line operator+(Line a, const Span& b);
 Line operator+(const Span& a, const Span& b);
 
 struct Block {
-  enum class Kind { heading, paragraph, equation, table };
+  enum class Kind { heading, paragraph, equation, table, figure };
   Kind kind = Kind::paragraph;
   int level = 2;                        // heading: 2 (the explanation) or 3 (a step)
   Line line;                            // heading, paragraph, equation
   std::string equation;                 // equation: the thesis' number ("20"), empty: none
   std::vector<Line> header;             // table
   std::vector<std::vector<Line>> rows;  // table
+  std::string file;                     // figure: the SVG's name as linked (LaTeX: the same name with .pdf)
 };
 
 class Doc {
  public:
-  void heading(int level, Line line) { blocks.push_back({Block::Kind::heading, level, std::move(line), {}, {}, {}}); }
-  void paragraph(Line line) { blocks.push_back({Block::Kind::paragraph, 0, std::move(line), {}, {}, {}}); }
+  void heading(int level, Line line) { blocks.push_back({Block::Kind::heading, level, std::move(line), {}, {}, {}, {}}); }
+  void paragraph(Line line) { blocks.push_back({Block::Kind::paragraph, 0, std::move(line), {}, {}, {}, {}}); }
   // A displayed formula with the thesis' equation number (Markdown: "formula   (eq. N)").
-  void equation(Line line, std::string number) { blocks.push_back({Block::Kind::equation, 0, std::move(line), std::move(number), {}, {}}); }
+  void equation(Line line, std::string number) {
+    blocks.push_back({Block::Kind::equation, 0, std::move(line), std::move(number), {}, {}, {}});
+  }
   void table(std::vector<Line> header, std::vector<std::vector<Line>> rows) {
-    blocks.push_back({Block::Kind::table, 0, {}, {}, std::move(header), std::move(rows)});
+    blocks.push_back({Block::Kind::table, 0, {}, {}, std::move(header), std::move(rows), {}});
   }
   // A matrix as a table with row and column indices 1..dimension (3D: 3, 2D: the 2x2 block).
   void matrix(const math::Mat3<double>& m, int dimension = 3);
   void matrix(const math::Mat3<::grainproof::exact::Q23>& m, int dimension = 3);
+  // A picture (Markdown: an image link to `svg`; LaTeX: \includegraphics of `svg` with .pdf for .svg) and its caption.
+  void figure(std::string svg, Line caption) {
+    Block b;
+    b.kind = Block::Kind::figure;
+    b.line = std::move(caption);
+    b.file = std::move(svg);
+    blocks.push_back(std::move(b));
+  }
   void append(const Doc& other) { blocks.insert(blocks.end(), other.blocks.begin(), other.blocks.end()); }
 
   std::vector<Block> blocks;
@@ -66,11 +77,13 @@ enum class Format { markdown, latex };
 Format parse_format(const std::string& text);
 
 std::string render_markdown(const Doc& doc);
-// A standalone LaTeX document (article, amsmath, booktabs, longtable): headings as sections, math in math mode,
-// tables as longtables (a whole-sum table runs over pages) with \toprule/\midrule/\bottomrule, equations numbered
-// with \tag{N} as in the thesis.
+// A standalone LaTeX document (article, amsmath, booktabs, longtable; graphicx when it has a figure): headings as sections, math in math
+// mode, tables as longtables (a whole-sum table runs over pages) with \toprule/\midrule/\bottomrule, equations numbered with \tag{N} as in
+// the thesis.
 std::string render_latex(const Doc& doc);
 std::string render(const Doc& doc, Format format);
+// The PDF beside a figure's SVG that the LaTeX document includes: FILE.svg -> FILE.pdf (other names: + ".pdf").
+std::string figure_pdf_name(const std::string& svg);
 
 // The LaTeX spelling of an exact number's canonical form ("5*sqrt(2)/12" -> "5\sqrt{2}/12").
 std::string latex_exact(const std::string& canonical);

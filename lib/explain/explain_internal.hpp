@@ -56,5 +56,10 @@ Doc explain_pairs(const analysis::AnalysisRequest& q, const analysis::AnalysisRe
 Doc explain_bagi_2d(const analysis::AnalysisRequest& q, long m, long n);
 Doc explain_satake_2d(const analysis::AnalysisRequest& q, long m, long n);
 Doc explain_bestfit_2d(const analysis::AnalysisRequest& q, long id);
+struct CellChoice;  // polygon_choice.hpp
+// kruyt_rothenburg, kuhn (one contact polygon / void cell) and cambou_dedecker (one Delaunay triangle), then the sum
+// over every used cell (explain_polygons.cpp).
+Doc explain_polygon_2d(const analysis::AnalysisRequest& q, const analysis::AnalysisResult& r, analysis::ExplainKind kind,
+                       const CellChoice& choice);
 
 }  // namespace grainproof::explain::detail

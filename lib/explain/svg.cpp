@@ -51,6 +51,19 @@ std::string cells_name(const std::vector<std::string>& layers) {
   return "";
 }
 
+// The layers of one cell (svg_polygons.cpp): triangle, polygon, voidcell, each NAME or NAME:N.
+bool is_cell_layer(const std::string& layer) {
+  const std::string b = layer_base(layer);
+  return b == "triangle" || b == "polygon" || b == "voidcell";
+}
+
+bool positive_number(const std::string& t) {
+  if (t.empty() || t.size() > 9) return false;
+  for (const char c : t)
+    if (c < '0' || c > '9') return false;
+  return std::stol(t) > 0;
+}
+
 bool has_layer(const std::vector<std::string>& layers, const std::string& name) {
   return std::any_of(layers.begin(), layers.end(), [&](const std::string& l) { return layer_base(l) == name; });
 }
@@ -149,7 +162,8 @@ struct Legend {
 }  // namespace
 
 const std::vector<std::string>& svg_layer_names() {
-  static const std::vector<std::string> names = {"color", "particles", "power", "delaunay", "cells", "contacts", "box", "ids", "vectors"};
+  static const std::vector<std::string> names = {"color", "particles", "power",    "delaunay", "cells",    "contacts",
+                                                 "box",   "ids",       "triangle", "polygon",  "voidcell", "vectors"};
   return names;
 }
 
@@ -162,17 +176,18 @@ std::vector<std::string> parse_svg_layers(const std::string& text) {
   if (text == "all") {  // every layer that needs nothing more: not color, cells, vectors (--svg-color, a definition, --svg-edge)
     std::vector<std::string> all;
     for (const auto& l : svg_layer_names())
-      if (l != "color" && l != "vectors" && l != "cells") all.push_back(l);
+      if (l != "color" && l != "vectors" && l != "cells" && !is_cell_layer(l)) all.push_back(l);
     return all;
   }
   std::vector<std::string> out;
   for (const auto& l : split(text, ',')) {
     const std::string base = layer_base(l);
     const bool known = std::find(svg_layer_names().begin(), svg_layer_names().end(), base) != svg_layer_names().end();
-    if (!known || (l != base && (base != "cells" || l.size() == 6)))
+    if (!known || (l != base && (base != "cells" || l.size() == 6) && !(is_cell_layer(base) && positive_number(l.substr(base.size() + 1)))))
       throw std::invalid_argument(
           fmt::format("--svg-layers {}: \"{}\" is not a layer; the layers are {} (cells:NAME: the cells of "
-                      "definition NAME), comma separated, or all",
+                      "definition NAME; triangle, polygon, voidcell: one cell, NAME:N the N-th or NAME with --svg-edge M-N the "
+                      "one on the left of M -> N), comma separated, or all",
                       text, l, join(svg_layer_names(), ", ")));
     if (has_layer(out, base)) throw std::invalid_argument(fmt::format("--svg-layers {}: layer {} is named twice", text, base));
     out.push_back(l);
@@ -212,7 +227,9 @@ std::vector<std::string> svg_layers(const SvgOptions& o) {
     throw std::invalid_argument("--svg-layers color: needs --svg-color NAME:COMPONENT (which definition's cells, which component)");
   if (has_layer(layers, "vectors") && !o.edge) throw std::invalid_argument("--svg-layers vectors: needs --svg-edge M-N (which edge)");
   if (o.color && !has_layer(layers, "color")) layers.push_back("color");
-  if (o.edge && !has_layer(layers, "vectors")) layers.push_back("vectors");
+  // --svg-edge adds the edge's vectors, unless it chooses the cell of a cell layer named without a number
+  const bool edge_for_cell = std::any_of(layers.begin(), layers.end(), [](const std::string& l) { return is_cell_layer(l); });
+  if (o.edge && !has_layer(layers, "vectors") && !edge_for_cell) layers.push_back("vectors");
   // drawing order: svg_layer_names()
   std::vector<std::string> ordered;
   for (const auto& name : svg_layer_names())
@@ -309,10 +326,13 @@ std::string render_svg(const analysis::AnalysisRequest& q, const analysis::Analy
   // the layers, in drawing order
   std::unique_ptr<analysis::Bagi2dSystem<double>> bagi;
   std::unique_ptr<analysis::Satake2dSystem<double>> satake;
-  const auto need_bagi = has_layer(layers, "delaunay") || has_layer(layers, "vectors");
+  const auto need_bagi = has_layer(layers, "delaunay") || has_layer(layers, "vectors") || has_layer(layers, "triangle");
   const auto need_satake = has_layer(layers, "power") || has_layer(layers, "vectors");
   if (need_bagi) bagi = std::make_unique<analysis::Bagi2dSystem<double>>(s.points);
   if (need_satake) satake = std::make_unique<analysis::Satake2dSystem<double>>(s.points);
+  std::unique_ptr<analysis::ContactPolygons2d<double>> polygons;  // the faces of the drawn snapshot's contact graph, all disks
+  if (has_layer(layers, "polygon") || has_layer(layers, "voidcell"))
+    polygons = std::make_unique<analysis::ContactPolygons2d<double>>(s.points, core::Selection{}, "--svg-layers polygon/voidcell");
 
   struct Drawn {
     std::string name, attrs;
@@ -373,6 +393,15 @@ std::string render_svg(const analysis::AnalysisRequest& q, const analysis::Analy
     } else if (base == "ids") {
       d.out = svg_detail::ids_layer(s);
       d.attrs = clip + R"( fill="#000000" text-anchor="middle")";
+    } else if (base == "polygon") {
+      d.out = svg_detail::polygon_layer(s, *polygons, l, o.edge);
+      d.attrs = R"x( clip-path="url(#clip-view)")x";
+    } else if (base == "voidcell") {
+      d.out = svg_detail::voidcell_layer(s, *polygons, l, o.edge);
+      d.attrs = R"x( clip-path="url(#clip-view)")x";
+    } else if (base == "triangle") {
+      d.out = svg_detail::triangle_layer(s, *bagi, l, o.edge);
+      d.attrs = R"x( clip-path="url(#clip-view)")x";
     } else if (base == "vectors") {
       d.out = svg_detail::vectors_layer(s, *bagi, *satake, *o.edge);
       d.attrs = fmt::format(R"x( clip-path="url(#clip-view)" fill="none" stroke="#000000" stroke-width="{}")x", num(0.3 * s.unit));

@@ -15,6 +15,10 @@
 //   contacts  the contact graph of the drawn snapshot (overlap > 0)
 //   box       the periodic box or the walls
 //   ids       each disk's id (1-based, as every grainproof output)
+//   triangle, polygon, voidcell (svg_polygons.cpp) one cell, NAME:N (the N-th used cell, as cells.<name>) or NAME
+//             with --svg-edge M-N (the cell on the left of M -> N; then no vectors layer is added): Cambou &
+//             Dedecker's Delaunay triangle with x1 - x0, x2 - x0 (eq. 28); Kruyt & Rothenburg's contact polygon, its
+//             center P and per contact g^c, h^c (eq. 23); Kuhn's void cell with b^{i,j} (eq. 25)
 //   vectors   the vectors of one edge M-N (--svg-edge): l^MN = x^N - x^M, Bagi's d^MN (eq. 20), Satake's h^MN
 //             (eq. 50) with its power-diagram side, and the side vectors b^k, a^k = -b^k/2 (eqs. 15-16) of the faces
 //             opposite M and N in each Delaunay triangle around the edge

@@ -8,12 +8,14 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "lib/analysis/pipeline.hpp"
 #include "lib/analysis/strain2d_cells.hpp"
+#include "lib/analysis/strain2d_polygons.hpp"
 #include "lib/core/point_set.hpp"
 #include "lib/explain/svg.hpp"
 #include "lib/math/vec.hpp"
@@ -111,6 +113,14 @@ LayerOut box_layer(const Scene& s);
 LayerOut delaunay_layer(const Scene& s, const analysis::Bagi2dSystem<double>& bagi);
 LayerOut power_layer(const Scene& s, const analysis::Satake2dSystem<double>& satake);
 LayerOut cells_layer(const Scene& s, const analysis::CellSet& cells);
+// One cell with its vectors (svg_polygons.cpp); `layer` is "NAME:N" (the N-th used cell, the order of
+// cells.<name>) or "NAME" (the cell on the left of --svg-edge M -> N). Throws std::invalid_argument naming the layer.
+LayerOut polygon_layer(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
+                       const std::optional<SvgEdge>& edge);  // Kruyt & Rothenburg's g^c, h^c
+LayerOut voidcell_layer(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
+                        const std::optional<SvgEdge>& edge);  // Kuhn's b^{i,j}
+LayerOut triangle_layer(const Scene& s, const analysis::Bagi2dSystem<double>& bagi, const std::string& layer,
+                        const std::optional<SvgEdge>& edge);  // Cambou & Dedecker's triangle
 // The vectors of edge M-N; bagi or satake may be null (not an edge there). Throws std::invalid_argument if the
 // edge is in neither.
 LayerOut vectors_layer(const Scene& s, const analysis::Bagi2dSystem<double>& bagi, const analysis::Satake2dSystem<double>& satake,

@@ -2,7 +2,8 @@
 build on a 2D MercuryDPM .data pair (a jittered hex packing of polydisperse disks, the current one under u = H x)
 and on the periodic HCP run of tests/cli/periodic_x_compression.toml; Markdown and LaTeX carry the same numbers;
 the bytes are deterministic; bad input exits 2 naming the option and value.
-Mode `latex`: the LaTeX documents compile with pdflatex -- exit 77 (ctest SKIP_RETURN_CODE) with the reason when
+Mode `latex`: the LaTeX documents compile with pdflatex, among them 2D explanations with their picture
+(--explain-figure: the SVG converted to PDF by rsvg-convert and \includegraphics'd) -- exit 77 (ctest SKIP_RETURN_CODE) with the reason when
 pdflatex is not installed. Standard library only."""
 import math
 import random
@@ -55,6 +56,9 @@ def main():
     if a.mode == "latex" and shutil.which("pdflatex") is None:
         print("SKIP: pdflatex is not installed (script/bootstrap installs TeX): the LaTeX explanations were not compiled")
         return 77
+    if a.mode == "latex" and shutil.which("rsvg-convert") is None:
+        print("SKIP: rsvg-convert is not installed (librsvg2-bin): the LaTeX explanations' pictures cannot be converted to PDF")
+        return 77
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     pts, box = packing(3)
@@ -102,6 +106,18 @@ def main():
     check(ok, "2D satake: none of the first 10 contacts is an edge of the regular triangulation?")
     p = explain("2d_bestfit", [*d2, "--explain", "bestfit", "--sphere", "5"])
     check("residual" in p.stdout, "2D bestfit")
+    for kind, eq in [("kruyt_rothenburg", "(eq. 22)"), ("kuhn", "(eq. 25)"), ("cambou_dedecker", "(eq. 28)")]:
+        p = explain(f"2d_{kind}", [*d2, "--explain", kind, "--cell", "2"])
+        check(eq in p.stdout and "Sum over all" in p.stdout, f"2D {kind}: no step with {eq} or no sum over the cells")
+        if a.mode == "latex":  # with its picture: the LaTeX includes FILE.pdf, written by rsvg-convert beside FILE.svg
+            fig = work / f"fig_{kind}.svg"
+            p = explain(f"2d_{kind}_figure", [*d2, "--explain", kind, "--cell", "2", "--explain-figure", str(fig)])
+            check(fig.exists() and fig.with_suffix(".pdf").exists(), f"2D {kind} --explain-figure: {fig} or its .pdf not written")
+            check(f"]({fig})" in p.stdout, f"2D {kind}: the Markdown does not link {fig}")
+    if a.mode == "latex":
+        fig = work / "fig_bagi.svg"
+        explain("2d_bagi_figure", [*d2, "--explain", "bagi", "--edge", edge, "--explain-figure", str(fig)])
+        check(fig.with_suffix(".pdf").exists(), f"2D bagi --explain-figure: {fig.with_suffix('.pdf')} not written")
     p = explain("3d_liao_pair", [*d3, "--explain", "liao", "--edge", "1-2"])
     check("exact: l^c / l = (1, 0, 0)" in p.stdout, "3D liao 1-2: the exact branch vector")
     explain("3d_cambou_delaunay", [*d3, "--explain", "cambou_delaunay"])
@@ -112,6 +128,8 @@ def main():
 
     if a.mode == "latex":
         for name, (md, tex) in docs.items():
+            if name.endswith("_figure"):
+                check("\\includegraphics" in tex and "\\usepackage{graphicx}" in tex, f"{name}: the LaTeX has no picture")
             f = work / f"{name}.tex"
             f.write_text(tex)
             p = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", f.name], cwd=work, capture_output=True, text=True)
