@@ -199,7 +199,7 @@ std::string render_markdown(const Doc& doc) {
         break;
       }
       case Block::Kind::figure:
-        out += "![" + md_line(b.line) + "](" + b.file + ")\n\n";
+        out += "![figure](" + b.file + ")\n\n" + md_line(b.line) + "\n\n";  // the caption after the picture, as in LaTeX
         break;
     }
   }

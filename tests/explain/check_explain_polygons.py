@@ -227,7 +227,7 @@ def main():
     # 4. the figure; 3D; bad input
     fig = work / "kuhn_fig.svg"
     p = run([g, "analyze", *cases["hex"][1], "--explain", "kuhn", "--cell", "2", "--explain-figure", str(fig)])
-    check(f"![Figure: the void cell i" in p.stdout and f"]({fig})" in p.stdout, "kuhn --explain-figure: the Markdown does not link it")
+    check(f"![figure]({fig})\n\nFigure: the void cell i" in p.stdout, "kuhn --explain-figure: the Markdown does not link it")
     check(fig.exists() and "layer-voidcell" in fig.read_text(), f"{fig}: not written, or without the void cell")
     rd = work / "run"
     run([g, "run", a.scene, "--out", str(rd), "-q"])
