@@ -109,7 +109,7 @@ TEST(ThesisTables, Table14IsEightDivisionsByEightColumns) {
   // the thesis' eight columns: div. (the row label) and seven values
   EXPECT_EQ(t.corner, "div.");
   EXPECT_EQ(t.columns, (std::vector<std::string>{"dens.", "N", "V_cell", "n_1111", "n_2222", "n_3333", "% dev."}));
-  EXPECT_DOUBLE_EQ(t.cells[3][4].ours_value,
+  EXPECT_DOUBLE_EQ(t.cells[3][3].ours_value,  // row "4", column n_1111
                    simulated(check(results(), "table14_static_emt_W900", "emt_11_d4 * 2 * cell_volume_d4 / (k * cell_spheres_d4 * l^2)")));
   EXPECT_DOUBLE_EQ(t.cells[0][0].ours_value, simulated(check(results(), "table14_static_emt_W900", "cell_fraction_d0")));
   EXPECT_FALSE(t.cells[0][1].note.empty());  // N of the whole box is an input: said so, not a value
