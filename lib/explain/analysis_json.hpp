@@ -1,5 +1,5 @@
 // JSON views of the analysis results for `grainproof analyze --json` (issue 4): `strain.<name>` with
-// `gradient` (3x3, e_ij = du_i/dx_j; 2x2 for a 2D snapshot), `symmetric`, `volume` (null when the definition has
+// `gradient` (3x3, e_ij = du_i/dx_j; 2x2 for a 2D snapshot), `symmetric`, `volume` (left out when the definition has
 // none; an area in 2D), `n_used`;
 // `stress` (3x3, tension positive); `emt` (6x6 Voigt 11,22,33,23,13,12, tensor components; 2D: the 3x3 block
 // 11,22,12, emt_json_2d). Numbers as
@@ -41,13 +41,14 @@ nlohmann::json matrix_json(const math::Mat3<T>& m, int dimension) {
   return dimension == 2 ? matrix_json_2d(m) : matrix_json(m);
 }
 
-// strain.<name>: gradient and symmetric (3x3; 2x2 in 2D), volume (an area in 2D; null when none), n_used.
+// strain.<name>: gradient and symmetric (3x3; 2x2 in 2D), volume (an area in 2D; left out when the definition has none: best-fit, Liao and
+// Cambou on an open packing average over no region), n_used.
 template <class T>
 nlohmann::json strain_json(const analysis::StrainResult<T>& s, int dimension = 3) {
-  return {{"gradient", matrix_json(s.gradient, dimension)},
-          {"symmetric", matrix_json(s.symmetric, dimension)},
-          {"volume", s.volume ? nlohmann::json(as_double(*s.volume)) : nlohmann::json(nullptr)},
-          {"n_used", s.n_used}};
+  nlohmann::json j = {{"gradient", matrix_json(s.gradient, dimension)}, {"symmetric", matrix_json(s.symmetric, dimension)}};
+  if (s.volume) j["volume"] = as_double(*s.volume);  // no null in an output
+  j["n_used"] = s.n_used;
+  return j;
 }
 
 template <class T>

@@ -77,6 +77,7 @@ double component_value(const math::Mat3<double>& g, const std::string& c) {
 std::string component_text(const std::string& c) {
   const char i = c[1], j = c[2];
   if (c[0] == 'e') return fmt::format("e{}{} = du{}/dx{}", i, j, i, j);
+  if (i == j) return fmt::format("s{}{} = e{}{}", i, j, i, j);  // the diagonal of the symmetric part is the gradient's
   return fmt::format("s{}{} = (e{}{} + e{}{}) / 2", i, j, i, j, j, i);
 }
 

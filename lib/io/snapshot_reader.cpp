@@ -281,6 +281,10 @@ Snapshot read_snapshot(const std::string& name, const SnapshotOptions& o) {
     const fs::path summary = fs::path(path).parent_path() / "summary.json";
     if (!b && fs::exists(summary, ec)) b = boundary_from_summary(summary);
     s = from_data(path, which, b, "mercury-data");
+    if (!b)  // a .data file does not say its boundary: say what was assumed, so a walled snapshot is not silently periodic
+      s.warning = path +
+                  ": a MercuryDPM .data file does not say its boundary and no summary.json is beside it: read as periodic "
+                  "(give --boundary periodic|walls|open)";
   }
   try {
     s.points.validate();

@@ -363,6 +363,6 @@ TEST(Json, StrainHasTheIssueFields) {
   const auto j = grainproof::explain::strain_json(ga::bestfit_translations(hcp.ps, u));
   EXPECT_NEAR(j["gradient"][0][1].get<double>(), 1e-3, 1e-16);
   EXPECT_NEAR(j["symmetric"][1][0].get<double>(), 5e-4, 1e-16);
-  EXPECT_TRUE(j["volume"].is_null());
+  EXPECT_FALSE(j.contains("volume"));  // best-fit over all spheres of a snapshot without a volume: left out, never null
   EXPECT_EQ(j["n_used"].get<std::size_t>(), hcp.ps.size());
 }

@@ -41,7 +41,7 @@ def strains(d, names):
     s = d["strain"]
     names = names or [n for n in ORDER if n in s]
     scale = max(abs(x) for n in names for x in flat(s[n]["gradient"])) or 1.0
-    rows = [[n, str(s[n]["n_used"]), area(s[n]["volume"])] + [fmt(x, scale) for x in flat(s[n]["gradient"])]
+    rows = [[n, str(s[n]["n_used"]), area(s[n].get("volume"))] + [fmt(x, scale) for x in flat(s[n]["gradient"])]
             for n in names]
     head = ["definition", "n_used", "area", "e11", "e12", "e21", "e22"]
     w = [max(len(r[k]) for r in rows + [head]) for k in range(len(head))]
@@ -111,7 +111,7 @@ def main():
             a, b = flat(d["strain"][n]["gradient"]), flat(other[n]["gradient"])
             scale = max(abs(x) for x in a + b) or 1.0
             diff = max(abs(x - y) for x, y in zip(a, b))
-            va, vb = d["strain"][n]["volume"], other[n]["volume"]
+            va, vb = d["strain"][n].get("volume"), other[n].get("volume")
             same = va == vb or (va is not None and vb is not None and abs(va - vb) <= 1e-12 * abs(va))
             area = "same area" if same else "other area"
             verdict = "same" if diff <= 1e-12 * scale else f"changed by up to {diff:.3e}"
