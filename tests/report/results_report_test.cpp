@@ -110,7 +110,8 @@ TEST(ResultsReport, FiguresAreReferencedOrExplained) {
   EXPECT_NE(drawn.latex.find("\\includegraphics[width=0.7\\textwidth]{figures/" + id + ".png}"), std::string::npos);
   const auto missing = results_page(results, "relaxation", theory(), json{{id, "matplotlib is not available"}});
   EXPECT_EQ(missing.markdown.find("figures/" + id), std::string::npos);
-  EXPECT_NE(missing.markdown.find("Figure not drawn (Energy decay during relaxation): matplotlib is not available"), std::string::npos);
+  EXPECT_NE(missing.markdown.find("Figure not drawn (Energy decay during relaxation (Figs. 29-30): "), std::string::npos);
+  EXPECT_NE(missing.markdown.find("no external load): matplotlib is not available."), std::string::npos);
 }
 
 TEST(ResultsReport, StressStrainFigureCarriesTheExactSlopes) {
