@@ -241,9 +241,11 @@ def grouped_bars(plt, f):
                         missing.append(xi)
                     else:
                         xs.append(xi), ys.append(v)
-                ax.bar(xs, ys, width, color=colours.get(s, "C%d" % j), label=labels.get(s, s))
+                ax.bar(xs, ys, width, color=colours.get(s, "C%d" % j))
+                # a mark at each bar's top, so that a value of 0 is seen as 0 and not as a missing bar
+                ax.plot(xs, ys, "_", color=colours.get(s, "C%d" % j), ms=width * 40, mew=2)
             if missing:
-                ax.plot(missing, [0.0] * len(missing), "x", color="0.35", ms=5, label="no exact prediction")
+                ax.plot(missing, [0.0] * len(missing), "x", color="0.35", ms=5)
             ax.axhline(0.0, color="k", lw=0.6)
             ax.set_title("%s, %s" % (d, {"P": "periodic", "W": "walls"}.get(k, k)), fontsize=9, loc="left")
             ax.grid(True, axis="y", lw=0.3)
@@ -251,12 +253,12 @@ def grouped_bars(plt, f):
             ax.set_xticklabels([g["label"] for g in groups] if row == len(defs) - 1 else [], rotation=45, ha="right")
             if col == 0:
                 ax.set_ylabel(f["ylabel"], fontsize=8)
-    handles, names = [], []
-    for ax in axes.flat:
-        for h, n in zip(*ax.get_legend_handles_labels()):
-            if n not in names:
-                handles.append(h), names.append(n)
-    fig.legend(handles, names, fontsize=8, ncol=len(names), loc="upper center")
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(color=colours.get(s, "C%d" % j), label=labels.get(s, s)) for j, s in enumerate(f["series"])]
+    handles.append(Line2D([], [], ls="none", marker="x", color="0.35", label="no exact prediction (the case's reference is 0)"))
+    fig.legend(handles=handles, fontsize=8, ncol=len(handles), loc="upper center")
     fig.supxlabel("packing (P: periodic, W: walls), number of spheres, direction of compression", fontsize=9)
     fig.tight_layout(rect=(0, 0, 1, 0.95))  # room for the legend above the panels
     fig.gp_laid_out = True
