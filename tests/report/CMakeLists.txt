@@ -42,7 +42,8 @@ set_tests_properties(report.quick_run_leaves_reports PROPERTIES LABELS quick TIM
 add_test(NAME report.replace_case_record
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replace_case_record.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/replace_case_record)
 set_tests_properties(report.replace_case_record PROPERTIES LABELS quick TIMEOUT 60)
-# reports/plot.py draws every figure of the committed data files, and they are the committed PNGs (issue 15 item 2).
+# reports/plot.py draws every figure of the committed data files, and they are the committed PNGs (issue 15 item 2);
+# 26 figures; ~10 min wall at nice 19 on the shared, loaded 2-core machine (300 s timed out there).
 add_test(NAME report.plot_committed_data
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot_committed.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_committed)
-set_tests_properties(report.plot_committed_data PROPERTIES LABELS quick TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(report.plot_committed_data PROPERTIES LABELS quick TIMEOUT 900 SKIP_RETURN_CODE 77)
