@@ -227,13 +227,6 @@ void add_results_ours(Context& cx) {
 void add_derived_ours(Context& cx) {
   // Table 23 prints 1 - estimate/imposed (its P_1000_x row against eqs. 175, 190, 199 shows it): the cases' thesis
   // formulas say so (-printed(...) / 100 against estimate/imposed - 1), so that add_results_ours gives ours in its sign.
-  // A record of a case run before the cases said so (thesis = printed(...) / 100) gives the case's sign: negated here.
-  for (auto& [path, o] : cx.ours) {
-    static const std::regex row(R"(^sim/table23/[PW]_\d+_[xyz]/(bagi|bestfit|satake)$)");
-    if (!std::regex_match(path, row) || o.what.find("through the case's `printed(") == std::string::npos) continue;
-    o.value = -o.value;
-    o.what += ", in the thesis' sign 1 - estimate/imposed (the record predates the case's -printed(...) / 100)";
-  }
   // Table 7: the error row is the deviation of each column's average from the ideal density (eq. 90, pi/(3 sqrt2)).
   const auto ideal = cx.theory_value("volume_fraction");
   for (const char* dir : {"x", "y", "z", "diagonal"}) {

@@ -246,7 +246,7 @@ ThesisTable slopes(const TableContext& cx, const std::string& packing, long size
 }
 
 // --- Tables 9, 11, 12: contact networks; Table 10: overlaps -----------------------------------------------------------
-ThesisTable normals_table(const TableContext& cx, const std::string& prefix, const std::string& caption, long size,
+ThesisTable normals_table(const TableContext& cx, const std::string& prefix, const std::string& caption, long /*size*/,
                           const std::function<std::string(const std::string& compare_to)>& measured) {
   const CellFn cell = [&](const std::string& row, std::size_t k) {
     const std::string q = prefix + row + "/n";
@@ -309,8 +309,8 @@ std::vector<ThesisTable> contact_networks(const TableContext& cx) {
         "Table 10 (" + what + "): overlaps after relaxation",
         "Overlap in m. Exact: the initial overlap delta = 1e-6 m that an undisturbed lattice keeps (the case's reference; "
         "the relaxation changes it near the walls). Deviation: grainproof - exact.",
-        "Contact", rows, {"overlap"}, [&cx, prefix, size](const std::string& row, std::size_t) { return cx.cell_of_printed(prefix + row, size); },
-        spaced_pair);
+        "Contact", rows, {"overlap"},
+        [&cx, prefix, size](const std::string& row, std::size_t) { return cx.cell_of_printed(prefix + row, size); }, spaced_pair);
     out.push_back(std::move(t));
   }
   return out;
@@ -325,22 +325,14 @@ ThesisTable table23(const TableContext& cx) {
            "In %, in the thesis' sign: 1 - estimate/imposed (sec. 5.3.4; its P_1000_x row against eqs. 175, 190, 199 shows the sign). "
            "The cases' observables are estimate/imposed - 1 of the diagonal element of the compression direction on the thesis' center "
            "selection of spheres (sec. 5.3.2); they are shown here times -100. Exact or predicted: what the case checks the estimate "
-           "against, in the same units (0 where the definition is exact on the whole box only; the wall rows' prediction from the "
-           "measured slopes and the wall effect). Deviation: grainproof - exact, in percentage points.",
+           "against, in the same units (on the periodic rows the prediction for the center selection under the run's own field: "
+           "its internal shift times the selection's lever, eqs. 21, 33, 56; the wall rows' from the measured slopes and the wall "
+           "effect). Deviation: grainproof - exact, in percentage points.",
            "description HCP", printed_rows(cx, "sim/table23/", {"/bagi"}), {"Bagi", "Best-fit", "Satake"},
            [&](const std::string& row, std::size_t j) {
              std::smatch m;
              const long size = std::regex_match(row, m, size_of) ? std::stol(m[1]) : 0;
-             ThesisCell c = cx.cell_of_printed("sim/table23/" + row + "/" + defs[j], size, "_center");
-             // a record of a case run before the cases said -printed(...) / 100 maps into the case's sign: negated here
-             const json* caze = c.ours.empty() ? nullptr : cx.find_case(c.case_name, size);
-             const json* ck = caze ? find_check(*caze, c.observable) : nullptr;
-             if (ck && detail::str(*ck, "thesis_formula").rfind("printed(", 0) == 0) {
-               c.ours_value = -c.ours_value, c.ours = fmt6(c.ours_value);
-               if (!c.exact.empty())
-                 c.exact_value = -c.exact_value + 0.0, c.exact = fmt6(c.exact_value), c.deviation = fmt3(c.ours_value - c.exact_value);
-             }
-             return c;
+             return cx.cell_of_printed("sim/table23/" + row + "/" + defs[j], size, "_center");
            });
   t.exact_name = "exact/predicted";
   return t;
