@@ -139,7 +139,9 @@ std::vector<WallPoint> wall_points(const std::vector<const json*>& cases, const 
       if (it == n_of_N.end())
         throw std::runtime_error("figure wall-deficit: case " + str(*c, "name") + " has a wall run of N = " + g(N) +
                                  " that theory wall_counts does not list (its lattice n is needed for 1/n)");
-      out.push_back({it->second, N, num(ck, "simulated"), num(ck, "exact_theory"), num(ck, "thesis"),
+      // the thesis' trend line eq. 142, eta N = slope N + intercept, at this N, from its printed coefficients
+      const double eq142 = printed_number("wall_fit_eq142/slope") + printed_number("wall_fit_eq142/intercept") / N;
+      out.push_back({it->second, N, num(ck, "simulated"), num(ck, "exact_theory"), eq142,
                      json{{"case", str(*c, "name")}, {"observable", "volume_fraction"}, {"run_index", num(ck, "run_index", 0)}}});
     }
   std::sort(out.begin(), out.end(), [](const WallPoint& a, const WallPoint& b) { return a.N < b.N; });

@@ -253,6 +253,18 @@ json judge_sim(const json& entry, const std::vector<CrossCheck>& checks, const C
 
 }  // namespace
 
+// A matrix the thesis prints as a triangle has null where it prints nothing (verify/thesis-printed.json); an output
+// says so in words, never with a null.
+namespace {
+json without_nulls(const json& v, const char* text) {
+  if (v.is_null()) return text;
+  if (!v.is_array()) return v;
+  json out = json::array();
+  for (const auto& e : v) out.push_back(without_nulls(e, text));
+  return out;
+}
+}  // namespace
+
 json thesis_status(const json& printed, const json& theory_doc, const json& errata, const json& results) {
   if (!printed.is_object() || !printed.contains("entries") || !printed["entries"].is_array())
     throw std::invalid_argument("thesis-printed.json: no \"entries\" array");
@@ -320,8 +332,8 @@ json thesis_status(const json& printed, const json& theory_doc, const json& erra
     if (!r.contains("ours") || r["ours"].is_null()) r["ours"] = "not computed";
     out.push_back(json{{"where", r["where"]},
                        {"quantity", r["quantity"]},
-                       {"printed", r["printed"]},
-                       {"ours", r["ours"]},
+                       {"printed", without_nulls(r["printed"], "not printed")},
+                       {"ours", without_nulls(r["ours"], "not computed")},
                        {"status", r["status"]},
                        {"reason", r["reason"]}});
   }

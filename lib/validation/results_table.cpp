@@ -1,4 +1,5 @@
 // The summary table (Markdown) of a verify session and the JSON of a case's results.
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -84,8 +85,10 @@ nlohmann::json to_json(const CaseResult& r) {
     if (c.has_thesis) {
       cj["thesis"] = c.thesis;
       cj["thesis_formula"] = ck.thesis;
-      cj[ck.thesis_is_percent_deviation ? "thesis_minus_simulated_pp" : "thesis_vs_simulated"] = c.thesis_vs_simulated;
-      if (!ck.thesis_is_percent_deviation) cj["thesis_vs_theory"] = c.thesis_vs_reference;
+      // relative differences: left out where undefined (a reference or a value of 0), never a null in the file
+      if (std::isfinite(c.thesis_vs_simulated))
+        cj[ck.thesis_is_percent_deviation ? "thesis_minus_simulated_pp" : "thesis_vs_simulated"] = c.thesis_vs_simulated;
+      if (!ck.thesis_is_percent_deviation && std::isfinite(c.thesis_vs_reference)) cj["thesis_vs_theory"] = c.thesis_vs_reference;
     }
     if (!c.note.empty()) cj["note"] = c.note;
     j["checks"].push_back(cj);

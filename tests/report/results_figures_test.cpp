@@ -158,14 +158,17 @@ TEST(ResultsFigures, WallFiguresAreTheRecordsAndTheTheory) {
   for (std::size_t i = 0; i < d["points"].size(); ++i) {
     const json& p = d["points"][i];
     const json& w = theory()["wall_counts"][i];
-    const json& ck =
-        case_named(p["source"]["case"].get<std::string>())["checks"][static_cast<std::size_t>(p["source"]["run_index"].get<double>())];
-    ASSERT_EQ(ck["observable"], "volume_fraction");
+    const json* found = nullptr;  // the check of that run and observable (a case may check several observables a run)
+    for (const auto& c : case_named(p["source"]["case"].get<std::string>())["checks"])
+      if (c["observable"] == "volume_fraction" && c.value("run_index", 0.0) == p["source"]["run_index"].get<double>()) found = &c;
+    ASSERT_NE(found, nullptr);
+    const json& ck = *found;
     EXPECT_EQ(p["N"], w["N"]);
     EXPECT_EQ(p["inv_n"].get<double>(), 1.0 / w["n"].get<double>());
     EXPECT_EQ(p["deficit_simulated"].get<double>(), periodic - number(ck["simulated"]));
     EXPECT_EQ(p["deficit_exact"].get<double>(), periodic - number(ck["exact_theory"]));
-    EXPECT_EQ(p["deficit_thesis_eq142"].get<double>(), periodic - ck["thesis"].get<double>());
+    const double eq142 = printed("wall_fit_eq142/slope") + printed("wall_fit_eq142/intercept") / w["N"].get<double>();
+    EXPECT_EQ(p["deficit_thesis_eq142"].get<double>(), periodic - eq142);  // eq. 142 at this N, its printed coefficients
   }
   // the deficit falls with 1/n and the exact counting reaches the periodic limit (the line ends at 0)
   EXPECT_LT(d["points"].back()["deficit_exact"].get<double>(), d["points"][0]["deficit_exact"].get<double>());
@@ -174,11 +177,13 @@ TEST(ResultsFigures, WallFiguresAreTheRecordsAndTheTheory) {
   EXPECT_EQ(f27["thesis_line"]["slope"].get<double>(), printed("wall_fit_eq142/slope"));
   EXPECT_EQ(f27["thesis_line"]["intercept"].get<double>(), printed("wall_fit_eq142/intercept"));
   EXPECT_EQ(f27["exact_line"]["slope"].get<double>(), theory()["wall_fit_eq142"]["slope"]["value"].get<double>());
-  for (const auto& p : f27["points"])
-    EXPECT_EQ(p["eta_N_exact"].get<double>(),
-              number(case_named(
-                  p["source"]["case"])["checks"][static_cast<std::size_t>(p["source"]["run_index"].get<double>())]["exact_theory"]) *
-                  p["N"].get<double>());
+  for (const auto& p : f27["points"]) {
+    const json* ck = nullptr;  // the check of that run and observable
+    for (const auto& c : case_named(p["source"]["case"])["checks"])
+      if (c["observable"] == p["source"]["observable"] && c.value("run_index", 0.0) == p["source"]["run_index"].get<double>()) ck = &c;
+    ASSERT_NE(ck, nullptr);
+    EXPECT_EQ(p["eta_N_exact"].get<double>(), number((*ck)["exact_theory"]) * p["N"].get<double>());
+  }
 }
 
 TEST(ResultsFigures, StressStrainHasTheRelaxedAndTheAffineLines) {

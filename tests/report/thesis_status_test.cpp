@@ -63,7 +63,11 @@ TEST(ThesisStatus, OneRecordPerPrintedEntryInFileOrder) {
   for (std::size_t i = 0; i < es.size(); ++i) {
     EXPECT_EQ(records()[i]["where"], es[i]["where"]) << i;
     EXPECT_EQ(records()[i]["quantity"], es[i]["quantity"]) << i;
-    EXPECT_EQ(records()[i]["printed"], es[i]["printed"]) << i;
+    // as printed, with "not printed" where the file has null (the part of a triangular matrix the thesis leaves blank)
+    std::string want = es[i]["printed"].dump(), got = records()[i]["printed"].dump();
+    for (std::size_t k; (k = want.find("null")) != std::string::npos;) want.replace(k, 4, "\"not printed\"");
+    EXPECT_EQ(got, want) << i;
+    EXPECT_EQ(got.find("null"), std::string::npos) << i;
     std::set<std::string> keys;
     for (const auto& [k, v] : records()[i].items()) keys.insert(k);
     EXPECT_EQ(keys, (std::set<std::string>{"where", "quantity", "printed", "ours", "status", "reason"})) << i;
