@@ -63,7 +63,7 @@ std::optional<Scalar> Context::printed(const std::string& quantity, const std::v
   return any;
 }
 
-std::optional<double> Context::theory_value(const std::string& path) const {
+std::optional<double> theory_decimal(const json& theory, const std::string& path) {
   const json* node = theory::resolve_path(theory, path);
   if (!node) return std::nullopt;
   if (node->is_number()) return node->get<double>();
@@ -71,6 +71,21 @@ std::optional<double> Context::theory_value(const std::string& path) const {
     return std::stod((*node)["decimal"].get<std::string>());
   return std::nullopt;
 }
+
+std::pair<std::string, std::vector<std::size_t>> split_printed_path(const std::map<std::string, std::vector<std::size_t>>& by_quantity,
+                                                                    std::string path) {
+  std::vector<std::size_t> index;
+  while (!by_quantity.count(path)) {
+    const std::size_t slash = path.rfind('/');
+    if (slash == std::string::npos || slash + 1 == path.size() || path.find_first_not_of("0123456789", slash + 1) != std::string::npos)
+      break;
+    index.insert(index.begin(), static_cast<std::size_t>(std::stoul(path.substr(slash + 1))));
+    path.erase(slash);
+  }
+  return {path, index};
+}
+
+std::optional<double> Context::theory_value(const std::string& path) const { return theory_decimal(theory, path); }
 
 void Context::cross_check(const std::string& quantity, CrossCheck c) {
   auto it = by_quantity.find(quantity);

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -81,5 +82,13 @@ std::pair<double, double> propagate(const std::vector<Scalar>& in, F f) {
   }
   return {v, u};
 }
+
+// The value at a theory path: a number, or the "decimal" of an exact value; none when the path has neither.
+std::optional<double> theory_decimal(const nlohmann::json& theory, const std::string& path);
+
+// The quantity of a printed path with trailing element indices ('sim/eq156/0/1' -> 'sim/eq156', {0, 1}), given the
+// printed file's quantities.
+std::pair<std::string, std::vector<std::size_t>> split_printed_path(const std::map<std::string, std::vector<std::size_t>>& by_quantity,
+                                                                    std::string path);
 
 }  // namespace grainproof::report::thesis_detail

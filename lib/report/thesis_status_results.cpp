@@ -55,15 +55,7 @@ long thesis_size(const std::string& q) {
 
 // The quantity of a printed path with trailing element indices ('sim/eq156/0/1' -> 'sim/eq156', {0, 1}).
 std::pair<std::string, std::vector<std::size_t>> split_path(const Context& cx, std::string path) {
-  std::vector<std::size_t> index;
-  while (!cx.by_quantity.count(path)) {
-    const std::size_t slash = path.rfind('/');
-    if (slash == std::string::npos || slash + 1 == path.size() || path.find_first_not_of("0123456789", slash + 1) != std::string::npos)
-      break;
-    index.insert(index.begin(), static_cast<std::size_t>(std::stoul(path.substr(slash + 1))));
-    path.erase(slash);
-  }
-  return {path, index};
+  return split_printed_path(cx.by_quantity, std::move(path));
 }
 
 bool is_input(const Context& cx, const std::string& quantity) {

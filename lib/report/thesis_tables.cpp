@@ -34,15 +34,7 @@ TableContext::TableContext(const json& results_, const json& theory_, const json
 }
 
 std::pair<std::string, std::vector<std::size_t>> TableContext::split(std::string path) const {
-  std::vector<std::size_t> index;
-  while (!by_quantity.count(path)) {
-    const std::size_t slash = path.rfind('/');
-    if (slash == std::string::npos || slash + 1 == path.size() || path.find_first_not_of("0123456789", slash + 1) != std::string::npos)
-      break;
-    index.insert(index.begin(), static_cast<std::size_t>(std::stoul(path.substr(slash + 1))));
-    path.erase(slash);
-  }
-  return {path, index};
+  return thesis_detail::split_printed_path(by_quantity, std::move(path));
 }
 
 json TableContext::printed_at(const std::string& path) const {
@@ -69,14 +61,7 @@ const json& TableContext::entry(const std::string& quantity) const {
   return it == by_quantity.end() ? none : entries[it->second.front()];
 }
 
-std::optional<double> TableContext::theory_value(const std::string& path) const {
-  const json* node = theory::resolve_path(theory, path);
-  if (!node) return std::nullopt;
-  if (node->is_number()) return node->get<double>();
-  if (node->is_object() && node->contains("decimal") && (*node)["decimal"].is_string())
-    return std::stod((*node)["decimal"].get<std::string>());
-  return std::nullopt;
-}
+std::optional<double> TableContext::theory_value(const std::string& path) const { return thesis_detail::theory_decimal(theory, path); }
 
 bool of_size(const json& c, long size) {
   if (size == 0) {
