@@ -129,30 +129,29 @@ Line operator+(Line a, const Span& b) {
 }
 Line operator+(const Span& a, const Span& b) { return Line{a, b}; }
 
-void Doc::matrix(const math::Mat3<double>& m, int dimension) {
+namespace {
+// The d x d table of a matrix, rows and columns numbered 1..d, each entry rendered by cell(i, j).
+template <class Cell>
+void matrix_table(Doc& doc, int dimension, const Cell& cell) {
   std::vector<Line> header{{text("")}};
   std::vector<std::vector<Line>> rows;
   const auto d = static_cast<std::size_t>(dimension);
   for (std::size_t j = 0; j < d; ++j) header.push_back({text(std::to_string(j + 1))});
   for (std::size_t i = 0; i < d; ++i) {
     std::vector<Line> row{{text(std::to_string(i + 1))}};
-    for (std::size_t j = 0; j < d; ++j) row.push_back({number(m(i, j))});
+    for (std::size_t j = 0; j < d; ++j) row.push_back({cell(i, j)});
     rows.push_back(row);
   }
-  table(header, rows);
+  doc.table(header, rows);
+}
+}  // namespace
+
+void Doc::matrix(const math::Mat3<double>& m, int dimension) {
+  matrix_table(*this, dimension, [&](std::size_t i, std::size_t j) { return number(m(i, j)); });
 }
 
 void Doc::matrix(const math::Mat3<::grainproof::exact::Q23>& m, int dimension) {
-  std::vector<Line> header{{text("")}};
-  std::vector<std::vector<Line>> rows;
-  const auto d = static_cast<std::size_t>(dimension);
-  for (std::size_t j = 0; j < d; ++j) header.push_back({text(std::to_string(j + 1))});
-  for (std::size_t i = 0; i < d; ++i) {
-    std::vector<Line> row{{text(std::to_string(i + 1))}};
-    for (std::size_t j = 0; j < d; ++j) row.push_back({exact(m(i, j))});
-    rows.push_back(row);
-  }
-  table(header, rows);
+  matrix_table(*this, dimension, [&](std::size_t i, std::size_t j) { return exact(m(i, j)); });
 }
 
 Format parse_format(const std::string& t) {

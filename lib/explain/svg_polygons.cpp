@@ -57,15 +57,29 @@ long used_number(const std::vector<char>& used, std::size_t index) {
   return k;
 }
 
-}  // namespace
-
-LayerOut polygon_layer(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
+// The contact polygon a cell layer draws (`NAME:N`, or the one --svg-edge runs along), its number among the used
+// faces and its vertices in scene coordinates: what the polygon and void-cell layers both start from.
+struct ChosenFace {
+  const tessellation::ContactFace& face;
+  long number;
+  std::vector<V> x;
+};
+ChosenFace chosen_face(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
                        const std::optional<SvgEdge>& edge) {
   const std::size_t f = detail::choose_contact_face(
       p, cell_choice(layer, edge), "--svg-layers " + layer + (edge && layer.find(':') == std::string::npos ? " --svg-edge" : ""));
   const auto& face = p.faces().faces[f];
-  const long number = used_number(p.face_used(), f);
-  const auto x = scene_vertices(s, p.vertices(face), face.vertices);
+  return {face, used_number(p.face_used(), f), scene_vertices(s, p.vertices(face), face.vertices)};
+}
+
+}  // namespace
+
+LayerOut polygon_layer(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
+                       const std::optional<SvgEdge>& edge) {
+  const ChosenFace c = chosen_face(s, p, layer, edge);
+  const auto& face = c.face;
+  const long number = c.number;
+  const auto& x = c.x;
   const std::size_t m = x.size();
   const V P = x[0] + analysis::polygon_center_offset(x);  // eq. (23): the polygon's center
   const auto hc = analysis::kruyt_rothenburg_vectors(p);
@@ -93,11 +107,10 @@ LayerOut polygon_layer(const Scene& s, const analysis::ContactPolygons2d<double>
 
 LayerOut voidcell_layer(const Scene& s, const analysis::ContactPolygons2d<double>& p, const std::string& layer,
                         const std::optional<SvgEdge>& edge) {
-  const std::size_t f = detail::choose_contact_face(
-      p, cell_choice(layer, edge), "--svg-layers " + layer + (edge && layer.find(':') == std::string::npos ? " --svg-edge" : ""));
-  const auto& face = p.faces().faces[f];
-  const long number = used_number(p.face_used(), f);
-  const auto x = scene_vertices(s, p.vertices(face), face.vertices);
+  const ChosenFace c = chosen_face(s, p, layer, edge);
+  const auto& face = c.face;
+  const long number = c.number;
+  const auto& x = c.x;
   const std::size_t m = x.size();
   const auto b = analysis::kuhn_edge_vectors(x);  // eq. (25)'s b^{i,j}
   LayerOut o;
